@@ -1,0 +1,17 @@
+# libhexforge_kernel: everything the model is and every rule it obeys. Eigen only.
+add_library(hexforge_kernel SHARED
+  src/delta.cpp
+  src/grid.cpp
+  src/invariants.cpp
+  src/mesh.cpp
+  src/quality.cpp
+  src/statistics.cpp
+  src/transaction.cpp
+)
+add_library(Hexforge::kernel ALIAS hexforge_kernel)
+target_include_directories(hexforge_kernel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(hexforge_kernel PUBLIC Eigen3::Eigen)
+target_compile_features(hexforge_kernel PUBLIC cxx_std_20)
+set_target_properties(hexforge_kernel PROPERTIES OUTPUT_NAME hexforge_kernel)

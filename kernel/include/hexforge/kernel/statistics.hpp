@@ -1,0 +1,51 @@
+#pragma once
+// The statistics of the HexBox paper's Table 1 plus validity diagnostics. The counting
+// conventions (valence, singular edges and vertices, genus, blocks) are documented in
+// docs/statistics.md and reproduce the paper's numbers.
+
+#include <cstddef>
+#include <vector>
+
+#include "hexforge/kernel/ids.hpp"
+
+namespace hexforge::kernel {
+
+class Mesh;
+struct BuildReport;
+
+struct BoundaryComponent {
+  std::size_t faces = 0;
+  std::size_t vertices = 0;
+  std::size_t edges = 0;
+  long genus = 0;  // (2 - chi) / 2 of that closed surface
+};
+
+struct MeshStatistics {
+  std::size_t vertices = 0;  // referenced by live hexes
+  std::size_t hexes = 0;
+  std::size_t edges = 0;
+  std::size_t faces = 0;
+  std::size_t boundaryFaces = 0;
+  std::size_t components = 0;
+  std::size_t cavities = 0;
+  long eulerCharacteristic = 0;
+  long genus = 0;  // 1 - chi; negative with cavities or several components
+  std::vector<BoundaryComponent> boundaryComponents;
+  std::size_t blocks = 0;
+  std::size_t singularVertices = 0;
+  std::size_t singularEdges = 0;
+  std::size_t singularBoundaryEdges = 0;
+  std::vector<int> edgeValences;  // sorted, distinct
+  double sjMin = 0, sjMax = 0, sjAvg = 0;
+  std::size_t hangingVertices = 0;
+  std::size_t invertedHexes = 0;  // some corner determinant <= 0
+  std::size_t nonManifoldFaces = 0;  // quads shared by more than two hexes (lenient imports)
+};
+
+MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report = nullptr);
+
+// Vertices lying on a boundary quad (interior or edge) of which they are not a corner:
+// the T-junctions left by local refinement. Ascending ids.
+std::vector<VertexId> findHangingVertices(const Mesh& mesh);
+
+}  // namespace hexforge::kernel

@@ -1,0 +1,57 @@
+#pragma once
+// A transaction is how operators change a mesh: every call takes effect immediately (so
+// mesh() is the read view including pending changes) and is recorded in a Delta.
+// commit() checks the invariants of DESIGN.md on everything the transaction touched —
+// a cost proportional to the change, not to the mesh — and returns the delta; if the
+// check fails, or the transaction is destroyed without commit (an exception unwinding
+// through an operator), every change is rolled back and the mesh is bit-for-bit as
+// before.
+
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "hexforge/kernel/delta.hpp"
+#include "hexforge/kernel/mesh.hpp"
+
+namespace hexforge::kernel {
+
+struct TransactionOptions {
+  // Operators that may legitimately invert elements (free projection) say so; the
+  // orientation check is then skipped and the event must record it.
+  bool mayInvertElements = false;
+};
+
+class Transaction {
+ public:
+  explicit Transaction(Mesh& mesh, TransactionOptions options = {});
+  ~Transaction();
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+
+  const Mesh& mesh() const { return mesh_; }
+  const Delta& pending() const { return delta_; }
+  const TransactionOptions& options() const { return options_; }
+
+  VertexId addVertex(const Vec3& position);
+  void moveVertex(VertexId vertex, const Vec3& position);
+  HexId addHex(const HexVertices& vertices);
+  void removeHex(HexId hex);
+
+  // Validates and closes the transaction; throws InvariantViolation after rollback.
+  Delta commit();
+  void rollback();
+  bool open() const { return open_; }
+
+ private:
+  void requireOpen() const;
+  void checkTouched() const;
+
+  Mesh& mesh_;
+  TransactionOptions options_;
+  Delta delta_;
+  std::unordered_map<VertexId, std::size_t> moveIndex_;  // vertex -> index in delta_.moves
+  bool open_ = true;
+};
+
+}  // namespace hexforge::kernel

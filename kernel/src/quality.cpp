@@ -1,0 +1,52 @@
+#include "hexforge/kernel/quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hexforge/kernel/hex_tables.hpp"
+#include "hexforge/kernel/mesh.hpp"
+
+namespace hexforge::kernel {
+
+namespace {
+
+// Determinant of three vectors, each normalised; 0 when one of them has no length
+// (a collapsed edge is as degenerate as a flat corner).
+double normalisedDeterminant(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double la = a.norm(), lb = b.norm(), lc = c.norm();
+  if (la == 0 || lb == 0 || lc == 0) return 0;
+  return a.dot(b.cross(c)) / (la * lb * lc);
+}
+
+}  // namespace
+
+std::array<double, 8> cornerDeterminants(const std::array<Vec3, 8>& p) {
+  std::array<double, 8> det;
+  for (int c = 0; c < 8; ++c) {
+    const auto& n = hex::kCornerFrame[c];
+    det[c] = (p[n[0]] - p[c]).dot((p[n[1]] - p[c]).cross(p[n[2]] - p[c]));
+  }
+  return det;
+}
+
+bool cornersPositive(const std::array<Vec3, 8>& p) {
+  const auto det = cornerDeterminants(p);
+  return std::all_of(det.begin(), det.end(), [](double d) { return d > 0; });
+}
+
+double scaledJacobian(const std::array<Vec3, 8>& p) {
+  // Centre sample: the principal axes of the trilinear map (Verdict's efg vectors).
+  const Vec3 xi = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
+  const Vec3 eta = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
+  const Vec3 zeta = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
+  double sj = normalisedDeterminant(xi, eta, zeta);
+  for (int c = 0; c < 8; ++c) {
+    const auto& n = hex::kCornerFrame[c];
+    sj = std::min(sj, normalisedDeterminant(p[n[0]] - p[c], p[n[1]] - p[c], p[n[2]] - p[c]));
+  }
+  return sj;
+}
+
+double scaledJacobian(const Mesh& mesh, HexId hex) { return scaledJacobian(mesh.cornerPositions(hex)); }
+
+}  // namespace hexforge::kernel

@@ -1,0 +1,100 @@
+#include "hexforge/kernel/transaction.hpp"
+
+#include <string>
+
+#include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/invariants.hpp"
+
+namespace hexforge::kernel {
+
+Transaction::Transaction(Mesh& mesh, TransactionOptions options) : mesh_(mesh), options_(options) {
+  if (mesh_.openTransaction_) throw KernelError("a transaction is already open on this mesh");
+  mesh_.openTransaction_ = this;
+  delta_.firstVertex = VertexId(mesh_.vertexCount());
+  delta_.firstHex = HexId(mesh_.hexCount());
+}
+
+Transaction::~Transaction() {
+  if (open_) rollback();
+}
+
+void Transaction::requireOpen() const {
+  if (!open_) throw KernelError("transaction is already closed");
+}
+
+VertexId Transaction::addVertex(const Vec3& p) {
+  requireOpen();
+  if (!p.allFinite()) throw InvariantViolation("new vertex has a non-finite coordinate");
+  const VertexId v = mesh_.pushVertex(p);
+  delta_.addedVertices.push_back(p);
+  return v;
+}
+
+void Transaction::moveVertex(VertexId v, const Vec3& p) {
+  requireOpen();
+  if (!mesh_.hasVertex(v)) throw InvariantViolation("cannot move vertex " + std::to_string(v) + ": it does not exist");
+  if (!p.allFinite())
+    throw InvariantViolation("cannot move vertex " + std::to_string(v) + " to a non-finite position");
+  if (v >= delta_.firstVertex) {
+    // A vertex born in this transaction just gets a different birth position.
+    delta_.addedVertices[v - delta_.firstVertex] = p;
+  } else {
+    auto [it, inserted] = moveIndex_.try_emplace(v, delta_.moves.size());
+    if (inserted) delta_.moves.push_back({v, mesh_.position(v), p});
+    else delta_.moves[it->second].to = p;
+  }
+  mesh_.setPosition(v, p);
+}
+
+HexId Transaction::addHex(const HexVertices& verts) {
+  requireOpen();
+  const HexId h = mesh_.pushHex(verts, true);
+  delta_.bornHexes.push_back(verts);
+  delta_.bornLive.push_back(1);
+  return h;
+}
+
+void Transaction::removeHex(HexId h) {
+  requireOpen();
+  if (!mesh_.isLive(h)) throw InvariantViolation("cannot remove hex " + std::to_string(h) + ": it is not live");
+  mesh_.killHex(h);
+  if (h >= delta_.firstHex) {
+    delta_.bornLive[h - delta_.firstHex] = 0;
+  } else {
+    delta_.killedHexes.push_back(h);
+  }
+}
+
+void Transaction::checkTouched() const {
+  InvariantOptions opts;
+  opts.requirePositiveJacobian = !options_.mayInvertElements;
+  auto problems = checkDelta(mesh_, delta_, opts);
+  if (problems.empty()) return;
+  std::string message = problems.front();
+  if (problems.size() > 1) message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+  throw InvariantViolation(message);
+}
+
+Delta Transaction::commit() {
+  requireOpen();
+  try {
+    checkTouched();
+  } catch (...) {
+    rollback();
+    throw;
+  }
+  open_ = false;
+  mesh_.openTransaction_ = nullptr;
+  return std::move(delta_);
+}
+
+void Transaction::rollback() {
+  if (!open_) return;
+  // Kills and births may have interleaved while the transaction ran; undoing them in
+  // delta order is still exact, because the state before the transaction was valid.
+  mesh_.revertSteps(delta_);
+  open_ = false;
+  mesh_.openTransaction_ = nullptr;
+}
+
+}  // namespace hexforge::kernel

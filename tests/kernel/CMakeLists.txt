@@ -1,0 +1,10 @@
+add_executable(kernel_tests
+  adjacency_test.cpp
+  delta_test.cpp
+  hex_tables_test.cpp
+  invariants_test.cpp
+  quality_test.cpp
+  statistics_test.cpp
+)
+target_link_libraries(kernel_tests PRIVATE hexforge_kernel GTest::gtest_main)
+gtest_discover_tests(kernel_tests DISCOVERY_MODE PRE_TEST)
