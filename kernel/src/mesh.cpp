@@ -240,34 +240,80 @@ Mesh Mesh::fromSoup(HexSoup soup, BuildPolicy policy, BuildReport* report) {
   m.faceNeighbor_.assign(nh, {kNone, kNone, kNone, kNone, kNone, kNone});
   m.hexLive_.assign(nh, 1);
   m.liveHexes_ = nh;
-  // Pushing corners in descending handle order to the list fronts leaves every star
-  // sorted ascending, as insertCorner would.
-  for (std::size_t h = nh; h-- > 0;)
-    for (int c = 7; c >= 0; --c) {
-      const VertexId v = m.hexVertices_[h][c];
-      const std::uint32_t ch = cornerHandle(HexId(h), c);
-      if (m.starHead_[v] == kNone) ++m.usedVertices_;
-      m.cornerNext_[h][c] = m.starHead_[v];
-      m.starHead_[v] = ch;
-    }
-  std::size_t overfullQuads = 0;
-  for (std::size_t hi = 0; hi < nh; ++hi) {
-    const HexId h = HexId(hi);
-    for (int f = 0; f < 6; ++f) {
-      if (m.faceNeighbor_[h][f] != kNone) continue;
-      bool overfull = false;
-      const FaceHandle p = m.findPartner(h, f, policy == BuildPolicy::Lenient ? &overfull : nullptr);
-      if (overfull) {
-        if (report) report->overfullFaces.push_back({h, std::uint8_t(f)});
-        continue;
-      }
-      if (p == kNone) continue;
-      m.faceNeighbor_[h][f] = p;
-      m.faceNeighbor_[p / 6][p % 6] = packFace(h, f);
+
+  // Vertex stars as one contiguous array (counting sort by vertex, ascending corner
+  // handles within each star): face matching then reads each star from one cache-friendly
+  // run instead of chasing list links across the whole mesh.
+  std::vector<std::uint32_t> starBegin(nv + 1, 0);
+  for (const auto& hv : m.hexVertices_)
+    for (VertexId v : hv) ++starBegin[v + 1];
+  for (std::size_t v = 0; v < nv; ++v) starBegin[v + 1] += starBegin[v];
+  std::vector<std::uint32_t> stars(std::size_t(nh) * 8);
+  {
+    std::vector<std::uint32_t> fill(starBegin.begin(), starBegin.end() - 1);
+    for (std::size_t h = 0; h < nh; ++h)
+      for (int c = 0; c < 8; ++c) stars[fill[m.hexVertices_[h][c]]++] = cornerHandle(HexId(h), c);
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::uint32_t b = starBegin[v], e = starBegin[v + 1];
+    if (b == e) continue;
+    ++m.usedVertices_;
+    m.starHead_[v] = stars[b];
+    for (std::uint32_t i = b; i < e; ++i) {
+      const std::uint32_t ch = stars[i];
+      m.cornerNext_[ch >> 3][ch & 7] = i + 1 < e ? stars[i + 1] : kNone;
     }
   }
+
+  // Each quad is matched at its smallest vertex: every face anchored at v looks for its
+  // partner among the other corners of v's star.
+  struct Anchored {
+    FaceHandle face;
+    std::array<VertexId, 3> others;  // the face's other vertices, ascending
+  };
+  std::vector<Anchored> anchored;
+  for (std::size_t v = 0; v < nv; ++v) {
+    anchored.clear();
+    for (std::uint32_t i = starBegin[v]; i < starBegin[v + 1]; ++i) {
+      const HexId h = stars[i] >> 3;
+      const int c = int(stars[i] & 7);
+      const auto& hv = m.hexVertices_[h];
+      for (int f : hex::kCornerFaces[c]) {
+        const int slot = hex::cornerSlotInFace(f, c);
+        const auto& fc = hex::kFaceCorners[f];
+        const VertexId a = hv[fc[(slot + 1) & 3]], d = hv[fc[(slot + 2) & 3]], b = hv[fc[(slot + 3) & 3]];
+        if (a < v || d < v || b < v) continue;
+        std::array<VertexId, 3> others{a, d, b};
+        std::sort(others.begin(), others.end());
+        anchored.push_back({packFace(h, f), others});
+      }
+    }
+    for (std::size_t i = 0; i < anchored.size(); ++i) {
+      const Anchored& x = anchored[i];
+      std::size_t sharers = 1, partner = kNone;
+      for (std::size_t j = 0; j < anchored.size(); ++j) {
+        if (j == i) continue;
+        const Anchored& y = anchored[j];
+        if (y.others == x.others) {
+          ++sharers;
+          partner = j;
+        }
+      }
+      if (sharers == 2) {
+        m.faceNeighbor_[x.face / 6][x.face % 6] = anchored[partner].face;
+      } else if (sharers > 2) {
+        if (policy == BuildPolicy::Strict) {
+          const FaceRef f = unpackFace(x.face);
+          throw InvariantViolation("face " + quadText(m.faceVertices(f)) + " of hex " + std::to_string(f.hex) +
+                                   " is shared by " + std::to_string(sharers) + " hexes");
+        }
+        if (report) report->overfullFaces.push_back(unpackFace(x.face));
+      }
+    }
+  }
+  std::size_t overfullQuads = 0;
   if (report) {
-    // Each overfull quad leaves (sharers - 2) unpaired faces; count distinct quads.
+    // Every face of an overfull quad stays unpaired; count the distinct quads.
     std::vector<std::array<VertexId, 4>> quads;
     for (FaceRef f : report->overfullFaces) {
       auto q = m.faceVertices(f);
