@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/huge_pages.hpp"
 
 namespace hexforge::kernel {
 
@@ -235,6 +236,10 @@ Mesh Mesh::fromSoup(HexSoup soup, BuildPolicy policy, BuildReport* report) {
   }
   m.positions_ = std::move(soup.points);
   m.hexVertices_ = std::move(soup.hexes);
+  // Huge pages first: on these VMs touching fresh 4 KiB pages dominates a bulk build.
+  reserveHuge(m.starHead_, nv);
+  reserveHuge(m.cornerNext_, nh);
+  reserveHuge(m.faceNeighbor_, nh);
   m.starHead_.assign(nv, kNone);
   m.cornerNext_.resize(nh);
   m.faceNeighbor_.assign(nh, {kNone, kNone, kNone, kNone, kNone, kNone});
@@ -244,11 +249,15 @@ Mesh Mesh::fromSoup(HexSoup soup, BuildPolicy policy, BuildReport* report) {
   // Vertex stars as one contiguous array (counting sort by vertex, ascending corner
   // handles within each star): face matching then reads each star from one cache-friendly
   // run instead of chasing list links across the whole mesh.
-  std::vector<std::uint32_t> starBegin(nv + 1, 0);
+  std::vector<std::uint32_t> starBegin;
+  reserveHuge(starBegin, nv + 1);
+  starBegin.assign(nv + 1, 0);
   for (const auto& hv : m.hexVertices_)
     for (VertexId v : hv) ++starBegin[v + 1];
   for (std::size_t v = 0; v < nv; ++v) starBegin[v + 1] += starBegin[v];
-  std::vector<std::uint32_t> stars(std::size_t(nh) * 8);
+  std::vector<std::uint32_t> stars;
+  reserveHuge(stars, std::size_t(nh) * 8);
+  stars.resize(std::size_t(nh) * 8);
   {
     std::vector<std::uint32_t> fill(starBegin.begin(), starBegin.end() - 1);
     for (std::size_t h = 0; h < nh; ++h)

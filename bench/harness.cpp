@@ -1,0 +1,57 @@
+#include "harness.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sys/resource.h>
+#include <unistd.h>
+
+namespace hexforge::bench {
+
+std::vector<RegisteredCase>& registry() {
+  static std::vector<RegisteredCase> cases;
+  return cases;
+}
+
+Register::Register(std::string name, Case run) { registry().push_back({std::move(name), std::move(run)}); }
+
+std::vector<double> timeRuns(int runs, const std::function<void()>& setup, const std::function<void()>& fn) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    if (setup) setup();
+    const auto t0 = std::chrono::steady_clock::now();
+    fn();
+    const auto t1 = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  return ms;
+}
+
+double currentRssMb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double peakRssMb() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;
+}
+
+std::string toJsonLine(const Result& r) {
+  std::vector<double> s = r.samples;
+  std::sort(s.begin(), s.end());
+  const double median = s.empty() ? 0 : (s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]));
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"name\": \"%s\", \"size\": %zu, \"unit\": \"%s\", \"median\": %.6g, \"min\": %.6g, \"max\": %.6g, "
+                "\"runs\": %zu, \"peak_rss_mb\": %.1f}",
+                r.name.c_str(), r.size, r.unit.c_str(), median, s.empty() ? 0 : s.front(), s.empty() ? 0 : s.back(),
+                s.size(), peakRssMb());
+  return buf;
+}
+
+}  // namespace hexforge::bench

@@ -1,0 +1,26 @@
+#include <iostream>
+
+#include "commands/commands.hpp"
+#include "hexforge/kernel/statistics.hpp"
+#include "hexforge/storage/mesh_files.hpp"
+#include "statistics_report.hpp"
+
+namespace hexforge::cli {
+
+int runStats(const StatsArgs& args) {
+  // Lenient: stats is the tool people run on a broken mesh to learn what is wrong.
+  auto loaded = storage::loadMesh(args.file, kernel::BuildPolicy::Lenient);
+  const auto stats = kernel::computeStatistics(loaded.mesh, &loaded.report);
+  if (args.json) {
+    auto json = statisticsJson(stats);
+    json["file"] = args.file.string();
+    json["notes"] = loaded.notes;
+    std::cout << json.dump() << "\n";
+  } else {
+    std::cout << args.file.string() << "\n" << statisticsTable(stats);
+    for (const auto& note : loaded.notes) std::cout << "  note: " << note << "\n";
+  }
+  return 0;
+}
+
+}  // namespace hexforge::cli

@@ -1,0 +1,64 @@
+#include "statistics_report.hpp"
+
+#include <cstdio>
+
+namespace hexforge::cli {
+
+nlohmann::json statisticsJson(const kernel::MeshStatistics& s) {
+  nlohmann::json boundary = nlohmann::json::array();
+  for (const auto& b : s.boundaryComponents)
+    boundary.push_back({{"faces", b.faces}, {"vertices", b.vertices}, {"edges", b.edges}, {"genus", b.genus}});
+  return {
+      {"V", s.vertices},
+      {"H", s.hexes},
+      {"E", s.edges},
+      {"F", s.faces},
+      {"boundary_faces", s.boundaryFaces},
+      {"components", s.components},
+      {"cavities", s.cavities},
+      {"euler_characteristic", s.eulerCharacteristic},
+      {"genus", s.genus},
+      {"boundary_components", boundary},
+      {"blocks", s.blocks},
+      {"singular_vertices", s.singularVertices},
+      {"singular_edges", s.singularEdges},
+      {"singular_boundary_edges", s.singularBoundaryEdges},
+      {"edge_valences", s.edgeValences},
+      {"sj", {{"min", s.sjMin}, {"max", s.sjMax}, {"avg", s.sjAvg}}},
+      {"hanging_vertices", s.hangingVertices},
+      {"inverted_hexes", s.invertedHexes},
+      {"nonmanifold_faces", s.nonManifoldFaces},
+  };
+}
+
+std::string statisticsTable(const kernel::MeshStatistics& s) {
+  std::string out;
+  auto row = [&out](const char* label, const std::string& value) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-22s %s\n", label, value.c_str());
+    out += line;
+  };
+  auto num = [](auto v) { return std::to_string(v); };
+  std::string valences;
+  for (int v : s.edgeValences) valences += (valences.empty() ? "" : "/") + std::to_string(v);
+  std::string genusPerSurface;
+  for (const auto& b : s.boundaryComponents) genusPerSurface += (genusPerSurface.empty() ? "" : ", ") + num(b.genus);
+  char sj[128];
+  std::snprintf(sj, sizeof sj, "min %.4f  max %.4f  avg %.4f", s.sjMin, s.sjMax, s.sjAvg);
+  row("vertices (#V)", num(s.vertices));
+  row("hexes (#H)", num(s.hexes));
+  row("components", num(s.components));
+  row("cavities", num(s.cavities));
+  row("genus (G = 1 - chi)", num(s.genus) + (s.boundaryComponents.size() > 1 ? "  (per surface: " + genusPerSurface + ")" : ""));
+  row("blocks (#B)", num(s.blocks));
+  row("singular vertices", num(s.singularVertices));
+  row("singular edges", num(s.singularEdges) + "  (" + num(s.singularBoundaryEdges) + " on the boundary)");
+  row("edge valences", valences.empty() ? "-" : valences);
+  row("scaled Jacobian", s.hexes ? sj : "-");
+  row("hanging vertices", num(s.hangingVertices));
+  row("inverted hexes", num(s.invertedHexes));
+  row("non-manifold faces", num(s.nonManifoldFaces));
+  return out;
+}
+
+}  // namespace hexforge::cli

@@ -1,0 +1,109 @@
+#pragma once
+// The document: mesh + DAG + history + observers. Every user-level action is one
+// operator run in one transaction, appended as one event; undo/redo/checkout move head
+// through the event tree by reverting and re-applying deltas along the path.
+//
+// Observers see each change twice: willCommit() before it becomes final (the project
+// file writes it there; throwing vetoes the change, which the document then undoes, so
+// nothing is ever on screen that is not on disk) and didChange() after.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hexforge/kernel/dag.hpp"
+#include "hexforge/kernel/history.hpp"
+#include "hexforge/kernel/hex_soup.hpp"
+#include "hexforge/kernel/mesh.hpp"
+#include "hexforge/kernel/operator.hpp"
+
+namespace hexforge::kernel {
+
+enum class ChangeKind { Applied, Undone, Redone, CheckedOut };
+const char* toString(ChangeKind kind);
+
+struct ChangeStep {
+  const Event* event;
+  bool forward;  // true: its delta was applied; false: reverted
+};
+
+struct Change {
+  ChangeKind kind;
+  EventId from;  // head before
+  EventId to;    // head after
+  std::vector<ChangeStep> steps;  // in the order they happened
+};
+
+class DocumentObserver {
+ public:
+  virtual ~DocumentObserver() = default;
+  virtual void willCommit(const Change&) {}
+  virtual void didChange(const Change&) {}
+};
+
+struct ApplyOptions {
+  std::string plugin = "unknown@0";  // name@version of the module that provides the operator
+  std::int64_t timeMs = -1;          // -1: now
+  const Progress* progress = nullptr;
+  bool checkWholeMesh = false;       // also run checkInvariants over the whole mesh (tests, debug)
+};
+
+class Document {
+ public:
+  // A document whose root event creates `initial` (label e.g. "Unit cube").
+  explicit Document(HexSoup initial, std::string rootLabel = "Unit cube", std::int64_t timeMs = -1);
+  static Document withUnitCube();
+
+  // Rebuilds a document from stored events (ids 0..n-1, parents before children). The
+  // state is reached from `base`, a known state at event `baseEvent` (a checkpoint; or
+  // nullptr to start from the empty mesh before the root), by applying the path down to
+  // `head`. Deltas are verified as they are applied (DeltaMismatch / InvariantViolation).
+  struct StoredState {
+    EventId event;
+    Mesh mesh;
+    Dag dag;
+  };
+  static Document restore(std::vector<Event> events, EventId head, std::optional<StoredState> base = std::nullopt);
+
+  Document(Document&&) noexcept;
+  Document& operator=(Document&&) noexcept;
+  ~Document();
+
+  const Mesh& mesh() const { return mesh_; }
+  const Dag& dag() const { return dag_; }
+  const History& history() const { return history_; }
+  EventId head() const { return history_.head(); }
+
+  // Runs `op` on the head state: one transaction, one event. On any error the document
+  // is unchanged and the error propagates (the operator's message, or the invariant it
+  // broke). Returns the new event.
+  EventId apply(const Operator& op, const Parameters& parameters, const Selection& selection,
+                const ApplyOptions& options = {});
+
+  bool canUndo() const;
+  bool canRedo() const;
+  void undo();                                        // throws KernelError at the root
+  void redo(std::optional<EventId> child = std::nullopt);  // a child of head; default: last visited
+  void checkout(EventId target);
+
+  void subscribe(DocumentObserver* observer);
+  void unsubscribe(DocumentObserver* observer);
+
+ private:
+  Document() = default;
+  void moveHead(EventId target, ChangeKind kind);
+  void applyEvent(const Event& e);
+  void revertEvent(const Event& e);
+  void notifyWill(const Change& change);
+  void notifyDid(const Change& change);
+
+  Mesh mesh_;
+  Dag dag_;
+  History history_;
+  std::vector<DocumentObserver*> observers_;
+};
+
+std::int64_t nowMs();
+
+}  // namespace hexforge::kernel

@@ -1,0 +1,78 @@
+#pragma once
+// The operator SDK: what a plugin implements. An operator declares itself (namespaced id,
+// typed parameters with defaults and ranges, the selection it needs) so that the GUI and
+// the CLI can build controls and help from the declaration alone, and runs inside one
+// kernel transaction that it may not outlive.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hexforge/kernel/parameters.hpp"
+#include "hexforge/kernel/progress.hpp"
+#include "hexforge/kernel/transaction.hpp"
+
+namespace hexforge::kernel {
+
+class Dag;
+
+enum class ParamType { Bool, Int, Real, String };
+
+struct ParamDeclaration {
+  std::string name;  // identifier used in journals and on the command line
+  ParamType type = ParamType::Real;
+  ParamValue defaultValue;             // must hold `type`
+  std::optional<double> min, max;      // inclusive, for Int and Real
+  std::vector<std::string> choices;    // non-empty: a String parameter is one of these
+  std::string help;
+};
+
+// What an operator works on. Flags: an operator may accept several kinds.
+enum SelectionKind : unsigned {
+  kSelectNothing = 0,
+  kSelectHexes = 1u << 0,
+  kSelectBoundaryFaces = 1u << 1,
+  kSelectEdges = 1u << 2,
+  kSelectVertices = 1u << 3,
+};
+
+struct OperatorDeclaration {
+  std::string id;           // namespaced: "core.refine3", "acme.twist"
+  std::string label;        // "Refine 3×3×3"
+  std::string description;  // one paragraph for help and tooltips
+  std::vector<ParamDeclaration> parameters;
+  unsigned accepts = kSelectNothing;  // SelectionKind flags
+  bool selectionRequired = false;
+  bool mayInvertElements = false;     // e.g. free projection; recorded in the event
+};
+
+struct OperatorInput {
+  const Parameters& parameters;  // complete: defaults filled in, ranges checked
+  const Selection& selection;    // only the kinds the operator accepts
+  const Dag& dag;                // the DAG of the state being edited
+  const Progress& progress;
+};
+
+struct OperatorResult {
+  std::string label;  // human-readable event label: "Extrude 3 faces", "Refine 12 hexes 3×3×3"
+};
+
+class Operator {
+ public:
+  virtual ~Operator() = default;
+  virtual const OperatorDeclaration& declaration() const = 0;
+  // Makes its changes through `tx` (mesh and DAG); throws KernelError (or anything) to
+  // refuse, with a message that says why and what to do instead.
+  virtual OperatorResult run(const OperatorInput& input, Transaction& tx) const = 0;
+};
+
+// Checks `given` against the declaration: unknown names, wrong types, out-of-range
+// values are errors (KernelError naming the parameter); missing ones get their
+// defaults. Integers are accepted for Real parameters.
+Parameters completeParameters(const OperatorDeclaration& declaration, const Parameters& given);
+
+// Checks that `selection` has only kinds the operator accepts, is non-empty when required
+// and names live elements (faces: boundary faces of live hexes) of `mesh`.
+void validateSelection(const OperatorDeclaration& declaration, const Selection& selection, const Mesh& mesh);
+
+}  // namespace hexforge::kernel

@@ -1,0 +1,30 @@
+# libFuzzer targets; configured with HEXFORGE_SANITIZE=ON so the libraries they link are
+# instrumented by ASan/UBSan as well.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "Fuzzers need clang (libFuzzer); ${CMAKE_CXX_COMPILER_ID} found, skipping them")
+  return()
+endif()
+
+set(HEXFORGE_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+
+# libFuzzer is guided by coverage, and ASan/UBSan instrumentation gives none: without this the
+# parser is opaque to it (measured: 40 coverage points, all in the harness, against ~700).
+# The sanitizer runtime that HEXFORGE_SANITIZE links into every program provides the hooks
+# this adds, so the other executables that link hexforge_storage still link.
+if(HEXFORGE_SANITIZE)
+  target_compile_options(hexforge_storage PRIVATE -fsanitize=fuzzer-no-link)
+else()
+  message(WARNING "Configure fuzz builds with HEXFORGE_SANITIZE=ON: otherwise the libraries "
+                  "are neither sanitized nor coverage-instrumented and the fuzzers run blind")
+endif()
+
+add_executable(medit_fuzzer medit_fuzzer.cpp)
+target_compile_options(medit_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+target_link_options(medit_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+target_link_libraries(medit_fuzzer PRIVATE hexforge_storage)
+
+# Replays the seed corpus once (no fuzzing), so a fuzz build's ctest catches regressions.
+# Run the fuzzer itself by hand, e.g.
+#   medit_fuzzer -dict=tests/fuzz/medit.dict -max_total_time=60 NEWDIR tests/fuzz/corpus/medit
+add_test(NAME medit_fuzzer_corpus
+         COMMAND medit_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/medit)

@@ -1,0 +1,18 @@
+add_executable(storage_tests
+  atomic_write_test.cpp
+  file_error_test.cpp
+  medit_broken_test.cpp
+  medit_models_test.cpp
+  medit_roundtrip_test.cpp
+  medit_syntax_test.cpp
+  model_statistics_test.cpp
+  vtk_meshio_test.cpp
+  vtk_writer_test.cpp
+)
+target_link_libraries(storage_tests PRIVATE hexforge_storage GTest::gtest_main)
+target_compile_definitions(storage_tests PRIVATE
+  HEXFORGE_MODELS_DIR="${HEXFORGE_SHARED_MODELS}"
+  HEXFORGE_BROKEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/broken"
+  HEXFORGE_MESHIO_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_meshio.py"
+)
+gtest_discover_tests(storage_tests DISCOVERY_MODE PRE_TEST)
