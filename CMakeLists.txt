@@ -23,7 +23,9 @@ if(CCACHE_PROGRAM)
 endif()
 
 # Same bits on every machine: no fused multiply-add contraction, no fast-math.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# -Wmissing-field-initializers fires on designated initializers that rely on default
+# member initializers, which is the idiom for option structs here.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
 if(HEXFORGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

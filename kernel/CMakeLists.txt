@@ -1,9 +1,14 @@
 # libhexforge_kernel: everything the model is and every rule it obeys. Eigen only.
 add_library(hexforge_kernel SHARED
+  src/dag.cpp
   src/delta.cpp
+  src/document.cpp
   src/grid.cpp
+  src/history.cpp
   src/invariants.cpp
   src/mesh.cpp
+  src/operator.cpp
+  src/parameters.cpp
   src/quality.cpp
   src/statistics.cpp
   src/transaction.cpp

@@ -8,6 +8,7 @@
 
 #include "hexforge/kernel/delta.hpp"
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/hex_soup.hpp"
 #include "hexforge/kernel/mesh.hpp"
 
 namespace hexforge::kernel {
@@ -43,6 +44,13 @@ void Mesh::apply(const Delta& d) {
   for (HexId h : d.killedHexes) {
     if (!isLive(h)) throw DeltaMismatch("delta removes hex " + std::to_string(h) + ", which is not live");
     if (!killed.insert(h).second) throw DeltaMismatch("delta removes hex " + std::to_string(h) + " twice");
+  }
+  if (positions_.empty() && hexVertices_.empty() && d.moves.empty() && d.killedHexes.empty() && d.bornHexes.size() > 64) {
+    // A whole mesh from nothing (a root event, a reopened project): the bulk build is
+    // several times faster than linking hexes one by one, and gives the same state.
+    HexSoup soup{d.addedVertices, d.bornHexes};
+    *this = build(std::move(soup), &d.bornLive, BuildPolicy::Strict, nullptr);
+    return;
   }
   applySteps(d);
 }

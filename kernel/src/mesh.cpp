@@ -105,7 +105,7 @@ std::size_t Mesh::memoryBytes() const {
 
 // ---- primitive steps ---------------------------------------------------------------
 
-VertexId Mesh::pushVertex(const Vec3& p) {
+VertexId Mesh::pushVertex(Vec3 p) {
   if (positions_.size() >= kMaxVertices) throw KernelError("mesh vertex id space exhausted");
   positions_.push_back(p);
   starHead_.push_back(kNone);
@@ -117,7 +117,7 @@ void Mesh::popVertex() {
   starHead_.pop_back();
 }
 
-HexId Mesh::pushHex(const HexVertices& verts, bool live) {
+HexId Mesh::pushHex(HexVertices verts, bool live) {
   if (hexVertices_.size() >= kMaxHexes) throw KernelError("mesh hex id space exhausted");
   for (VertexId v : verts)
     if (v >= positions_.size())
@@ -220,6 +220,17 @@ void Mesh::unlink(HexId h) {
 // ---- bulk build --------------------------------------------------------------------
 
 Mesh Mesh::fromSoup(HexSoup soup, BuildPolicy policy, BuildReport* report) {
+  return build(std::move(soup), nullptr, policy, report);
+}
+
+Mesh Mesh::fromState(HexSoup allHexes, const std::vector<std::uint8_t>& live) {
+  if (live.size() != allHexes.hexes.size())
+    throw InvariantViolation("state has " + std::to_string(allHexes.hexes.size()) + " hexes but " +
+                             std::to_string(live.size()) + " liveness flags");
+  return build(std::move(allHexes), &live, BuildPolicy::Strict, nullptr);
+}
+
+Mesh Mesh::build(HexSoup soup, const std::vector<std::uint8_t>* live, BuildPolicy policy, BuildReport* report) {
   Mesh m;
   if (soup.hexes.size() > kMaxHexes) throw KernelError("too many hexes for 32-bit corner handles");
   const std::size_t nv = soup.points.size(), nh = soup.hexes.size();
@@ -243,8 +254,13 @@ Mesh Mesh::fromSoup(HexSoup soup, BuildPolicy policy, BuildReport* report) {
   m.starHead_.assign(nv, kNone);
   m.cornerNext_.resize(nh);
   m.faceNeighbor_.assign(nh, {kNone, kNone, kNone, kNone, kNone, kNone});
-  m.hexLive_.assign(nh, 1);
-  m.liveHexes_ = nh;
+  if (live) {
+    m.hexLive_.resize(nh);
+    for (std::size_t h = 0; h < nh; ++h) m.hexLive_[h] = (*live)[h] ? 1 : 0;
+  } else {
+    m.hexLive_.assign(nh, 1);
+  }
+  m.liveHexes_ = std::size_t(std::count(m.hexLive_.begin(), m.hexLive_.end(), std::uint8_t(1)));
 
   // Vertex stars as one contiguous array (counting sort by vertex, ascending corner
   // handles within each star): face matching then reads each star from one cache-friendly
@@ -252,16 +268,18 @@ Mesh Mesh::fromSoup(HexSoup soup, BuildPolicy policy, BuildReport* report) {
   std::vector<std::uint32_t> starBegin;
   reserveHuge(starBegin, nv + 1);
   starBegin.assign(nv + 1, 0);
-  for (const auto& hv : m.hexVertices_)
-    for (VertexId v : hv) ++starBegin[v + 1];
+  for (std::size_t h = 0; h < nh; ++h)
+    if (m.hexLive_[h])
+      for (VertexId v : m.hexVertices_[h]) ++starBegin[v + 1];
   for (std::size_t v = 0; v < nv; ++v) starBegin[v + 1] += starBegin[v];
   std::vector<std::uint32_t> stars;
   reserveHuge(stars, std::size_t(nh) * 8);
-  stars.resize(std::size_t(nh) * 8);
+  stars.resize(std::size_t(m.liveHexes_) * 8);
   {
     std::vector<std::uint32_t> fill(starBegin.begin(), starBegin.end() - 1);
     for (std::size_t h = 0; h < nh; ++h)
-      for (int c = 0; c < 8; ++c) stars[fill[m.hexVertices_[h][c]]++] = cornerHandle(HexId(h), c);
+      if (m.hexLive_[h])
+        for (int c = 0; c < 8; ++c) stars[fill[m.hexVertices_[h][c]]++] = cornerHandle(HexId(h), c);
   }
   for (std::size_t v = 0; v < nv; ++v) {
     const std::uint32_t b = starBegin[v], e = starBegin[v + 1];

@@ -22,7 +22,7 @@ void Transaction::requireOpen() const {
   if (!open_) throw KernelError("transaction is already closed");
 }
 
-VertexId Transaction::addVertex(const Vec3& p) {
+VertexId Transaction::addVertex(Vec3 p) {
   requireOpen();
   if (!p.allFinite()) throw InvariantViolation("new vertex has a non-finite coordinate");
   const VertexId v = mesh_.pushVertex(p);
@@ -30,7 +30,7 @@ VertexId Transaction::addVertex(const Vec3& p) {
   return v;
 }
 
-void Transaction::moveVertex(VertexId v, const Vec3& p) {
+void Transaction::moveVertex(VertexId v, Vec3 p) {
   requireOpen();
   if (!mesh_.hasVertex(v)) throw InvariantViolation("cannot move vertex " + std::to_string(v) + ": it does not exist");
   if (!p.allFinite())
@@ -46,11 +46,12 @@ void Transaction::moveVertex(VertexId v, const Vec3& p) {
   mesh_.setPosition(v, p);
 }
 
-HexId Transaction::addHex(const HexVertices& verts) {
+HexId Transaction::addHex(HexVertices verts) {
   requireOpen();
   const HexId h = mesh_.pushHex(verts, true);
   delta_.bornHexes.push_back(verts);
   delta_.bornLive.push_back(1);
+  produced_.push_back(0);
   return h;
 }
 
@@ -75,10 +76,48 @@ void Transaction::checkTouched() const {
   throw InvariantViolation(message);
 }
 
+void Transaction::addOperation(std::string kind, std::vector<HexId> inputs, std::vector<HexId> outputs) {
+  requireOpen();
+  for (HexId h : inputs) {
+    const bool preExisting = h < delta_.firstHex;
+    const bool producedEarlier = !preExisting && h < mesh_.hexCount() && produced_[h - delta_.firstHex];
+    if (!preExisting && !producedEarlier)
+      throw KernelError("DAG operation '" + kind + "' consumes hex " + std::to_string(h) +
+                        ", which no earlier operation produced");
+  }
+  for (HexId h : outputs) {
+    if (h < delta_.firstHex || h >= mesh_.hexCount())
+      throw KernelError("DAG operation '" + kind + "' produces hex " + std::to_string(h) +
+                        ", which this transaction did not create");
+    if (produced_[h - delta_.firstHex])
+      throw KernelError("DAG operation '" + kind + "' produces hex " + std::to_string(h) + " a second time");
+  }
+  for (HexId h : outputs) produced_[h - delta_.firstHex] = 1;
+  for (HexId h : inputs) consumed_[h] = true;
+  delta_.operations.push_back({std::move(kind), std::move(inputs), std::move(outputs)});
+}
+
+void Transaction::addAutomaticOperation() {
+  if (options_.operationKind.empty()) return;
+  DagOperation produce{options_.operationKind, {}, {}}, discard{options_.operationKind, {}, {}};
+  for (HexId h : delta_.killedHexes)
+    if (!consumed_.count(h)) produce.inputs.push_back(h);
+  for (std::size_t i = 0; i < delta_.bornHexes.size(); ++i) {
+    const HexId h = HexId(delta_.firstHex + i);
+    if (!produced_[i]) produce.outputs.push_back(h);
+    // Intermediate hexes the operator created and removed again: consumed by a second
+    // node, after the one that produced them.
+    if (!delta_.bornLive[i] && !consumed_.count(h)) discard.inputs.push_back(h);
+  }
+  if (!produce.inputs.empty() || !produce.outputs.empty()) delta_.operations.push_back(std::move(produce));
+  if (!discard.inputs.empty()) delta_.operations.push_back(std::move(discard));
+}
+
 Delta Transaction::commit() {
   requireOpen();
   try {
     checkTouched();
+    addAutomaticOperation();
   } catch (...) {
     rollback();
     throw;

@@ -51,6 +51,11 @@ class Dag {
   void apply(const Delta& delta, EventId event, std::size_t hexCountAfter);
   void revert(const Delta& delta);
 
+  // Rebuilds a DAG from stored operations (in order), for `hexCount` hexes. Throws
+  // DeltaMismatch when they do not form a valid DAG (every hex produced exactly once,
+  // inputs existing before their consumer).
+  static Dag rebuild(const std::vector<std::pair<EventId, DagOperation>>& operations, std::size_t hexCount);
+
   // DAG ↔ mesh consistency: every hex has one producer, outputs and producers agree,
   // every dead hex was consumed. One line per problem.
   std::vector<std::string> checkConsistency(const Mesh& mesh) const;
@@ -58,6 +63,8 @@ class Dag {
   friend bool operator==(const Dag&, const Dag&) = default;
 
  private:
+  void popOperation();
+
   struct ConsumerLink {
     OperationId operation;
     std::uint32_t next;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hexforge/kernel/dag.hpp"
 #include "hexforge/kernel/ids.hpp"
 
 namespace hexforge::kernel {
@@ -27,9 +28,11 @@ struct Delta {
   // A hex created and removed inside one transaction is born dead: it keeps its id
   // (the DAG can name it) but never enters the adjacency.
   std::vector<std::uint8_t> bornLive;
+  // DAG operation nodes this change adds (the mesh ignores them; the Dag applies them).
+  std::vector<DagOperation> operations;
 
   bool empty() const {
-    return addedVertices.empty() && moves.empty() && killedHexes.empty() && bornHexes.empty();
+    return addedVertices.empty() && moves.empty() && killedHexes.empty() && bornHexes.empty() && operations.empty();
   }
   friend bool operator==(const Delta&, const Delta&) = default;
 };

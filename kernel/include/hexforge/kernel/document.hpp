@@ -75,11 +75,15 @@ class Document {
   const History& history() const { return history_; }
   EventId head() const { return history_.head(); }
 
+  struct ApplyResult {
+    EventId event = kNone;  // kNone: the operator changed nothing, no event was made
+    std::string label;      // the operator's description of what it did (or why not)
+  };
   // Runs `op` on the head state: one transaction, one event. On any error the document
   // is unchanged and the error propagates (the operator's message, or the invariant it
-  // broke). Returns the new event.
-  EventId apply(const Operator& op, const Parameters& parameters, const Selection& selection,
-                const ApplyOptions& options = {});
+  // broke).
+  ApplyResult apply(const Operator& op, const Parameters& parameters, const Selection& selection,
+                    const ApplyOptions& options = {});
 
   bool canUndo() const;
   bool canRedo() const;

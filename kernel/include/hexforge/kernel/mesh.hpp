@@ -45,6 +45,15 @@ class Mesh {
   // by one). Throws InvariantViolation (Strict) or fills `report` (Lenient).
   static Mesh fromSoup(HexSoup soup, BuildPolicy policy = BuildPolicy::Strict, BuildReport* report = nullptr);
 
+  // A stored state: every hex ever created in the lineage, with its liveness (adjacency
+  // is built over the live ones). Throws InvariantViolation on a topological violation.
+  static Mesh fromState(HexSoup allHexes, const std::vector<std::uint8_t>& live);
+
+  // Raw arrays, for serialising a state (checkpoints) without copying.
+  const std::vector<Vec3>& positions() const { return positions_; }
+  const std::vector<HexVertices>& allHexVertices() const { return hexVertices_; }
+  const std::vector<std::uint8_t>& liveFlags() const { return hexLive_; }
+
   // ---- elements -------------------------------------------------------------------
   // Number of ids allocated in this lineage (live or not).
   std::size_t vertexCount() const { return positions_.size(); }
@@ -96,11 +105,13 @@ class Mesh {
  private:
   friend class Transaction;
 
+  static Mesh build(HexSoup soup, const std::vector<std::uint8_t>* live, BuildPolicy policy, BuildReport* report);
+
   // Primitive steps; each is undone exactly by its partner.
-  VertexId pushVertex(const Vec3& p);
+  VertexId pushVertex(Vec3 p);  // by value: p may live in positions_
   void popVertex();
   void setPosition(VertexId v, const Vec3& p) { positions_[v] = p; }
-  HexId pushHex(const HexVertices& verts, bool live);  // live: linked into adjacency
+  HexId pushHex(HexVertices verts, bool live);  // by value: verts may live in hexVertices_
   void popHex();
   void killHex(HexId h);    // unlink a live hex
   void reviveHex(HexId h);  // relink a dead one

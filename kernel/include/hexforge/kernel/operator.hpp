@@ -31,10 +31,14 @@ struct ParamDeclaration {
 enum SelectionKind : unsigned {
   kSelectNothing = 0,
   kSelectHexes = 1u << 0,
-  kSelectBoundaryFaces = 1u << 1,
-  kSelectEdges = 1u << 2,
-  kSelectVertices = 1u << 3,
+  kSelectBoundaryFaces = 1u << 1,  // faces of live hexes on the boundary
+  kSelectFaces = 1u << 2,          // any face of a live hex, interior ones too
+  kSelectEdges = 1u << 3,
+  kSelectVertices = 1u << 4,
 };
+
+// "hexes", "boundary faces", … joined with " or ", for messages and help.
+std::string describeSelectionKinds(unsigned kinds);
 
 struct OperatorDeclaration {
   std::string id;           // namespaced: "core.refine3", "acme.twist"

@@ -20,6 +20,10 @@ struct TransactionOptions {
   // Operators that may legitimately invert elements (free projection) say so; the
   // orientation check is then skipped and the event must record it.
   bool mayInvertElements = false;
+  // Kind of the DAG operation node that commit() adds for changes no explicit
+  // addOperation() accounted for (born hexes without producer, removed hexes without
+  // consumer). Empty: no automatic node (plain kernel use without a DAG).
+  std::string operationKind;
 };
 
 class Transaction {
@@ -33,10 +37,14 @@ class Transaction {
   const Delta& pending() const { return delta_; }
   const TransactionOptions& options() const { return options_; }
 
-  VertexId addVertex(const Vec3& position);
-  void moveVertex(VertexId vertex, const Vec3& position);
-  HexId addHex(const HexVertices& vertices);
+  VertexId addVertex(Vec3 position);  // by value: callers pass references into the mesh
+  void moveVertex(VertexId vertex, Vec3 position);
+  HexId addHex(HexVertices vertices);
   void removeHex(HexId hex);
+  // Records a DAG operation node: `inputs` are hexes that existed before it (in the mesh
+  // before the transaction, or produced by an earlier node of this transaction),
+  // `outputs` hexes born in this transaction and not yet produced by another node.
+  void addOperation(std::string kind, std::vector<HexId> inputs, std::vector<HexId> outputs);
 
   // Validates and closes the transaction; throws InvariantViolation after rollback.
   Delta commit();
@@ -50,7 +58,11 @@ class Transaction {
   Mesh& mesh_;
   TransactionOptions options_;
   Delta delta_;
+  void addAutomaticOperation();
+
   std::unordered_map<VertexId, std::size_t> moveIndex_;  // vertex -> index in delta_.moves
+  std::vector<std::uint8_t> produced_;  // per born hex: a node of this transaction produced it
+  std::unordered_map<HexId, bool> consumed_;  // hexes some node of this transaction consumed
   bool open_ = true;
 };
 

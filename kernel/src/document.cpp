@@ -1,0 +1,235 @@
+#include "hexforge/kernel/document.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/grid.hpp"
+#include "hexforge/kernel/invariants.hpp"
+
+namespace hexforge::kernel {
+
+std::int64_t nowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+const char* toString(ChangeKind kind) {
+  switch (kind) {
+    case ChangeKind::Applied: return "applied";
+    case ChangeKind::Undone: return "undone";
+    case ChangeKind::Redone: return "redone";
+    case ChangeKind::CheckedOut: return "checked-out";
+  }
+  return "?";
+}
+
+Document::Document(Document&&) noexcept = default;
+Document& Document::operator=(Document&&) noexcept = default;
+Document::~Document() = default;
+
+Document::Document(HexSoup initial, std::string rootLabel, std::int64_t timeMs) {
+  Event root;
+  root.id = 0;
+  root.operatorId = "root";
+  root.label = std::move(rootLabel);
+  root.plugin = "hexforge@kernel";
+  root.timeMs = timeMs < 0 ? nowMs() : timeMs;
+  Delta& d = root.delta;
+  d.addedVertices = std::move(initial.points);
+  d.bornHexes = std::move(initial.hexes);
+  d.bornLive.assign(d.bornHexes.size(), 1);
+  DagOperation op{"root", {}, {}};
+  for (HexId h = 0; h < d.bornHexes.size(); ++h) op.outputs.push_back(h);
+  d.operations.push_back(std::move(op));
+  if (d.bornHexes.empty()) throw KernelError("the initial mesh has no hexes");
+  history_.append(std::move(root));
+  applyEvent(history_.event(0));
+  // Strict checks on what becomes the root of everything else.
+  const auto problems = checkDelta(mesh_, history_.event(0).delta);
+  if (!problems.empty()) throw InvariantViolation("initial mesh: " + problems.front());
+  history_.setHead(0);
+}
+
+Document Document::withUnitCube() { return Document(makeGrid(1, 1, 1), "Unit cube"); }
+
+Document Document::restore(std::vector<Event> events, EventId head, std::optional<StoredState> base) {
+  if (events.empty()) throw KernelError("no events to restore");
+  Document doc;
+  for (auto& e : events) doc.history_.append(std::move(e));
+  if (!doc.history_.contains(head)) throw KernelError("head event " + std::to_string(head) + " does not exist");
+  if (base) {
+    if (!doc.history_.contains(base->event))
+      throw KernelError("checkpoint of event " + std::to_string(base->event) + ", which does not exist");
+    doc.mesh_ = std::move(base->mesh);
+    doc.dag_ = std::move(base->dag);
+    doc.history_.setHead(base->event);
+  } else {
+    doc.applyEvent(doc.history_.event(0));
+    doc.history_.setHead(0);
+  }
+  const Route route = doc.history_.routeTo(head);
+  for (EventId e : route.revert) doc.revertEvent(doc.history_.event(e));
+  for (EventId e : route.apply) {
+    const Event& ev = doc.history_.event(e);
+    doc.applyEvent(ev);
+    // Stored deltas are untrusted: the local invariant check runs on them too.
+    const auto problems = checkDelta(doc.mesh_, ev.delta, {.requirePositiveJacobian = !ev.invertsElements});
+    if (!problems.empty()) throw InvariantViolation("event " + std::to_string(e) + ": " + problems.front());
+  }
+  doc.history_.setHead(head);
+  return doc;
+}
+
+void Document::applyEvent(const Event& e) {
+  mesh_.apply(e.delta);
+  try {
+    dag_.apply(e.delta, e.id, mesh_.hexCount());
+  } catch (...) {
+    mesh_.revert(e.delta);
+    throw;
+  }
+}
+
+void Document::revertEvent(const Event& e) {
+  dag_.revert(e.delta);
+  try {
+    mesh_.revert(e.delta);
+  } catch (...) {
+    dag_.apply(e.delta, e.id, mesh_.hexCount());
+    throw;
+  }
+}
+
+Document::ApplyResult Document::apply(const Operator& op, const Parameters& parameters, const Selection& selection,
+                                      const ApplyOptions& options) {
+  const OperatorDeclaration& decl = op.declaration();
+  const Parameters complete = completeParameters(decl, parameters);
+  validateSelection(decl, selection, mesh_);
+  static const Progress kNoProgress;
+  const Progress& progress = options.progress ? *options.progress : kNoProgress;
+
+  Transaction tx(mesh_, {.mayInvertElements = decl.mayInvertElements, .operationKind = decl.id});
+  const OperatorInput input{complete, selection, dag_, progress};
+  OperatorResult result = op.run(input, tx);  // throws: tx's destructor rolls back
+  progress.checkpoint();
+  Delta delta = tx.commit();
+  if (delta.empty()) return {kNone, result.label};
+  if (options.checkWholeMesh) {
+    const auto problems = checkInvariants(mesh_, {.requirePositiveJacobian = !decl.mayInvertElements});
+    if (!problems.empty()) {
+      mesh_.revert(delta);
+      throw InvariantViolation(decl.id + " broke an invariant: " + problems.front());
+    }
+  }
+
+  Event event;
+  event.id = EventId(history_.size());
+  event.parent = head();
+  event.operatorId = decl.id;
+  event.label = result.label.empty() ? decl.label : result.label;
+  event.parameters = complete;
+  event.selection = selection;
+  event.plugin = options.plugin;
+  event.timeMs = options.timeMs < 0 ? nowMs() : options.timeMs;
+  event.invertsElements = decl.mayInvertElements;
+  event.delta = std::move(delta);
+  const EventId from = head();
+  const EventId id = event.id;
+  try {
+    dag_.apply(event.delta, id, mesh_.hexCount());
+  } catch (...) {
+    mesh_.revert(event.delta);
+    throw;
+  }
+  history_.append(std::move(event));
+  const Event& stored = history_.event(id);
+  Change change{ChangeKind::Applied, from, id, {{&stored, true}}};
+  try {
+    notifyWill(change);
+  } catch (...) {
+    dag_.revert(stored.delta);
+    mesh_.revert(stored.delta);
+    history_.popNewest();
+    throw;
+  }
+  history_.setHead(id);
+  notifyDid(change);
+  return {id, stored.label};
+}
+
+bool Document::canUndo() const { return history_.event(head()).parent != kNone; }
+bool Document::canRedo() const { return history_.redoTarget(head()) != kNone; }
+
+void Document::undo() {
+  const EventId parent = history_.event(head()).parent;
+  if (parent == kNone) throw KernelError("nothing to undo: this is the initial state");
+  moveHead(parent, ChangeKind::Undone);
+}
+
+void Document::redo(std::optional<EventId> child) {
+  EventId target = history_.redoTarget(head());
+  if (child) {
+    if (!history_.contains(*child) || history_.event(*child).parent != head())
+      throw KernelError("event " + std::to_string(*child) + " is not a child of the current state (event " +
+                        std::to_string(head()) + "); use checkout to go there");
+    target = *child;
+  }
+  if (target == kNone) throw KernelError("nothing to redo: no event follows the current state");
+  moveHead(target, ChangeKind::Redone);
+}
+
+void Document::checkout(EventId target) {
+  if (!history_.contains(target))
+    throw KernelError("no event " + std::to_string(target) + " (events are 0.." + std::to_string(history_.size() - 1) +
+                      ")");
+  if (target == head()) return;
+  moveHead(target, ChangeKind::CheckedOut);
+}
+
+void Document::moveHead(EventId target, ChangeKind kind) {
+  const Route route = history_.routeTo(target);
+  Change change{kind, head(), target, {}};
+  auto undoSteps = [&] {
+    for (auto it = change.steps.rbegin(); it != change.steps.rend(); ++it)
+      if (it->forward) revertEvent(*it->event);
+      else applyEvent(*it->event);
+  };
+  try {
+    for (EventId e : route.revert) {
+      revertEvent(history_.event(e));
+      change.steps.push_back({&history_.event(e), false});
+    }
+    for (EventId e : route.apply) {
+      applyEvent(history_.event(e));
+      change.steps.push_back({&history_.event(e), true});
+    }
+    notifyWill(change);
+  } catch (...) {
+    undoSteps();
+    throw;
+  }
+  history_.setHead(target);
+  notifyDid(change);
+}
+
+void Document::notifyWill(const Change& change) {
+  for (DocumentObserver* o : observers_) o->willCommit(change);
+}
+
+void Document::notifyDid(const Change& change) {
+  // A copy: an observer may unsubscribe while being notified.
+  const auto observers = observers_;
+  for (DocumentObserver* o : observers) o->didChange(change);
+}
+
+void Document::subscribe(DocumentObserver* observer) {
+  if (std::find(observers_.begin(), observers_.end(), observer) == observers_.end()) observers_.push_back(observer);
+}
+
+void Document::unsubscribe(DocumentObserver* observer) {
+  observers_.erase(std::remove(observers_.begin(), observers_.end(), observer), observers_.end());
+}
+
+}  // namespace hexforge::kernel
