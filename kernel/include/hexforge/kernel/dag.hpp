@@ -68,6 +68,7 @@ class Dag {
   struct ConsumerLink {
     OperationId operation;
     std::uint32_t next;
+    friend bool operator==(const ConsumerLink&, const ConsumerLink&) = default;
   };
   std::vector<DagOperation> operations_;
   std::vector<EventId> operationEvent_;
