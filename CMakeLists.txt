@@ -25,7 +25,11 @@ endif()
 # Same bits on every machine: no fused multiply-add contraction, no fast-math.
 # -Wmissing-field-initializers fires on designated initializers that rely on default
 # member initializers, which is the idiom for option structs here.
+# -Wrestrict: GCC 12 false positives inside std::string concatenation (GCC PR 105329).
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(HEXFORGE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -35,10 +39,14 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HexforgeDependencies)
 
 hexforge_require_eigen()
+include(HexforgePlugin)
 
 add_subdirectory(kernel)
 add_subdirectory(storage)
+add_subdirectory(plugins)
+add_subdirectory(operators)
 add_subdirectory(cli)
+include(HexforgeInstall)
 
 if(HEXFORGE_BUILD_TESTS)
   hexforge_require_gtest()

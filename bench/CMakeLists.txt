@@ -2,10 +2,14 @@
 # are read by people and copied into README's performance table; CI only smoke-runs --quick.
 add_executable(hexforge-bench
   main.cpp
+  document_benchmarks.cpp
   harness.cpp
   kernel_benchmarks.cpp
+  operator_benchmarks.cpp
   storage_benchmarks.cpp
 )
-target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage)
+# The document benchmarks drive the kernel with the tests' tiny operators, so their
+# figures measure the document and the project file, not an operator's algorithm.
+target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_refine hexforge_ops_topology)
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

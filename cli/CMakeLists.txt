@@ -5,12 +5,23 @@ hexforge_require_json()
 
 add_executable(hexforge
   main.cpp
+  commands/apply.cpp
   commands/convert.cpp
+  commands/export.cpp
+  commands/head_moves.cpp
+  commands/list.cpp
+  commands/log.cpp
+  commands/new.cpp
+  commands/plugins.cpp
   commands/stats.cpp
+  commands/verify.cpp
+  operator_arguments.cpp
+  operator_help.cpp
   statistics_report.cpp
 )
 target_include_directories(hexforge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexforge PRIVATE hexforge_kernel hexforge_storage CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hexforge PRIVATE hexforge_kernel hexforge_storage hexforge_plugins CLI11::CLI11
+                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(hexforge PRIVATE HEXFORGE_VERSION="${PROJECT_VERSION}")
 # The executable finds the kernel library next to itself, in the build tree and installed.
 set_target_properties(hexforge PROPERTIES

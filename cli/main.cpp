@@ -42,6 +42,66 @@ int main(int argc, char** argv) {
   convertCmd->add_option("OUT", convert.output, "Output mesh")->required();
   convertCmd->add_flag("--force", convert.force, "Replace OUT if it exists");
 
+  NewArgs newArgs;
+  auto* newCmd = app.add_subcommand("new", "Create a project file (.hexf) whose root is the unit cube, or an imported mesh.");
+  newCmd->add_option("FILE", newArgs.project, "New project file (.hexf); an existing file is never replaced")->required();
+  newCmd->add_option("--from", newArgs.from, "Mesh file (.mesh) to import as the root instead of the unit cube");
+
+  LogArgs logArgs;
+  auto* logCmd = app.add_subcommand("log", "Print the event tree of a project, head marked with *.");
+  logCmd->add_option("FILE", logArgs.project, "Project file")->required();
+  logCmd->add_flag("--json", logArgs.json, "One JSON object: head and every event (id, parent, children, label, ...)");
+
+  ListArgs listArgs;
+  auto* listCmd = app.add_subcommand("list", "List the live elements at head, as ids scripts can select with "
+                                             "(faces as HEX:LOCALFACE).");
+  listCmd->add_option("FILE", listArgs.project, "Project file")->required();
+  listCmd->add_option("WHAT", listArgs.what, "hexes, faces or vertices")->required()->check(CLI::IsMember({"hexes", "faces", "vertices"}));
+  listCmd->add_flag("--boundary", listArgs.boundary, "Only boundary faces / hexes / vertices");
+  listCmd->add_flag("--json", listArgs.json, "A JSON array");
+
+  ApplyArgs applyArgs;
+  auto* applyCmd = app.add_subcommand("apply", "Run one operator on the head state of a project: one new event. "
+                                               "Arguments are name=value: parameters by name, the selection as "
+                                               "hexes=1,2 faces=12:3,13:3 edges=4-5 vertices=8,9.");
+  applyCmd->add_option("FILE", applyArgs.project, "Project file")->required();
+  applyCmd->add_option("OPERATOR", applyArgs.op, "Operator id (the core. prefix is optional); see hexforge ops")->required();
+  applyCmd->add_option("ARGS", applyArgs.arguments, "name=value parameters and selection");
+
+  MoveArgs undoArgs, redoArgs, checkoutArgs;
+  auto* undoCmd = app.add_subcommand("undo", "Move head to its parent event (nothing is discarded).");
+  undoCmd->add_option("FILE", undoArgs.project, "Project file")->required();
+  auto* redoCmd = app.add_subcommand("redo", "Move head to a child event: EVENT, or the one last visited.");
+  redoCmd->add_option("FILE", redoArgs.project, "Project file")->required();
+  redoCmd->add_option("EVENT", redoArgs.event, "Child event id");
+  auto* checkoutCmd = app.add_subcommand("checkout", "Move head to any event of the tree (reverts to the common "
+                                                     "ancestor and re-applies down to it).");
+  checkoutCmd->add_option("FILE", checkoutArgs.project, "Project file")->required();
+  checkoutCmd->add_option("EVENT", checkoutArgs.event, "Event id (see hexforge log)")->required();
+
+  ExportArgs exportArgs;
+  auto* exportCmd = app.add_subcommand("export", "Write the head state of a project as .mesh, .vtk or .vtu.");
+  exportCmd->add_option("FILE", exportArgs.project, "Project file")->required();
+  exportCmd->add_option("OUT", exportArgs.output, "Output mesh")->required();
+  exportCmd->add_flag("--force", exportArgs.force, "Replace OUT if it exists");
+
+  VerifyArgs verifyArgs;
+  auto* verifyCmd = app.add_subcommand("verify", "Check a project: SQLite integrity, every stored blob, and that "
+                                                 "replaying the history from the root equals every checkpoint and "
+                                                 "the head state. Exit 1 on any problem. Does not modify the file.");
+  verifyCmd->add_option("FILE", verifyArgs.project, "Project file")->required();
+  verifyCmd->add_flag("--json", verifyArgs.json, "One JSON object");
+
+  bool pluginsJson = false, opsJson = false;
+  auto* pluginsCmd = app.add_subcommand("plugins", "List loaded plugins with their operators and parameters, the "
+                                                   "search path, and skipped modules with the reason.");
+  pluginsCmd->add_flag("--json", pluginsJson, "One JSON object");
+  auto* opsCmd = app.add_subcommand("ops", "List every available operator.");
+  opsCmd->add_flag("--json", opsJson, "A JSON array of declarations");
+  std::string helpOp;
+  auto* helpCmd = app.add_subcommand("help", "Show an operator's help, generated from its declaration.");
+  helpCmd->add_option("OPERATOR", helpOp, "Operator id")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,6 +111,18 @@ int main(int argc, char** argv) {
   try {
     if (*statsCmd) return runStats(stats);
     if (*convertCmd) return runConvert(convert);
+    if (*newCmd) return runNew(newArgs);
+    if (*logCmd) return runLog(logArgs);
+    if (*listCmd) return runList(listArgs);
+    if (*applyCmd) return runApply(applyArgs);
+    if (*undoCmd) return runUndo(undoArgs);
+    if (*redoCmd) return runRedo(redoArgs);
+    if (*checkoutCmd) return runCheckout(checkoutArgs);
+    if (*exportCmd) return runExport(exportArgs);
+    if (*verifyCmd) return runVerify(verifyArgs);
+    if (*pluginsCmd) return runPlugins(pluginsJson);
+    if (*opsCmd) return runOps(opsJson);
+    if (*helpCmd) return runHelpOperator(helpOp);
     std::cout << app.help();
     return 0;
   } catch (const std::exception& e) {

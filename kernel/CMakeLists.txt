@@ -10,6 +10,7 @@ add_library(hexforge_kernel SHARED
   src/operator.cpp
   src/parameters.cpp
   src/quality.cpp
+  src/registry.cpp
   src/statistics.cpp
   src/transaction.cpp
 )

@@ -1,12 +1,30 @@
 # File formats at the file level (MEDIT, VTK) plus the atomic writer every export goes
-# through, and the glue that turns files into kernel meshes (mesh_files.cpp).
+# through, the glue that turns files into kernel meshes (mesh_files.cpp), and project
+# files (SQLite; project*.cpp, blob_codec.cpp, parameters_json.cpp).
+find_package(SQLite3 QUIET)
+if(NOT TARGET SQLite::SQLite3)
+  message(FATAL_ERROR "Hexforge needs SQLite 3 for project files: install the Debian package 'libsqlite3-dev' "
+                      "(apt-get install libsqlite3-dev), or run tools/setup.")
+endif()
+hexforge_require_json()
+
 add_library(hexforge_storage STATIC
   src/atomic_write.cpp
+  src/blob_codec.cpp
   src/file_error.cpp
   src/medit_compare.cpp
   src/medit_reader.cpp
   src/medit_writer.cpp
   src/mesh_files.cpp
+  src/parameters_json.cpp
+  src/project.cpp
+  src/project_load.cpp
+  src/project_open.cpp
+  src/project_schema.cpp
+  src/project_verify.cpp
+  src/project_write.cpp
+  src/publish_file.cpp
+  src/sqlite_db.cpp
   src/vtk_writer.cpp
 )
 target_include_directories(hexforge_storage
@@ -14,4 +32,9 @@ target_include_directories(hexforge_storage
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
 )
 target_compile_features(hexforge_storage PUBLIC cxx_std_20)
-target_link_libraries(hexforge_storage PUBLIC hexforge_kernel)
+target_link_libraries(hexforge_storage
+  PUBLIC hexforge_kernel
+  PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json
+)
+# Recorded in each project's meta table (app_version).
+target_compile_definitions(hexforge_storage PRIVATE HEXFORGE_VERSION="${Hexforge_VERSION}")

@@ -6,3 +6,5 @@ set(HEXFORGE_SHARED_MODELS "${CMAKE_SOURCE_DIR}/../shared/data/hexbox-models" CA
 add_subdirectory(kernel)
 add_subdirectory(storage)
 add_subdirectory(cli)
+add_subdirectory(plugins)
+add_subdirectory(operators)

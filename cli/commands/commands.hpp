@@ -3,6 +3,9 @@
 // They throw on error (the message becomes the one-line error) and return an exit code.
 
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace hexforge::cli {
 
@@ -18,5 +21,59 @@ struct ConvertArgs {
   bool force = false;
 };
 int runConvert(const ConvertArgs& args);
+
+// ---- projects (.hexf) ----
+struct NewArgs {
+  std::filesystem::path project;
+  std::filesystem::path from;  // empty: the unit cube
+};
+int runNew(const NewArgs& args);
+
+struct LogArgs {
+  std::filesystem::path project;
+  bool json = false;
+};
+int runLog(const LogArgs& args);
+
+struct ListArgs {
+  std::filesystem::path project;
+  std::string what;  // hexes | faces | vertices
+  bool boundary = false;
+  bool json = false;
+};
+int runList(const ListArgs& args);
+
+struct ApplyArgs {
+  std::filesystem::path project;
+  std::string op;
+  std::vector<std::string> arguments;  // name=value
+};
+int runApply(const ApplyArgs& args);
+
+struct MoveArgs {
+  std::filesystem::path project;
+  std::optional<unsigned> event;
+};
+int runUndo(const MoveArgs& args);
+int runRedo(const MoveArgs& args);
+int runCheckout(const MoveArgs& args);
+
+struct ExportArgs {
+  std::filesystem::path project;
+  std::filesystem::path output;
+  bool force = false;
+};
+int runExport(const ExportArgs& args);
+
+struct VerifyArgs {
+  std::filesystem::path project;
+  bool json = false;
+};
+int runVerify(const VerifyArgs& args);
+
+// ---- plugins and operators ----
+int runPlugins(bool json);
+int runOps(bool json);
+int runHelpOperator(const std::string& op);
 
 }  // namespace hexforge::cli

@@ -144,13 +144,81 @@ TEST(Cli, ConvertNeverOverwritesTheInputOrAnExistingFile) {
 }
 
 TEST(Cli, HelpForEverySubcommand) {
-  for (const char* cmd : {"--help", "stats --help", "convert --help"}) {
+  for (const char* cmd : {"--help", "stats --help", "convert --help", "new --help", "log --help", "list --help",
+                          "apply --help", "undo --help", "redo --help", "checkout --help", "export --help",
+                          "verify --help", "plugins --help", "ops --help", "help --help"}) {
     const CommandResult r = hexforge(cmd);
     EXPECT_EQ(r.exitCode, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
   }
   EXPECT_NE(hexforge("stats --help").out.find("--json"), std::string::npos);
   EXPECT_NE(hexforge("convert --help").out.find("--force"), std::string::npos);
+}
+
+TEST(CliProject, NewLogListExportUndoRedoCheckoutVerify) {
+  TempDir dir;
+  const std::string project = (dir / "p.hexf").string();
+  CommandResult r = hexforge("new '" + project + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("root event 0"), std::string::npos) << r.out;
+  EXPECT_EQ(hexforge("new '" + project + "'").exitCode, 1);  // never replaces a project
+
+  r = hexforge("list '" + project + "' faces --boundary --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out), (nlohmann::json{"0:0", "0:1", "0:2", "0:3", "0:4", "0:5"}));
+  r = hexforge("list '" + project + "' vertices");
+  EXPECT_EQ(lineCount(r.out), 8);
+
+  r = hexforge("log --json '" + project + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto log = nlohmann::json::parse(r.out);
+  EXPECT_EQ(log["head"], 0);
+  ASSERT_EQ(log["events"].size(), 1u);
+  EXPECT_EQ(log["events"][0]["operator"], "root");
+  EXPECT_EQ(log["events"][0]["label"], "Unit cube");
+
+  r = hexforge("undo '" + project + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("nothing to undo"), std::string::npos) << r.err;
+  r = hexforge("checkout '" + project + "' 7");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("no event 7"), std::string::npos) << r.err;
+
+  r = hexforge("export '" + project + "' '" + (dir / "cube.mesh").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = hexforge("stats --json '" + (dir / "cube.mesh").string() + "'");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["H"], 1);
+
+  r = hexforge("verify '" + project + "'");
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("ok"), std::string::npos);
+}
+
+TEST(CliProject, NewFromMeshAndBadProjects) {
+  TempDir dir;
+  const std::string project = (dir / "cog.hexf").string();
+  CommandResult r = hexforge("new '" + project + "' --from '" + std::string(HEXFORGE_EXAMPLE_MODELS_DIR) + "/Cogwheel1.mesh'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = hexforge("list '" + project + "' hexes --json");
+  EXPECT_EQ(nlohmann::json::parse(r.out).size(), 688u);
+  std::ofstream(dir / "junk.hexf") << "this is not a database at all, just text that goes on for a while....";
+  r = hexforge("log '" + (dir / "junk.hexf").string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("junk.hexf"), std::string::npos) << r.err;
+  r = hexforge("new '" + (dir / "x.mesh").string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(".hexf"), std::string::npos) << r.err;
+}
+
+TEST(CliProject, ApplyNamesUnknownOperatorsAndBadArguments) {
+  TempDir dir;
+  const std::string project = (dir / "p.hexf").string();
+  ASSERT_EQ(hexforge("new '" + project + "'").exitCode, 0);
+  CommandResult r = hexforge("apply '" + project + "' frobnicate");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("unknown operator 'frobnicate'"), std::string::npos) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
 }
 
 TEST(Cli, UsageErrorsAreOneLineAndNonZero) {

@@ -28,3 +28,12 @@ target_link_libraries(medit_fuzzer PRIVATE hexforge_storage)
 #   medit_fuzzer -dict=tests/fuzz/medit.dict -max_total_time=60 NEWDIR tests/fuzz/corpus/medit
 add_test(NAME medit_fuzzer_corpus
          COMMAND medit_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/medit)
+
+# The project BLOB decoders (delta, id list, mesh and DAG checkpoints), e.g.
+#   delta_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/delta
+add_executable(delta_fuzzer delta_fuzzer.cpp)
+target_compile_options(delta_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+target_link_options(delta_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+target_link_libraries(delta_fuzzer PRIVATE hexforge_storage)
+add_test(NAME delta_fuzzer_corpus
+         COMMAND delta_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/delta)

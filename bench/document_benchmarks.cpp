@@ -1,0 +1,108 @@
+// Event-sourced document and project file figures: appending a small event to a big
+// project, opening a long history, checkout between distant leaves, bytes per event.
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "harness.hpp"
+#include "hexforge/kernel/document.hpp"
+#include "hexforge/kernel/grid.hpp"
+#include "hexforge/storage/project.hpp"
+#include "test_operators.hpp"
+
+namespace hexforge::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hexforge::kernel;
+
+const test::ExtrudeFacesOperator kExtrude;
+const test::MoveVerticesOperator kMove;
+
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("hexforge-bench-" + std::to_string(::getpid()) + "-" + name);
+}
+
+void removeProject(const fs::path& p) {
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+}
+
+// A local edit: one hex extruded on a boundary face of the grid's top layer.
+Selection topFace(const Mesh& m, std::size_t n, std::size_t i) {
+  Selection s;
+  const HexId h = HexId((n * n * (n - 1)) + (i % (n * n)));
+  s.faces = {{h, 1}};
+  if (!m.isBoundaryFace(s.faces[0])) s.faces = {m.boundaryFaces().back()};
+  return s;
+}
+
+Register appendEvent("project.append_event", [](const Context& ctx) {
+  const std::size_t n = ctx.quick ? 10 : 100;
+  const auto path = scratch("append.hexf");
+  removeProject(path);
+  Document doc(makeGrid(int(n), int(n), int(n)), "grid", 0);
+  auto project = storage::Project::create(path, doc);
+  std::size_t i = 0;
+  Result r{"project.append_event", n * n * n, "ms", {}};
+  r.samples = timeRuns(ctx.quick ? 5 : 41, nullptr, [&] { doc.apply(kExtrude, {}, topFace(doc.mesh(), n, i++)); });
+  Result undo{"project.undo_event", n * n * n, "ms", {}};
+  undo.samples = timeRuns(ctx.quick ? 3 : 21, nullptr, [&] { doc.undo(); });
+  project.reset();
+  removeProject(path);
+  return std::vector<Result>{r, undo};
+});
+
+Register openLong("project.open", [](const Context& ctx) {
+  // 10,000 events on a ~100K-hex state (46×46×47 grid), mostly small moves and extrusions.
+  const int n = ctx.quick ? 10 : 46;
+  const std::size_t events = ctx.quick ? 200 : 10000;
+  const auto path = scratch("open.hexf");
+  removeProject(path);
+  std::size_t sizeAfterRoot = 0;
+  {
+    Document doc(makeGrid(n, n, n + 1), "grid", 0);
+    auto project = storage::Project::create(path, doc);
+    project.reset();
+    sizeAfterRoot = fs::file_size(path);
+    auto opened = storage::Project::open(path);
+    for (std::size_t i = 0; i < events; ++i) {
+      if (i % 5 == 0) {
+        opened.document->apply(kExtrude, {{"distance", 0.25}}, topFace(opened.document->mesh(), std::size_t(n), i));
+      } else {
+        Selection s;
+        s.vertices = {VertexId(opened.document->mesh().vertexCount() - 1)};
+        opened.document->apply(kMove, {{"dz", 0.0001}}, s);
+      }
+    }
+  }
+  const std::size_t hexes = storage::Project::open(path).document->mesh().liveHexCount();
+  Result r{"project.open", hexes, "ms", {}};
+  r.samples = timeRuns(ctx.quick ? 3 : 5, nullptr, [&] { (void)storage::Project::open(path); });
+  Result bytes{"project.bytes_per_event", hexes, "bytes/event",
+               {double(fs::file_size(path) - sizeAfterRoot) / double(events)}};
+  removeProject(path);
+  return std::vector<Result>{r, bytes};
+});
+
+Register checkoutLeaves("project.checkout_leaves", [](const Context& ctx) {
+  // Two branches of 500 events each from the root: the leaves are 1,000 events apart.
+  const std::size_t branch = ctx.quick ? 50 : 500;
+  const auto path = scratch("checkout.hexf");
+  removeProject(path);
+  Document doc(makeGrid(20, 20, 20), "grid", 0);
+  auto project = storage::Project::create(path, doc);
+  for (int b = 0; b < 2; ++b) {
+    doc.checkout(0);
+    for (std::size_t i = 0; i < branch; ++i) doc.apply(kExtrude, {{"distance", 0.1 + 0.1 * b}}, topFace(doc.mesh(), 20, i));
+  }
+  const auto leaves = doc.history().leaves();
+  std::size_t k = 0;
+  Result r{"project.checkout_leaves", doc.mesh().liveHexCount(), "ms", {}};
+  r.samples = timeRuns(ctx.quick ? 3 : 11, nullptr, [&] { doc.checkout(leaves[k++ % 2]); });
+  project.reset();
+  removeProject(path);
+  return std::vector<Result>{r};
+});
+
+}  // namespace
+}  // namespace hexforge::bench

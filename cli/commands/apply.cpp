@@ -1,0 +1,36 @@
+#include <iostream>
+
+#include "commands/commands.hpp"
+#include "hexforge/storage/project.hpp"
+#include "operator_arguments.hpp"
+#include "operators_session.hpp"
+
+namespace hexforge::cli {
+
+int runApply(const ApplyArgs& args) {
+  OperatorsSession ops;
+  const kernel::Operator& op = findOperator(ops, args.op);
+  // Parse before opening: a typo costs nothing.
+  const OperatorArguments parsed = parseOperatorArguments(op.declaration(), args.arguments);
+  auto opened = storage::Project::open(args.project);
+  const auto result =
+      opened.document->apply(op, parsed.parameters, parsed.selection, {.plugin = ops.registry.pluginOf(op)});
+  if (result.event == kernel::kNone) {
+    std::cout << "nothing changed: " << result.label << "\n";
+    return 0;
+  }
+  const kernel::Mesh& m = opened.document->mesh();
+  std::cout << "event " << result.event << ": " << result.label << " (" << m.liveHexCount() << " hexes)\n";
+  return 0;
+}
+
+const kernel::Operator& findOperator(const OperatorsSession& session, const std::string& name) {
+  if (const kernel::Operator* op = session.registry.find(name)) return *op;
+  std::string known;
+  for (const auto* op : session.registry.operators()) known += (known.empty() ? "" : ", ") + op->declaration().id;
+  throw std::invalid_argument("unknown operator '" + name + "'" +
+                              (known.empty() ? " (no operator plugins were found; see hexforge plugins)"
+                                             : " (available: " + known + ")"));
+}
+
+}  // namespace hexforge::cli

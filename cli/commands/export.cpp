@@ -1,0 +1,19 @@
+#include <iostream>
+
+#include "commands/commands.hpp"
+#include "hexforge/storage/file_error.hpp"
+#include "hexforge/storage/mesh_files.hpp"
+#include "hexforge/storage/project.hpp"
+
+namespace hexforge::cli {
+
+int runExport(const ExportArgs& args) {
+  storage::requireWritableMeshPath(args.output);
+  auto opened = storage::Project::open(args.project);
+  storage::saveMesh(args.output, opened.document->mesh(), {.overwrite = args.force});
+  std::cout << "wrote " << args.output.string() << " (state of event " << opened.document->head() << ", "
+            << opened.document->mesh().liveHexCount() << " hexes)\n";
+  return 0;
+}
+
+}  // namespace hexforge::cli

@@ -1,0 +1,37 @@
+#include <iostream>
+
+#include "commands/commands.hpp"
+#include "hexforge/storage/project.hpp"
+
+namespace hexforge::cli {
+
+namespace {
+
+int report(const kernel::Document& doc) {
+  const kernel::Event& e = doc.history().event(doc.head());
+  std::cout << "head: event " << e.id << " (" << e.label << ", " << doc.mesh().liveHexCount() << " hexes)\n";
+  return 0;
+}
+
+}  // namespace
+
+int runUndo(const MoveArgs& args) {
+  auto opened = storage::Project::open(args.project);
+  opened.document->undo();
+  return report(*opened.document);
+}
+
+int runRedo(const MoveArgs& args) {
+  auto opened = storage::Project::open(args.project);
+  if (args.event) opened.document->redo(kernel::EventId(*args.event));
+  else opened.document->redo();
+  return report(*opened.document);
+}
+
+int runCheckout(const MoveArgs& args) {
+  auto opened = storage::Project::open(args.project);
+  opened.document->checkout(kernel::EventId(*args.event));
+  return report(*opened.document);
+}
+
+}  // namespace hexforge::cli

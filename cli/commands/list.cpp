@@ -1,0 +1,50 @@
+#include <iostream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/commands.hpp"
+#include "hexforge/storage/project.hpp"
+
+namespace hexforge::cli {
+
+int runList(const ListArgs& args) {
+  auto opened = storage::Project::open(args.project);
+  const kernel::Mesh& m = opened.document->mesh();
+  std::vector<std::string> items;
+  if (args.what == "hexes") {
+    for (kernel::HexId h = 0; h < m.hexCount(); ++h) {
+      if (!m.isLive(h)) continue;
+      bool onBoundary = !args.boundary;
+      for (int f = 0; f < 6 && !onBoundary; ++f) onBoundary = m.isBoundaryFace({h, std::uint8_t(f)});
+      if (onBoundary) items.push_back(std::to_string(h));
+    }
+  } else if (args.what == "faces") {
+    for (kernel::HexId h = 0; h < m.hexCount(); ++h)
+      if (m.isLive(h))
+        for (int f = 0; f < 6; ++f)
+          if (!args.boundary || m.isBoundaryFace({h, std::uint8_t(f)}))
+            items.push_back(std::to_string(h) + ":" + std::to_string(f));
+  } else if (args.what == "vertices") {
+    std::vector<std::uint8_t> boundary(m.vertexCount(), 0);
+    if (args.boundary)
+      for (const auto& f : m.boundaryFaces())
+        for (kernel::VertexId v : m.faceVertices(f)) boundary[v] = 1;
+    for (kernel::VertexId v = 0; v < m.vertexCount(); ++v)
+      if (m.isVertexLive(v) && (!args.boundary || boundary[v])) items.push_back(std::to_string(v));
+  } else {
+    throw std::invalid_argument("list what? '" + args.what + "' (use hexes, faces or vertices)");
+  }
+  if (args.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& s : items)
+      if (args.what == "faces") out.push_back(s);
+      else out.push_back(std::stoul(s));
+    std::cout << out.dump() << "\n";
+  } else {
+    for (const auto& s : items) std::cout << s << "\n";
+  }
+  return 0;
+}
+
+}  // namespace hexforge::cli

@@ -1,0 +1,74 @@
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/commands.hpp"
+#include "hexforge/storage/project.hpp"
+
+namespace hexforge::cli {
+
+namespace {
+
+std::string timeText(std::int64_t ms) {
+  const std::time_t t = std::time_t(ms / 1000);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+  return buf;
+}
+
+// Depth-first, newest child last so it continues the line; older siblings are printed
+// first as indented branches. Indentation grows with branching, never with length.
+void printTree(const kernel::History& h, std::ostream& out) {
+  struct Item {
+    kernel::EventId event;
+    int level;
+  };
+  std::vector<Item> stack{{0, 0}};
+  while (!stack.empty()) {
+    const Item item = stack.back();
+    stack.pop_back();
+    const kernel::Event& e = h.event(item.event);
+    const bool head = item.event == h.head();
+    char line[512];
+    std::snprintf(line, sizeof line, "%*s%s %-5u %-36s %-18s %s%s\n", item.level * 2, "", head ? "*" : "o", e.id,
+                  e.label.c_str(), e.operatorId.c_str(), timeText(e.timeMs).c_str(), head ? "  <- head" : "");
+    out << line;
+    const auto& kids = h.children(item.event);
+    if (kids.empty()) continue;
+    stack.push_back({kids.back(), item.level});  // continues this line, printed last
+    for (std::size_t i = kids.size() - 1; i-- > 0;) stack.push_back({kids[i], item.level + 1});
+  }
+}
+
+}  // namespace
+
+int runLog(const LogArgs& args) {
+  auto opened = storage::Project::open(args.project);
+  const kernel::History& h = opened.document->history();
+  if (!args.json) {
+    printTree(h, std::cout);
+    return 0;
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (kernel::EventId id = 0; id < h.size(); ++id) {
+    const kernel::Event& e = h.event(id);
+    events.push_back({{"id", e.id},
+                      {"parent", e.parent == kernel::kNone ? nlohmann::json(nullptr) : nlohmann::json(e.parent)},
+                      {"children", h.children(id)},
+                      {"operator", e.operatorId},
+                      {"label", e.label},
+                      {"plugin", e.plugin},
+                      {"time_ms", e.timeMs},
+                      {"parameters", nlohmann::json::parse(kernel::toJson(e.parameters))},
+                      {"selection", nlohmann::json::parse(kernel::toJson(e.selection))},
+                      {"head", id == h.head()}});
+  }
+  std::cout << nlohmann::json{{"head", h.head()}, {"events", events}}.dump() << "\n";
+  return 0;
+}
+
+}  // namespace hexforge::cli

@@ -1,0 +1,144 @@
+#include "operator_arguments.hpp"
+
+#include <charconv>
+#include <limits>
+#include <stdexcept>
+
+namespace hexforge::cli {
+
+namespace {
+
+using kernel::ParamType;
+using kernel::ParamValue;
+
+[[noreturn]] void bad(const std::string& word, const std::string& expected) {
+  throw std::invalid_argument("'" + word + "': " + expected);
+}
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const auto comma = s.find(',', start);
+    out.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::uint32_t parseId(const std::string& word, const std::string& text) {
+  std::uint64_t v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty() || v >= kernel::kNone)
+    bad(word, "'" + text + "' is not an element id");
+  return std::uint32_t(v);
+}
+
+ParamValue parseValue(const std::string& word, const kernel::ParamDeclaration& p, const std::string& text) {
+  switch (p.type) {
+    case ParamType::Bool:
+      if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
+      if (text == "false" || text == "0" || text == "no" || text == "off") return false;
+      bad(word, p.name + " is a boolean (true/false)");
+    case ParamType::Int: {
+      std::int64_t v = 0;
+      auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec != std::errc() || end != text.data() + text.size() || text.empty()) bad(word, p.name + " is an integer");
+      return v;
+    }
+    case ParamType::Real: {
+      double v = 0;
+      auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec != std::errc() || end != text.data() + text.size() || text.empty()) bad(word, p.name + " is a number");
+      return v;
+    }
+    case ParamType::String:
+      return text;
+  }
+  bad(word, "unknown parameter type");
+}
+
+std::string formatValue(const ParamValue& v) {
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  return kernel::toJson(v);
+}
+
+}  // namespace
+
+OperatorArguments parseOperatorArguments(const kernel::OperatorDeclaration& decl, const std::vector<std::string>& words) {
+  OperatorArguments out;
+  for (const std::string& word : words) {
+    const auto eq = word.find('=');
+    if (eq == std::string::npos || eq == 0) bad(word, "expected name=value");
+    const std::string name = word.substr(0, eq), value = word.substr(eq + 1);
+    auto& sel = out.selection;
+    if (name == "hexes") {
+      for (const auto& t : splitList(value)) sel.hexes.push_back(parseId(word, t));
+    } else if (name == "vertices") {
+      for (const auto& t : splitList(value)) sel.vertices.push_back(parseId(word, t));
+    } else if (name == "faces") {
+      for (const auto& t : splitList(value)) {
+        const auto colon = t.find(':');
+        if (colon == std::string::npos) bad(word, "a face is HEX:LOCALFACE, e.g. 12:3");
+        const std::uint32_t face = parseId(word, t.substr(colon + 1));
+        if (face > 5) bad(word, "local face " + std::to_string(face) + " is not 0..5");
+        sel.faces.push_back({parseId(word, t.substr(0, colon)), std::uint8_t(face)});
+      }
+    } else if (name == "edges") {
+      for (const auto& t : splitList(value)) {
+        const auto dash = t.find('-');
+        if (dash == std::string::npos) bad(word, "an edge is VERTEX-VERTEX, e.g. 4-5");
+        sel.edges.push_back({parseId(word, t.substr(0, dash)), parseId(word, t.substr(dash + 1))});
+      }
+    } else {
+      const kernel::ParamDeclaration* p = nullptr;
+      for (const auto& d : decl.parameters)
+        if (d.name == name) p = &d;
+      if (!p) {
+        std::string list;
+        for (const auto& d : decl.parameters) list += (list.empty() ? "" : ", ") + d.name;
+        bad(word, decl.id + " has no parameter '" + name + "'" +
+                      (list.empty() ? " (it takes none)" : " (parameters: " + list + ")") +
+                      "; selections are hexes=, faces=, edges=, vertices=");
+      }
+      if (out.parameters.count(name)) bad(word, name + " is given twice");
+      out.parameters[name] = parseValue(word, *p, value);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> formatOperatorArguments(const kernel::OperatorDeclaration& decl,
+                                                 const kernel::Parameters& parameters,
+                                                 const kernel::Selection& s) {
+  std::vector<std::string> out;
+  for (const auto& p : decl.parameters) {
+    auto it = parameters.find(p.name);
+    if (it == parameters.end()) continue;
+    // Compare through completeParameters' normal form: a Real default 1 equals 1.0.
+    ParamValue def = p.defaultValue;
+    if (p.type == ParamType::Real)
+      if (const auto* i = std::get_if<std::int64_t>(&def)) def = double(*i);
+    if (it->second == def) continue;
+    out.push_back(p.name + "=" + formatValue(it->second));
+  }
+  auto join = [](const auto& items, auto&& fmt) {
+    std::string text;
+    for (const auto& x : items) text += (text.empty() ? "" : ",") + fmt(x);
+    return text;
+  };
+  if (!s.hexes.empty()) out.push_back("hexes=" + join(s.hexes, [](auto h) { return std::to_string(h); }));
+  if (!s.faces.empty())
+    out.push_back("faces=" + join(s.faces, [](const kernel::FaceRef& f) {
+                    return std::to_string(f.hex) + ":" + std::to_string(int(f.face));
+                  }));
+  if (!s.edges.empty())
+    out.push_back("edges=" + join(s.edges, [](const auto& e) {
+                    return std::to_string(e.first) + "-" + std::to_string(e.second);
+                  }));
+  if (!s.vertices.empty()) out.push_back("vertices=" + join(s.vertices, [](auto v) { return std::to_string(v); }));
+  return out;
+}
+
+}  // namespace hexforge::cli

@@ -1,0 +1,253 @@
+#include "project_load.hpp"
+
+#include <algorithm>
+
+#include "head_move_kinds.hpp"
+#include "hexforge/kernel/errors.hpp"
+#include "hexforge/storage/blob_codec.hpp"
+#include "hexforge/storage/parameters_json.hpp"
+
+namespace hexforge::storage::load {
+
+using kernel::Event;
+using kernel::EventId;
+using kernel::kNone;
+
+namespace {
+
+std::string eventName(EventId e) { return "event " + std::to_string(e); }
+
+// Reads one row of `events`; any decode error names the event.
+Event readEvent(const sql::Statement& row, std::int64_t expectedId) {
+  const std::int64_t id = row.integer(0);
+  if (id != expectedId)
+    throw Damage("events are not numbered 0, 1, 2, ...: found event " + std::to_string(id) + " where event " +
+                 std::to_string(expectedId) + " should be");
+  Event e;
+  e.id = EventId(id);
+  try {
+    if (row.isNull(1)) {
+      if (id != 0) throw Damage("has no parent");
+    } else {
+      const std::int64_t parent = row.integer(1);
+      if (id == 0) throw Damage("the root event has a parent");
+      if (parent < 0 || parent >= id) throw Damage("parent " + std::to_string(parent) + " is not an earlier event");
+      e.parent = EventId(parent);
+    }
+    e.operatorId = row.text(2);
+    e.label = row.text(3);
+    e.parameters = parametersFromJson(row.text(4));
+    e.selection = selectionFromJson(row.text(5));
+    e.plugin = row.text(6);
+    e.timeMs = row.integer(7);
+    const std::int64_t inverts = row.integer(8);
+    if (inverts != 0 && inverts != 1) throw Damage("inverts is " + std::to_string(inverts) + ", not 0 or 1");
+    e.invertsElements = inverts == 1;
+    e.delta = decodeDelta(row.blob(9));
+  } catch (const std::exception& x) {
+    throw Damage(eventName(e.id) + ": " + x.what());
+  }
+  return e;
+}
+
+struct Counts {
+  std::uint64_t vertices = 0;
+  std::uint64_t hexes = 0;
+};
+
+// What can be checked without replaying: the delta starts where its parent's state
+// ends and names only elements of its lineage; its DAG operations produce exactly hexes
+// it creates. Liveness and geometry are checked by the kernel when a delta is applied.
+void checkLineage(const Event& e, const Counts& before) {
+  const kernel::Delta& d = e.delta;
+  auto fail = [&](const std::string& problem) { throw Damage(eventName(e.id) + ": " + problem); };
+  if (d.firstVertex != before.vertices || d.firstHex != before.hexes)
+    fail("delta starts at vertex " + std::to_string(d.firstVertex) + " and hex " + std::to_string(d.firstHex) +
+         ", but its parent's state has " + std::to_string(before.vertices) + " vertices and " +
+         std::to_string(before.hexes) + " hexes");
+  if (e.id == 0 && (d.bornHexes.empty() || !d.moves.empty() || !d.killedHexes.empty()))
+    fail("the root event must only create vertices and hexes");
+  const std::uint64_t vertices = before.vertices + d.addedVertices.size();
+  const std::uint64_t hexes = before.hexes + d.bornHexes.size();
+  for (const auto& m : d.moves)
+    if (m.vertex >= before.vertices) fail("delta moves vertex " + std::to_string(m.vertex) + ", which does not exist");
+  for (kernel::HexId h : d.killedHexes)
+    if (h >= before.hexes) fail("delta removes hex " + std::to_string(h) + ", which does not exist");
+  for (std::size_t i = 0; i < d.bornHexes.size(); ++i)
+    for (kernel::VertexId v : d.bornHexes[i])
+      if (v >= vertices)
+        fail("new hex " + std::to_string(d.firstHex + i) + " uses vertex " + std::to_string(v) + ", which does not exist");
+  for (const auto& op : d.operations) {
+    for (kernel::HexId h : op.inputs)
+      if (h >= hexes) fail("DAG operation '" + op.kind + "' consumes hex " + std::to_string(h) + ", which does not exist");
+    for (kernel::HexId h : op.outputs)
+      if (h < before.hexes || h >= hexes)
+        fail("DAG operation '" + op.kind + "' produces hex " + std::to_string(h) + ", which this event did not create");
+  }
+}
+
+void readOperations(sql::Database& db, std::vector<Event>& events) {
+  sql::Statement s(db.get(), "SELECT event, ordinal, kind, inputs, outputs FROM dag_operations ORDER BY event, ordinal");
+  while (s.step()) {
+    const std::int64_t event = s.integer(0);
+    if (event < 0 || std::uint64_t(event) >= events.size())
+      throw Damage("DAG operation of event " + std::to_string(event) + ", which does not exist");
+    auto& ops = events[std::size_t(event)].delta.operations;
+    try {
+      const std::int64_t ordinal = s.integer(1);
+      if (ordinal != std::int64_t(ops.size()))
+        throw Damage("DAG operation " + std::to_string(ordinal) + " where " + std::to_string(ops.size()) +
+                     " should be");
+      kernel::DagOperation op;
+      op.kind = s.text(2);
+      op.inputs = decodeIds(s.blob(3));
+      op.outputs = decodeIds(s.blob(4));
+      ops.push_back(std::move(op));
+    } catch (const Damage& x) {
+      throw Damage(eventName(EventId(event)) + ": " + x.what());
+    } catch (const std::exception& x) {
+      throw Damage(eventName(EventId(event)) + ": DAG operation " + std::to_string(ops.size()) + ": " + x.what());
+    }
+  }
+}
+
+std::vector<EventId> readHeadMoves(sql::Database& db, std::size_t eventCount) {
+  std::vector<EventId> moves;
+  sql::Statement s(db.get(), "SELECT seq, event, kind FROM head_moves ORDER BY seq");
+  while (s.step()) {
+    const std::int64_t seq = s.integer(0);
+    const std::int64_t event = s.integer(1);
+    const std::string kind = s.text(2);
+    if (event < 0 || std::uint64_t(event) >= eventCount)
+      throw Damage("head move " + std::to_string(seq) + " goes to event " + std::to_string(event) +
+                   ", which does not exist");
+    if (!headmove::known(kind)) throw Damage("head move " + std::to_string(seq) + " has unknown kind '" + kind + "'");
+    moves.push_back(EventId(event));
+  }
+  if (moves.empty()) throw Damage("no head position recorded (table head_moves is empty)");
+  return moves;
+}
+
+}  // namespace
+
+LoadedFile read(sql::Database& db) {
+  LoadedFile file;
+  {
+    sql::Statement s(db.get(),
+                     "SELECT id, parent, operator, label, parameters, selection, plugin, time_ms, inverts, delta "
+                     "FROM events ORDER BY id");
+    while (s.step()) {
+      if (file.events.size() >= kNone) throw Damage("too many events");
+      file.events.push_back(readEvent(s, std::int64_t(file.events.size())));
+    }
+  }
+  if (file.events.empty()) throw Damage("the project has no events");
+  readOperations(db, file.events);
+  std::vector<Counts> after(file.events.size());
+  for (const Event& e : file.events) {
+    const Counts before = e.parent == kNone ? Counts{} : after[e.parent];
+    checkLineage(e, before);
+    after[e.id] = {before.vertices + e.delta.addedVertices.size(), before.hexes + e.delta.bornHexes.size()};
+  }
+  file.headMoves = readHeadMoves(db, file.events.size());
+  sql::Statement s(db.get(), "SELECT event FROM checkpoints ORDER BY event");
+  while (s.step()) {
+    const std::int64_t event = s.integer(0);
+    if (event < 0 || std::uint64_t(event) >= file.events.size())
+      throw Damage("checkpoint of event " + std::to_string(event) + ", which does not exist");
+    file.checkpoints.push_back(EventId(event));
+  }
+  return file;
+}
+
+kernel::Document::StoredState readCheckpoint(sql::Database& db, const LoadedFile& file, EventId event) {
+  sql::Statement s(db.get(), "SELECT mesh, dag FROM checkpoints WHERE event = ?1");
+  s.bind(1, event);
+  if (!s.step()) throw Damage("checkpoint of event " + std::to_string(event) + " vanished");
+  try {
+    kernel::Mesh mesh = decodeMeshCheckpoint(s.blob(0));
+    kernel::Dag dag = decodeDagCheckpoint(s.blob(1), mesh.hexCount());
+    s.reset();
+    // The state must be the one the lineage's deltas lead to, at least in size.
+    std::uint64_t vertices = 0, hexes = 0;
+    for (EventId e = event; e != kNone; e = file.events[e].parent) {
+      vertices += file.events[e].delta.addedVertices.size();
+      hexes += file.events[e].delta.bornHexes.size();
+    }
+    if (mesh.vertexCount() != vertices || mesh.hexCount() != hexes)
+      throw Damage("holds " + std::to_string(mesh.vertexCount()) + " vertices and " + std::to_string(mesh.hexCount()) +
+                   " hexes, the events lead to " + std::to_string(vertices) + " and " + std::to_string(hexes));
+    return {event, std::move(mesh), std::move(dag)};
+  } catch (const std::exception& x) {
+    throw Damage("checkpoint of event " + std::to_string(event) + ": " + x.what());
+  }
+}
+
+kernel::Document::StoredState rootState(const Event& root) {
+  try {
+    kernel::HexSoup soup{root.delta.addedVertices, root.delta.bornHexes};
+    kernel::Mesh mesh = kernel::Mesh::fromState(std::move(soup), root.delta.bornLive);
+    DagOperations ops;
+    for (const auto& op : root.delta.operations) ops.emplace_back(root.id, op);
+    kernel::Dag dag = kernel::Dag::rebuild(ops, mesh.hexCount());
+    return {root.id, std::move(mesh), std::move(dag)};
+  } catch (const std::exception& x) {
+    throw Damage("event 0: " + std::string(x.what()));
+  }
+}
+
+std::vector<EventId> redoVisits(const std::vector<Event>& events, const std::vector<EventId>& headMoves) {
+  const std::size_t n = events.size();
+  std::vector<EventId> memory(n, kNone);  // per event: the child redo goes to
+  std::vector<std::uint32_t> children(n, 0), depth(n, 0);
+  for (const Event& e : events)
+    if (e.parent != kNone) {
+      ++children[e.parent];
+      depth[e.id] = depth[e.parent] + 1;
+    }
+  // Newest move first: a branch point keeps the child of the latest visit below it. When
+  // a parent is already set, a later visit passed through it and set everything above.
+  for (auto it = headMoves.rbegin(); it != headMoves.rend(); ++it)
+    for (EventId x = *it; events[x].parent != kNone && memory[events[x].parent] == kNone; x = events[x].parent)
+      memory[events[x].parent] = x;
+  std::vector<EventId> branchPoints;
+  for (EventId e = 0; e < n; ++e)
+    if (children[e] > 1 && memory[e] != kNone) branchPoints.push_back(e);
+  std::stable_sort(branchPoints.begin(), branchPoints.end(), [&](EventId a, EventId b) { return depth[a] > depth[b]; });
+  std::vector<EventId> visits;
+  for (EventId p : branchPoints) {
+    // Follow remembered choices only: visiting there re-sets exactly those choices.
+    EventId x = p;
+    while (memory[x] != kNone) x = memory[x];
+    visits.push_back(x);
+  }
+  visits.push_back(headMoves.back());
+  return visits;
+}
+
+std::unique_ptr<kernel::Document> restore(sql::Database& db, LoadedFile file) {
+  const EventId head = file.head();
+  std::optional<kernel::Document::StoredState> base;
+  for (EventId e = head; e != kNone && !base; e = file.events[e].parent)
+    if (e != 0 && std::binary_search(file.checkpoints.begin(), file.checkpoints.end(), e))
+      base = readCheckpoint(db, file, e);
+  if (!base) base = rootState(file.events.front());
+  const auto visits = redoVisits(file.events, file.headMoves);
+  std::unique_ptr<kernel::Document> doc;
+  try {
+    doc = std::make_unique<kernel::Document>(kernel::Document::restore(std::move(file.events), head, std::move(base)));
+  } catch (const kernel::KernelError& x) {
+    throw Damage("cannot restore the state at event " + std::to_string(head) + ": " + x.what());
+  }
+  // Document has no way to take remembered redo choices, so they are re-made by visiting
+  // the states (History::rememberVisit through checkout); only branch points cost a visit.
+  try {
+    for (EventId v : visits)
+      if (v != doc->head()) doc->checkout(v);
+  } catch (const kernel::KernelError& x) {
+    throw Damage("cannot restore the redo choices: " + std::string(x.what()));
+  }
+  return doc;
+}
+
+}  // namespace hexforge::storage::load

@@ -1,0 +1,37 @@
+#pragma once
+// Appending to a project file: prepared once per connection, reused for every event
+// (re-preparing would cost more than the insert itself).
+
+#include <cstdint>
+
+#include "hexforge/kernel/document.hpp"
+#include "sqlite_db.hpp"
+
+namespace hexforge::storage {
+
+class ProjectWriter {
+ public:
+  explicit ProjectWriter(sql::Database& db);
+
+  sql::Database& db() { return db_; }
+
+  // The event row and its DAG operations.
+  void writeEvent(const kernel::Event& event);
+  void writeCheckpoint(kernel::EventId event, const kernel::Mesh& mesh, const kernel::Dag& dag);
+  void writeHeadMove(kernel::EventId event, const char* kind, std::int64_t timeMs);
+
+ private:
+  sql::Database& db_;
+  sql::Statement insertEvent_;
+  sql::Statement insertOperation_;
+  sql::Statement insertCheckpoint_;
+  sql::Statement insertHeadMove_;
+};
+
+// Whether an event at `depth` gets a checkpoint when it is applied. The root never
+// needs one: its delta is a complete state and opens through the bulk build.
+inline bool checkpointDue(std::size_t depth, std::size_t interval) {
+  return depth > 0 && interval > 0 && depth % interval == 0;
+}
+
+}  // namespace hexforge::storage
