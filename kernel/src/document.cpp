@@ -54,7 +54,8 @@ Document::Document(HexSoup initial, std::string rootLabel, std::int64_t timeMs) 
 
 Document Document::withUnitCube() { return Document(makeGrid(1, 1, 1), "Unit cube"); }
 
-Document Document::restore(std::vector<Event> events, EventId head, std::optional<StoredState> base) {
+Document Document::restore(std::vector<Event> events, EventId head, std::optional<StoredState> base,
+                           const std::vector<EventId>& visits) {
   if (events.empty()) throw KernelError("no events to restore");
   Document doc;
   for (auto& e : events) doc.history_.append(std::move(e));
@@ -70,13 +71,26 @@ Document Document::restore(std::vector<Event> events, EventId head, std::optiona
     doc.history_.setHead(0);
   }
   const Route route = doc.history_.routeTo(head);
-  for (EventId e : route.revert) doc.revertEvent(doc.history_.event(e));
-  for (EventId e : route.apply) {
+  auto step = [&](EventId e, bool forward) {
     const Event& ev = doc.history_.event(e);
-    doc.applyEvent(ev);
+    try {
+      if (!forward) {
+        doc.revertEvent(ev);
+        return;
+      }
+      doc.applyEvent(ev);
+    } catch (const KernelError& x) {
+      throw DeltaMismatch("event " + std::to_string(e) + ": " + x.what());
+    }
     // Stored deltas are untrusted: the local invariant check runs on them too.
     const auto problems = checkDelta(doc.mesh_, ev.delta, {.requirePositiveJacobian = !ev.invertsElements});
     if (!problems.empty()) throw InvariantViolation("event " + std::to_string(e) + ": " + problems.front());
+  };
+  for (EventId e : route.revert) step(e, false);
+  for (EventId e : route.apply) step(e, true);
+  for (EventId v : visits) {
+    if (!doc.history_.contains(v)) throw KernelError("remembered visit of event " + std::to_string(v) + ", which does not exist");
+    doc.history_.rememberVisit(v);
   }
   doc.history_.setHead(head);
   return doc;

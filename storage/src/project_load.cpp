@@ -235,17 +235,10 @@ std::unique_ptr<kernel::Document> restore(sql::Database& db, LoadedFile file) {
   const auto visits = redoVisits(file.events, file.headMoves);
   std::unique_ptr<kernel::Document> doc;
   try {
-    doc = std::make_unique<kernel::Document>(kernel::Document::restore(std::move(file.events), head, std::move(base)));
+    doc = std::make_unique<kernel::Document>(
+        kernel::Document::restore(std::move(file.events), head, std::move(base), visits));
   } catch (const kernel::KernelError& x) {
     throw Damage("cannot restore the state at event " + std::to_string(head) + ": " + x.what());
-  }
-  // Document has no way to take remembered redo choices, so they are re-made by visiting
-  // the states (History::rememberVisit through checkout); only branch points cost a visit.
-  try {
-    for (EventId v : visits)
-      if (v != doc->head()) doc->checkout(v);
-  } catch (const kernel::KernelError& x) {
-    throw Damage("cannot restore the redo choices: " + std::string(x.what()));
   }
   return doc;
 }

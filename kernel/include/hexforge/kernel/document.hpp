@@ -58,13 +58,16 @@ class Document {
   // Rebuilds a document from stored events (ids 0..n-1, parents before children). The
   // state is reached from `base`, a known state at event `baseEvent` (a checkpoint; or
   // nullptr to start from the empty mesh before the root), by applying the path down to
-  // `head`. Deltas are verified as they are applied (DeltaMismatch / InvariantViolation).
+  // `head`. Deltas are verified as they are applied (DeltaMismatch / InvariantViolation,
+  // naming the event). `visits` replays remembered redo choices (History::rememberVisit,
+  // in order) before head is set, so redo after reopening follows the same branches.
   struct StoredState {
     EventId event;
     Mesh mesh;
     Dag dag;
   };
-  static Document restore(std::vector<Event> events, EventId head, std::optional<StoredState> base = std::nullopt);
+  static Document restore(std::vector<Event> events, EventId head, std::optional<StoredState> base = std::nullopt,
+                          const std::vector<EventId>& visits = {});
 
   Document(Document&&) noexcept;
   Document& operator=(Document&&) noexcept;
