@@ -103,6 +103,15 @@ std::size_t Mesh::memoryBytes() const {
          faceNeighbor_.capacity() * sizeof(faceNeighbor_[0]) + hexLive_.capacity();
 }
 
+void Mesh::reserve(std::size_t vertices, std::size_t hexes) {
+  reserveHuge(positions_, vertices);
+  reserveHuge(starHead_, vertices);
+  reserveHuge(hexVertices_, hexes);
+  reserveHuge(cornerNext_, hexes);
+  reserveHuge(faceNeighbor_, hexes);
+  reserveHuge(hexLive_, hexes);
+}
+
 // ---- primitive steps ---------------------------------------------------------------
 
 VertexId Mesh::pushVertex(Vec3 p) {

@@ -22,6 +22,15 @@ void Transaction::requireOpen() const {
   if (!open_) throw KernelError("transaction is already closed");
 }
 
+void Transaction::reserve(std::size_t vertices, std::size_t hexes) {
+  requireOpen();
+  mesh_.reserve(mesh_.vertexCount() + vertices, mesh_.hexCount() + hexes);
+  delta_.addedVertices.reserve(vertices);
+  delta_.bornHexes.reserve(hexes);
+  delta_.bornLive.reserve(hexes);
+  produced_.reserve(hexes);
+}
+
 VertexId Transaction::addVertex(Vec3 p) {
   requireOpen();
   if (!p.allFinite()) throw InvariantViolation("new vertex has a non-finite coordinate");

@@ -101,6 +101,9 @@ class Mesh {
   void revert(const Delta& delta);  // exact inverse of apply
 
   bool inTransaction() const { return openTransaction_ != nullptr; }
+  // Room for this many vertices and hexes in total (huge pages): a big operator that
+  // says how much it will create avoids repeated array doubling and page faults.
+  void reserve(std::size_t vertices, std::size_t hexes);
 
  private:
   friend class Transaction;

@@ -37,6 +37,8 @@ class Transaction {
   const Delta& pending() const { return delta_; }
   const TransactionOptions& options() const { return options_; }
 
+  // Announces roughly how many vertices and hexes this transaction will create.
+  void reserve(std::size_t vertices, std::size_t hexes);
   VertexId addVertex(Vec3 position);  // by value: callers pass references into the mesh
   void moveVertex(VertexId vertex, Vec3 position);
   HexId addHex(HexVertices vertices);

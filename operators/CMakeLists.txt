@@ -1,0 +1,39 @@
+# Operator families. Each is a plugin module built against the kernel SDK only
+# (hexforge_add_plugin); its code is a static library, hexforge_ops_<family>, that the
+# module wraps, so tests and benchmarks link the operators directly instead of loading
+# them. Symbols stay hidden as in the modules themselves.
+
+function(hexforge_operator_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC Hexforge::kernel)
+  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+
+# Shared by the families: templates, rotations, lattice points -> vertices, geometry.
+hexforge_operator_library(hexforge_ops_common
+  common/face_geometry.cpp
+  common/lattice_vertices.cpp
+)
+
+hexforge_operator_library(hexforge_ops_refine
+  refine/face_refine.cpp
+  refine/refine3.cpp
+  refine/refine_hexes.cpp
+  refine/register.cpp
+  refine/subdivide2.cpp
+)
+target_link_libraries(hexforge_ops_refine PUBLIC hexforge_ops_common)
+hexforge_add_plugin(refine refine/plugin.cpp)
+target_link_libraries(hexforge_plugin_refine PRIVATE hexforge_ops_refine)
+
+hexforge_operator_library(hexforge_ops_topology
+  topology/extrude.cpp
+  topology/extrude_checks.cpp
+  topology/extrude_plan.cpp
+  topology/register.cpp
+  topology/remove.cpp
+)
+target_link_libraries(hexforge_ops_topology PUBLIC hexforge_ops_common)
+hexforge_add_plugin(topology topology/plugin.cpp)
+target_link_libraries(hexforge_plugin_topology PRIVATE hexforge_ops_topology)

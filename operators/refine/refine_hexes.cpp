@@ -1,0 +1,65 @@
+#include "refine/refine_hexes.hpp"
+
+#include <algorithm>
+
+#include "common/lattice_vertices.hpp"
+#include "hexforge/kernel/mesh.hpp"
+
+namespace hexforge::operators {
+
+using kernel::HexId;
+using kernel::HexVertices;
+
+namespace {
+constexpr std::size_t kCheckpointEvery = 4096;  // jobs between cancellation checks
+}
+
+std::vector<HexId> sortedUnique(std::vector<HexId> hexes) {
+  std::sort(hexes.begin(), hexes.end());
+  hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+  return hexes;
+}
+
+void refineHexes(kernel::Transaction& tx, const kernel::Progress& progress, const RefinementTemplate& tpl,
+                          const std::vector<RefineJob>& jobs, const std::string& kind) {
+  std::vector<HexId> hexes;
+  hexes.reserve(jobs.size());
+  for (const RefineJob& j : jobs) hexes.push_back(j.hex);
+  // New points per refined hex when its neighbours are refined too: its own interior
+  // lattice points, half of each face's (shared by two hexes) and a quarter of each
+  // edge's (shared by about four), plus 10% for boundaries. Only a reservation.
+  const double m = tpl.resolution - 1;
+  const double pointsPerHex = 1.1 * (m * m * m + 3 * m * m + 3 * m);
+  tx.reserve(std::size_t(double(jobs.size()) * pointsPerHex), jobs.size() * tpl.children.size());
+  LatticeVertices lattice(tx, tpl.resolution, std::move(hexes));
+  const int n = tpl.resolution;
+
+  // 1. Every point the children need, while the adjacency is still the parents'.
+  for (std::uint32_t slot = 0; slot < jobs.size(); ++slot) {
+    if (slot % kCheckpointEvery == 0) {
+      progress.checkpoint();
+      progress.report(0.5 * double(slot) / double(jobs.size()), "placing vertices");
+    }
+    for (const ChildCorners& child : tpl.children)
+      for (const LatticePoint& p : child) lattice.at(slot, jobs[slot].rotation->apply(p, n));
+  }
+  // 2. Parents out before the children take their faces.
+  for (const RefineJob& j : jobs) tx.removeHex(j.hex);
+  // 3. Children in, one DAG node per parent.
+  for (std::uint32_t slot = 0; slot < jobs.size(); ++slot) {
+    if (slot % kCheckpointEvery == 0) {
+      progress.checkpoint();
+      progress.report(0.5 + 0.5 * double(slot) / double(jobs.size()), "adding hexes");
+    }
+    std::vector<HexId> children;
+    children.reserve(tpl.children.size());
+    for (const ChildCorners& child : tpl.children) {
+      HexVertices hv;
+      for (int c = 0; c < 8; ++c) hv[c] = lattice.known(slot, jobs[slot].rotation->apply(child[c], n));
+      children.push_back(tx.addHex(hv));
+    }
+    tx.addOperation(kind, {jobs[slot].hex}, std::move(children));
+  }
+}
+
+}  // namespace hexforge::operators

@@ -1,0 +1,30 @@
+#pragma once
+// The one loop behind every refinement operator: each job replaces a hex by the children
+// of a template (carried onto the hex by a rotation), sharing new vertices with the other
+// jobs and with earlier refinements of its neighbours (see lattice_vertices.hpp).
+
+#include <string>
+#include <vector>
+
+#include "common/hex_rotations.hpp"
+#include "common/refinement_templates.hpp"
+#include "hexforge/kernel/progress.hpp"
+#include "hexforge/kernel/transaction.hpp"
+
+namespace hexforge::operators {
+
+struct RefineJob {
+  kernel::HexId hex;
+  const HexRotation* rotation;  // template frame -> hex frame
+};
+
+// `jobs`: distinct live hexes in ascending id order (ids of new elements follow that
+// order, so the result depends only on the state and the selection). Records one DAG
+// node of kind `kind` per job: the parent in, its children out.
+void refineHexes(kernel::Transaction& tx, const kernel::Progress& progress, const RefinementTemplate& tpl,
+                 const std::vector<RefineJob>& jobs, const std::string& kind);
+
+// Ascending, distinct: the order refineHexes wants.
+std::vector<kernel::HexId> sortedUnique(std::vector<kernel::HexId> hexes);
+
+}  // namespace hexforge::operators

@@ -1,0 +1,94 @@
+#include <algorithm>
+
+#include "common/labels.hpp"
+#include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/quality.hpp"
+#include "topology/extrude_checks.hpp"
+#include "topology/extrude_plan.hpp"
+#include "topology/topology_operators.hpp"
+
+namespace hexforge::operators {
+
+using namespace kernel;
+
+namespace {
+
+// New corners closer than this (relative to the extrusion length) to a live vertex of the
+// surrounding hexes become that vertex: extruding into a gap whose far side is already
+// there (filling a hole, closing a notch) connects instead of overlapping.
+constexpr double kSnapTolerance = 1e-9;
+
+VertexId liveVertexNear(const Mesh& mesh, const Vec3& p, double tolerance, const std::array<VertexId, 4>& around) {
+  VertexId best = kNone;
+  double bestDistance = tolerance;
+  for (VertexId a : around)
+    mesh.forEachCorner(a, [&](HexId h, int) {
+      for (VertexId w : mesh.vertices(h)) {
+        const double d = (mesh.position(w) - p).norm();
+        if (d < bestDistance || (d == bestDistance && best != kNone && w < best)) best = w, bestDistance = d;
+      }
+    });
+  return best;
+}
+
+}  // namespace
+
+const OperatorDeclaration& Extrude::declaration() const {
+  static const OperatorDeclaration d{
+      "core.extrude",
+      "Extrude",
+      "Adds hexes on the selected boundary faces. One face: a hex along its normal. Two faces around a concave edge, "
+      "or three around a concave corner: one hex filling the notch. Faces meeting at convex edges: one hex each. A "
+      "near-flat patch: one layer of hexes sharing their new vertices.",
+      {{"distance", ParamType::Real, 0.0, 0.0, 1e6, {},
+        "thickness of the new hexes; 0 = the faces' average edge length (fills ignore it)"}},
+      kSelectBoundaryFaces,
+      true};
+  return d;
+}
+
+OperatorResult Extrude::run(const OperatorInput& input, Transaction& tx) const {
+  const Mesh& mesh = tx.mesh();
+  const auto& faces = input.selection.faces;
+  ExtrudePlan plan = planExtrude(mesh, faces, std::get<double>(input.parameters.at("distance")));
+  for (const FaceRef& f : faces) refuseInterfaceFace(mesh, f);
+
+  // Everything is decided before the first change: snap new corners onto live vertices
+  // already there (only the hexes around the face below a corner can hold one), then
+  // check for overlaps and inverted hexes.
+  std::vector<std::uint8_t> decided(plan.vertices.size(), 0);
+  for (const PlannedHex& h : plan.hexes)
+    for (std::size_t index : h.top) {
+      PlannedVertex& v = plan.vertices[index];
+      if (decided[index] || v.existing != kNone) continue;
+      decided[index] = 1;
+      const VertexId near = liveVertexNear(mesh, v.position, kSnapTolerance * plan.length, mesh.faceVertices(h.base));
+      if (near != kNone) v.existing = near, v.position = mesh.position(near);
+    }
+  refuseOverlap(mesh, plan);
+  for (const PlannedHex& h : plan.hexes) {
+    std::array<Vec3, 8> corners;
+    const auto base = mesh.faceVertices(h.base);
+    for (int k = 0; k < 4; ++k) {
+      corners[k] = mesh.position(base[k]);
+      corners[k + 4] = plan.vertices[h.top[k]].position;
+    }
+    if (!cornersPositive(corners))
+      throw KernelError("core.extrude: the new hex on face " + faceName(h.base) + " (" + describe(plan.kind) +
+                        ") would be inverted; extrude fewer faces at a time, or a smaller distance");
+  }
+
+  std::vector<VertexId> ids(plan.vertices.size());
+  for (std::size_t i = 0; i < plan.vertices.size(); ++i)
+    ids[i] = plan.vertices[i].existing != kNone ? plan.vertices[i].existing : tx.addVertex(plan.vertices[i].position);
+  for (const PlannedHex& h : plan.hexes) {
+    HexVertices hv;
+    const auto base = mesh.faceVertices(h.base);
+    for (int k = 0; k < 4; ++k) hv[k] = base[k], hv[k + 4] = ids[h.top[k]];
+    const HexId created = tx.addHex(hv);
+    tx.addOperation(declaration().id, h.sources, {created});
+  }
+  return {"Extrude " + count(faces.size(), "face", "faces")};
+}
+
+}  // namespace hexforge::operators

@@ -1,0 +1,12 @@
+#include <memory>
+
+#include "topology/topology_operators.hpp"
+
+namespace hexforge::operators {
+
+void registerTopologyOperators(kernel::Registry& registry) {
+  registry.addOperator(std::make_unique<Extrude>());
+  registry.addOperator(std::make_unique<Remove>());
+}
+
+}  // namespace hexforge::operators

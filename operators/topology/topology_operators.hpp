@@ -1,0 +1,27 @@
+#pragma once
+// The topology family (plugin "core-topology"): remove and extrude. The classes are
+// public so tests and benchmarks can run them without loading the plugin module.
+
+#include "hexforge/kernel/operator.hpp"
+#include "hexforge/kernel/registry.hpp"
+
+namespace hexforge::operators {
+
+// core.remove: the selected hexes, and every hex at a selected vertex or edge.
+class Remove : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+};
+
+// core.extrude: new hexes on boundary faces (one face, a concave/convex edge or corner,
+// or a near-flat patch); see extrude_plan.hpp for the cases.
+class Extrude : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+};
+
+void registerTopologyOperators(kernel::Registry& registry);
+
+}  // namespace hexforge::operators

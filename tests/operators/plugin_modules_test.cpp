@@ -1,0 +1,44 @@
+// The operator families as the program sees them: modules loaded through the plugin host,
+// registering their namespaced ids, runnable through the registry.
+
+#include <gtest/gtest.h>
+
+#include "hexforge/kernel/registry.hpp"
+#include "hexforge/plugins/host.hpp"
+#include "operator_test_support.hpp"
+
+namespace hexforge::operators::test {
+namespace {
+
+struct Expected {
+  const char* file;
+  const char* plugin;
+  std::vector<std::string> ids;
+};
+
+TEST(PluginModules, LoadAndRegisterTheirOperators) {
+  const Expected expected[] = {
+      {HEXFORGE_REFINE_MODULE, "core-refine", {"core.face-refine", "core.refine3", "core.subdivide2"}},
+      {HEXFORGE_TOPOLOGY_MODULE, "core-topology", {"core.extrude", "core.remove"}},
+  };
+  Registry registry;
+  plugins::PluginHost host(registry);
+  for (const auto& e : expected) host.loadFrom(e.file);
+  for (const auto& s : host.skipped()) ADD_FAILURE() << s.reason;
+  ASSERT_EQ(host.loaded().size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(host.loaded()[i].name, expected[i].plugin);
+    EXPECT_EQ(host.loaded()[i].version, "0.1.0");
+    EXPECT_EQ(host.loaded()[i].operatorIds, expected[i].ids);
+  }
+  // Run one through the registry, the way the CLI does.
+  const Operator* refine = registry.find("refine3");
+  ASSERT_NE(refine, nullptr);
+  EXPECT_EQ(registry.pluginOf(*refine), "core-refine@0.1.0");
+  Document doc = Document::withUnitCube();
+  EXPECT_EQ(applyChecked(doc, *refine, {}, {}).label, "Refine 1 hex 3×3×3");
+  EXPECT_EQ(doc.mesh().liveHexCount(), 27u);
+}
+
+}  // namespace
+}  // namespace hexforge::operators::test

@@ -1,0 +1,88 @@
+// core.subdivide2: every hex into 8, shared midpoints created once, volume kept, exact
+// undo and replay, one DAG node per parent.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "operator_test_support.hpp"
+#include "refine/refine_operators.hpp"
+
+namespace hexforge::operators::test {
+namespace {
+
+const Subdivide2 kSubdivide2;
+const Refine3 kRefine3;
+
+TEST(Subdivide2, CubeBecomesTheHalfSpacedGrid) {
+  Document doc = Document::withUnitCube();
+  const auto result = applyChecked(doc, kSubdivide2, {}, {});
+  EXPECT_EQ(result.label, "Subdivide 1 hex 2×2×2");
+  const Mesh& m = doc.mesh();
+  EXPECT_EQ(m.liveHexCount(), 8u);
+  EXPECT_EQ(m.liveVertexCount(), 27u);
+  // Every lattice point of the 2×2×2 grid is there, exactly (midpoints of 0 and 1).
+  const HexSoup fine = makeGrid(2, 2, 2, 0.5);
+  for (const Vec3& p : fine.points) EXPECT_TRUE(liveVertexAt(m, p, 0.0).has_value());
+}
+
+TEST(Subdivide2, SharesEdgeAndFaceMidpointsBetweenNeighbours) {
+  Document doc(makeGrid(3, 2, 4));
+  applyChecked(doc, kSubdivide2, {}, {});
+  EXPECT_EQ(doc.mesh().liveHexCount(), 8u * 24);
+  EXPECT_EQ(doc.mesh().liveVertexCount(), 7u * 5 * 9);  // the 6×4×8 grid's vertices: no duplicates
+  const auto stats = computeStatistics(doc.mesh());
+  EXPECT_EQ(stats.hangingVertices, 0u);
+  EXPECT_EQ(stats.boundaryFaces, 2u * (6 * 4 + 6 * 8 + 4 * 8));
+}
+
+TEST(Subdivide2, PreservesVolumeOfParallelepipeds) {
+  Document doc(shearedGrid(3, 3, 2));
+  const double before = meshVolume(doc.mesh());
+  applyChecked(doc, kSubdivide2, {}, {});
+  EXPECT_NEAR(meshVolume(doc.mesh()), before, 1e-12 * before);
+}
+
+TEST(Subdivide2, UndoIsExactAndReplayIsIdentical) {
+  Document doc(shearedGrid(2, 3, 2));
+  expectUndoAndReplayExact(doc, [&] { applyChecked(doc, kSubdivide2, {}, {}); });
+}
+
+TEST(Subdivide2, RecordsOneDagNodePerParent) {
+  Document doc(makeGrid(2, 2, 1));
+  const auto result = applyChecked(doc, kSubdivide2, {}, {});
+  const auto ops = doc.dag().operationsOfEvent(result.event);
+  ASSERT_EQ(ops.size(), 4u);
+  for (HexId parent = 0; parent < 4; ++parent) {
+    const auto& op = doc.dag().operation(ops[parent]);
+    EXPECT_EQ(op.kind, "core.subdivide2");
+    EXPECT_EQ(op.inputs, std::vector<HexId>{parent});
+    EXPECT_EQ(op.outputs.size(), 8u);
+    EXPECT_EQ(doc.dag().childrenOf(parent), op.outputs);
+    // The children tile the parent: same volume.
+    double volume = 0;
+    for (HexId c : op.outputs) volume += hexVolume(doc.mesh().cornerPositions(c));
+    EXPECT_NEAR(volume, 1.0, 1e-15);
+  }
+}
+
+TEST(Subdivide2, HexIdsFollowParentOrder) {
+  Document doc(makeGrid(2, 1, 1));
+  applyChecked(doc, kSubdivide2, {}, {});
+  // Parent 0's children are hexes 2..9, parent 1's 10..17, all left of / right of x = 1.
+  for (HexId h = 2; h < 18; ++h)
+    for (const Vec3& p : doc.mesh().cornerPositions(h)) EXPECT_TRUE(h < 10 ? p.x() <= 1 : p.x() >= 1);
+}
+
+TEST(Subdivide2, WorksNextToHangingVertices) {
+  Document doc(makeGrid(2, 1, 1));
+  applyChecked(doc, kRefine3, {}, hexes({0}));
+  EXPECT_GT(computeStatistics(doc.mesh()).hangingVertices, 0u);
+  const double before = meshVolume(doc.mesh());
+  applyChecked(doc, kSubdivide2, {}, {});
+  EXPECT_EQ(doc.mesh().liveHexCount(), 8u * 28);
+  EXPECT_NEAR(meshVolume(doc.mesh()), before, 1e-12);
+}
+
+}  // namespace
+}  // namespace hexforge::operators::test
