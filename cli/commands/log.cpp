@@ -20,6 +20,13 @@ std::string timeText(std::int64_t ms) {
   return buf;
 }
 
+// Pads to a width in characters, not bytes: labels say "3×3×3".
+std::string padded(const std::string& text, std::size_t width) {
+  std::size_t chars = 0;
+  for (unsigned char c : text) chars += (c & 0xC0) != 0x80;
+  return chars >= width ? text : text + std::string(width - chars, ' ');
+}
+
 // Depth-first, newest child last so it continues the line; older siblings are printed
 // first as indented branches. Indentation grows with branching, never with length.
 void printTree(const kernel::History& h, std::ostream& out) {
@@ -33,10 +40,12 @@ void printTree(const kernel::History& h, std::ostream& out) {
     stack.pop_back();
     const kernel::Event& e = h.event(item.event);
     const bool head = item.event == h.head();
-    char line[512];
-    std::snprintf(line, sizeof line, "%*s%s %-5u %-36s %-18s %s%s\n", item.level * 2, "", head ? "*" : "o", e.id,
-                  e.label.c_str(), e.operatorId.c_str(), timeText(e.timeMs).c_str(), head ? "  <- head" : "");
-    out << line;
+    char prefix[64];
+    std::snprintf(prefix, sizeof prefix, "%*s%s %-5u ", item.level * 2, "", head ? "*" : "o", e.id);
+    char suffix[256];
+    std::snprintf(suffix, sizeof suffix, " %-18s %s%s\n", e.operatorId.c_str(), timeText(e.timeMs).c_str(),
+                  head ? "  <- head" : "");
+    out << prefix << padded(e.label, 36) << suffix;
     const auto& kids = h.children(item.event);
     if (kids.empty()) continue;
     stack.push_back({kids.back(), item.level});  // continues this line, printed last

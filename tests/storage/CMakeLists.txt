@@ -19,6 +19,7 @@ add_executable(storage_tests
 # SQLite directly too: the project tests damage and inspect files the way another
 # program would. (Imported targets are per directory: storage/ found it already.)
 find_package(SQLite3 REQUIRED)
+target_include_directories(storage_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(storage_tests PRIVATE hexforge_storage SQLite::SQLite3 GTest::gtest_main)
 target_compile_definitions(storage_tests PRIVATE
   HEXFORGE_MODELS_DIR="${HEXFORGE_SHARED_MODELS}"

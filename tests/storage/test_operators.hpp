@@ -12,6 +12,7 @@
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/grid.hpp"
 #include "hexforge/kernel/operator.hpp"
+#include "mesh_edits.hpp"
 
 namespace hexforge::storage::test {
 
@@ -54,17 +55,7 @@ class ExtrudeOp final : public Operator {
   OperatorResult run(const OperatorInput& in, Transaction& tx) const override {
     const double distance = std::get<double>(in.parameters.at("distance"));
     for (const FaceRef& f : in.selection.faces) {
-      const Mesh& m = tx.mesh();
-      const auto q = m.faceVertices(f);
-      Vec3 normal = Vec3::Zero();
-      for (int k = 0; k < 4; ++k) normal += m.position(q[k]).cross(m.position(q[(k + 1) % 4]));
-      normal.normalize();
-      HexVertices hv;
-      for (int k = 0; k < 4; ++k) {
-        hv[k] = q[k];  // counter-clockwise from outside = from above the new hex
-        hv[k + 4] = tx.addVertex(tx.mesh().position(q[k]) + distance * normal);
-      }
-      const HexId h = tx.addHex(hv);
+      const HexId h = hexforge::test::extrudeFace(tx, f, distance);
       tx.addOperation(decl_.id, {f.hex}, {h});
     }
     return {"Extrude " + std::to_string(in.selection.faces.size()) + " faces"};

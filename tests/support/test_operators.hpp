@@ -6,6 +6,7 @@
 
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/operator.hpp"
+#include "mesh_edits.hpp"
 
 namespace hexforge::test {
 
@@ -43,19 +44,7 @@ class ExtrudeFacesOperator : public Operator {
   }
   OperatorResult run(const OperatorInput& in, Transaction& tx) const override {
     const double distance = std::get<double>(in.parameters.at("distance"));
-    for (const FaceRef& f : in.selection.faces) {
-      const Mesh& m = tx.mesh();
-      const auto q = m.faceVertices(f);
-      Vec3 normal = Vec3::Zero();
-      for (int k = 0; k < 4; ++k) normal += m.position(q[k]).cross(m.position(q[(k + 1) % 4]));
-      normal.normalize();
-      HexVertices hv;
-      for (int k = 0; k < 4; ++k) {
-        hv[k] = q[k];
-        hv[k + 4] = tx.addVertex(m.position(q[k]) + distance * normal);
-      }
-      tx.addHex(hv);
-    }
+    for (const FaceRef& f : in.selection.faces) extrudeFace(tx, f, distance);
     return {"Extrude " + std::to_string(in.selection.faces.size()) + " faces"};
   }
 };
