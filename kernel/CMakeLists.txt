@@ -1,6 +1,7 @@
 # libhexforge_kernel: everything the model is and every rule it obeys. Eigen only.
 add_library(hexforge_kernel SHARED
   src/dag.cpp
+  src/face_geometry.cpp
   src/delta.cpp
   src/document.cpp
   src/grid.cpp

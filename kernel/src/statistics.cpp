@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 
+#include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -49,28 +50,14 @@ struct CellKey {
   friend auto operator<=>(const CellKey&, const CellKey&) = default;
 };
 
-// Bilinear patch point test: is p on the quad (interior or edges) within eps?
+// Is p on the closed quad (interior or edges) within eps?
 bool onBilinearQuad(const std::array<Vec3, 4>& q, const Vec3& p, double eps) {
-  double u = 0.5, v = 0.5;
-  for (int it = 0; it < 30; ++it) {
-    const Vec3 b = (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
-    const Vec3 r = b - p;
-    const Vec3 bu = (1 - v) * (q[1] - q[0]) + v * (q[2] - q[3]);
-    const Vec3 bv = (1 - u) * (q[3] - q[0]) + u * (q[2] - q[1]);
-    const double a11 = bu.dot(bu), a12 = bu.dot(bv), a22 = bv.dot(bv);
-    const double det = a11 * a22 - a12 * a12;
-    if (!(std::abs(det) > 0)) return false;
-    const double g1 = bu.dot(r), g2 = bv.dot(r);
-    const double du = -(a22 * g1 - a12 * g2) / det, dv = -(a11 * g2 - a12 * g1) / det;
-    u = std::clamp(u + du, -0.5, 1.5);
-    v = std::clamp(v + dv, -0.5, 1.5);
-    if (std::abs(du) + std::abs(dv) < 1e-14) break;
-  }
+  const auto uv = closestBilinearParameters(q, p);
+  if (!uv) return false;
   const double slack = 1e-7;
+  const auto [u, v] = *uv;
   if (u < -slack || u > 1 + slack || v < -slack || v > 1 + slack) return false;
-  u = std::clamp(u, 0.0, 1.0), v = std::clamp(v, 0.0, 1.0);
-  const Vec3 b = (1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3];
-  return (b - p).norm() <= eps;
+  return (bilinearPoint(q, std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0)) - p).norm() <= eps;
 }
 
 }  // namespace

@@ -1,17 +1,16 @@
 #pragma once
-// Geometry of quad faces, as the topology operators need it.
+// Face tests only the topology operators need; the shared face geometry (normals,
+// centroids, bilinear projection) is the kernel's, hexforge/kernel/face_geometry.hpp.
 
 #include <array>
 
-#include "hexforge/kernel/mesh.hpp"
+#include "hexforge/kernel/face_geometry.hpp"
 
 namespace hexforge::operators {
 
-// Unit normal by Newell's method (robust for non-planar quads). Faces wind
-// counter-clockwise seen from outside their hex, so this points out of the hex.
-kernel::Vec3 faceNormal(const kernel::Mesh& mesh, kernel::FaceRef face);
-kernel::Vec3 faceCentroid(const kernel::Mesh& mesh, kernel::FaceRef face);
-double averageEdgeLength(const kernel::Mesh& mesh, kernel::FaceRef face);
+using kernel::averageEdgeLength;
+using kernel::faceCentroid;
+using kernel::faceNormal;
 
 // True when p lies on the bilinear patch of quad q within `tolerance`, strictly inside it
 // (not on its edges): how the inner hanging vertices of a refinement sit on the coarse

@@ -10,6 +10,7 @@
 
 #include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/grid.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/invariants.hpp"
@@ -74,15 +75,8 @@ inline VertexId vertexAt(const Mesh& m, const Vec3& p) {
 
 // The boundary face whose centroid is `c` and whose outward normal is `n`.
 inline FaceRef boundaryFaceAt(const Mesh& m, const Vec3& c, const Vec3& n, double tolerance = 1e-6) {
-  for (const FaceRef& f : m.boundaryFaces()) {
-    const auto q = m.faceVertices(f);
-    Vec3 centroid = Vec3::Zero(), normal = Vec3::Zero();
-    for (int k = 0; k < 4; ++k) {
-      centroid += m.position(q[k]) / 4.0;
-      normal += m.position(q[k]).cross(m.position(q[(k + 1) % 4]));
-    }
-    if ((centroid - c).norm() <= tolerance && normal.normalized().dot(n.normalized()) > 1 - 1e-6) return f;
-  }
+  for (const FaceRef& f : m.boundaryFaces())
+    if ((faceCentroid(m, f) - c).norm() <= tolerance && faceNormal(m, f).dot(n.normalized()) > 1 - 1e-6) return f;
   throw KernelError("test: no boundary face with that centroid and normal");
 }
 

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/transaction.hpp"
@@ -16,9 +17,7 @@ using namespace hexforge::kernel;
 inline HexId extrudeFace(Transaction& tx, FaceRef f, double distance) {
   const Mesh& m = tx.mesh();
   const auto q = m.faceVertices(f);
-  Vec3 normal = Vec3::Zero();
-  for (int k = 0; k < 4; ++k) normal += m.position(q[k]).cross(m.position(q[(k + 1) % 4]));
-  normal.normalize();
+  const Vec3 normal = faceNormal(m, f);
   HexVertices hv;
   for (int k = 0; k < 4; ++k) {
     hv[k] = q[k];  // the face is counter-clockwise from outside = from above the new hex
