@@ -81,11 +81,25 @@ void History::popNewest() {
 
 void History::setHead(EventId e) {
   if (!contains(e)) throw KernelError("no event " + std::to_string(e) + " in this history");
+  if (head_ == kNone || !headPathRemembered_) {
+    rememberVisit(e);
+  } else {
+    // Every ancestor of the old head already remembers the way to it, so only the part
+    // of e's path below the common ancestor changes: the cost is that path (one step for
+    // an apply or an undo), not the depth of the history.
+    EventId a = head_, b = e;
+    while (depth_[a] > depth_[b]) a = events_[a].parent;
+    while (depth_[b] > depth_[a]) b = events_[b].parent;
+    while (a != b) a = events_[a].parent, b = events_[b].parent;
+    for (EventId x = e; x != a; x = events_[x].parent) lastVisitedChild_[events_[x].parent] = x;
+  }
   head_ = e;
-  rememberVisit(e);
+  headPathRemembered_ = true;
 }
 
 void History::rememberVisit(EventId child) {
+  // May point ancestors of head elsewhere: the next setHead walks its whole path.
+  headPathRemembered_ = false;
   // Every ancestor now redoes towards this state. No early exit: an ancestor further up
   // may point to another branch even where the nearer ones already point here.
   for (EventId x = child; events_.at(x).parent != kNone; x = events_[x].parent)

@@ -2,6 +2,7 @@ add_executable(kernel_tests
   adjacency_test.cpp
   delta_test.cpp
   document_test.cpp
+  history_test.cpp
   hex_tables_test.cpp
   invariants_test.cpp
   quality_test.cpp

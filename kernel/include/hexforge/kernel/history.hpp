@@ -67,6 +67,8 @@ class History {
   std::vector<EventId> lastVisitedChild_;
   std::vector<std::size_t> depth_;
   EventId head_ = kNone;
+  // True while every ancestor of head remembers the child towards head.
+  bool headPathRemembered_ = false;
 };
 
 }  // namespace hexforge::kernel
