@@ -97,5 +97,104 @@ TEST(RefinementTemplates, FaceRefinementUsesFourFacePointsAndFourInteriorPointsA
   }
 }
 
+// The lattice points a template puts on parent face f (corners included).
+std::set<LatticePoint> pointsOnFace(const RefinementTemplate& t, int f) {
+  std::set<LatticePoint> out;
+  int axis = 0, side = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 2; ++s)
+      if (lattice::kFaceOfAxisSide[a][s] == f) axis = a, side = s;
+  for (const auto& child : t.children)
+    for (const auto& p : child)
+      if (p[axis] == side * t.resolution) out.insert(p);
+  return out;
+}
+
+// The T pattern on the face of the parent containing the split edge from corner a to
+// corner b: the 4 face corners, the edge's 2 inner points, and 2 points two thirds of the
+// way across the face from the edge.
+std::set<LatticePoint> tPattern(int f, int a, int b) {
+  std::set<LatticePoint> out;
+  for (int c : hex::kFaceCorners[f]) out.insert({3 * hex::kCornerLattice[c][0], 3 * hex::kCornerLattice[c][1], 3 * hex::kCornerLattice[c][2]});
+  const auto& la = hex::kCornerLattice[a];
+  const auto& lb = hex::kCornerLattice[b];
+  // The face corner next to a that is not b gives the direction across the face.
+  int across = -1;
+  for (int c : hex::kFaceCorners[f])
+    if (c != a && c != b && hex::kEdgeIndex[a][c] >= 0) across = c;
+  const auto& lc = hex::kCornerLattice[across];
+  for (int t = 1; t <= 2; ++t)
+    for (int depth : {0, 2}) {
+      LatticePoint p;
+      for (int d = 0; d < 3; ++d) p[d] = 3 * la[d] + t * (lb[d] - la[d]) + depth * (lc[d] - la[d]);
+      out.insert(p);
+    }
+  return out;
+}
+
+TEST(TransitionTemplates, EdgeTemplateTilesItsParentUnderEveryRotation) {
+  EXPECT_EQ(kEdgeTransitionTemplate.children.size(), 5u);
+  for (const auto& r : kHexRotations) expectTiling(kEdgeTransitionTemplate, r);
+}
+
+TEST(TransitionTemplates, FaceTemplateTilesItsParentUnderEveryRotation) {
+  EXPECT_EQ(kFaceTransitionTemplate.children.size(), 13u);
+  for (const auto& r : kHexRotations) expectTiling(kFaceTransitionTemplate, r);
+}
+
+TEST(TransitionTemplates, EdgeTemplatePutsTheTOnBothFacesOfItsEdgeAndKeepsTheOthersWhole) {
+  const auto [a, b] = kEdgeTransitionCorners;
+  const auto byFace = unsharedFacesByParentFace(kEdgeTransitionTemplate, kHexRotations[0]);
+  for (int f = 0; f < 6; ++f) {
+    const bool onEdge = hex::kEdgeFaces[hex::kEdgeIndex[a][b]][0] == f || hex::kEdgeFaces[hex::kEdgeIndex[a][b]][1] == f;
+    EXPECT_EQ(byFace.at(f), onEdge ? 4 : 1) << "face " << f;
+    if (onEdge) {
+      EXPECT_EQ(pointsOnFace(kEdgeTransitionTemplate, f), tPattern(f, a, b)) << "face " << f;
+    } else {
+      EXPECT_EQ(pointsOnFace(kEdgeTransitionTemplate, f).size(), 4u) << "face " << f;
+    }
+  }
+}
+
+TEST(TransitionTemplates, FaceTemplateSplitsItsFace3x3PutsTheTOnItsSidesAndKeepsTheFarFaceWhole) {
+  const int split = kFaceTransitionFace;
+  const auto byFace = unsharedFacesByParentFace(kFaceTransitionTemplate, kHexRotations[0]);
+  EXPECT_EQ(byFace.at(split), 9);
+  EXPECT_EQ(pointsOnFace(kFaceTransitionTemplate, split).size(), 16u);
+  EXPECT_EQ(byFace.at(hex::kOppositeFace[split]), 1);
+  for (int f = 0; f < 6; ++f) {
+    if (f == split || f == hex::kOppositeFace[split]) continue;
+    // The side's split edge is the one it shares with the split face.
+    int e = hex::kFaceEdges[f][0];
+    for (int k : hex::kFaceEdges[f])
+      if (hex::kEdgeFaces[k][0] == split || hex::kEdgeFaces[k][1] == split) e = k;
+    EXPECT_EQ(byFace.at(f), 4) << "face " << f;
+    EXPECT_EQ(pointsOnFace(kFaceTransitionTemplate, f), tPattern(f, hex::kEdgeCorners[e][0], hex::kEdgeCorners[e][1]))
+        << "face " << f;
+  }
+}
+
+TEST(TransitionTemplates, EveryChildStaysPositiveInASkewedConvexParent) {
+  // Trilinear placement in a convex but far from cubic parent: no inverted child.
+  const std::array<Vec3, 8> parent = {Vec3(0, 0, 0),     Vec3(2, 0.2, 0),   Vec3(2.4, 1.6, 0.1), Vec3(-0.2, 1.1, 0),
+                                      Vec3(0.1, 0.1, 1), Vec3(1.7, 0.3, 1.3), Vec3(2.0, 1.4, 1.2), Vec3(0.0, 1.2, 0.9)};
+  for (const RefinementTemplate* t : {&kEdgeTransitionTemplate, &kFaceTransitionTemplate})
+    for (const auto& r : kHexRotations)
+      for (const auto& child : t->children) {
+        std::array<Vec3, 8> p;
+        for (int c = 0; c < 8; ++c) {
+          const auto l = r.apply(child[c], 3);
+          Vec3 x = Vec3::Zero();
+          for (int k = 0; k < 8; ++k) {
+            double w = 1;
+            for (int d = 0; d < 3; ++d) w *= hex::kCornerLattice[k][d] ? l[d] / 3.0 : 1 - l[d] / 3.0;
+            x += w * parent[k];
+          }
+          p[c] = x;
+        }
+        EXPECT_GT(kernel::scaledJacobian(p), 0.0) << t->name;
+      }
+}
+
 }  // namespace
 }  // namespace hexforge::operators
