@@ -14,12 +14,12 @@ endfunction()
 hexforge_operator_library(hexforge_ops_common
   common/face_geometry.cpp
   common/lattice_vertices.cpp
+  common/refine_hexes.cpp
 )
 
 hexforge_operator_library(hexforge_ops_refine
   refine/face_refine.cpp
   refine/refine3.cpp
-  refine/refine_hexes.cpp
   refine/register.cpp
   refine/subdivide2.cpp
 )
@@ -37,3 +37,13 @@ hexforge_operator_library(hexforge_ops_topology
 target_link_libraries(hexforge_ops_topology PUBLIC hexforge_ops_common)
 hexforge_add_plugin(topology topology/plugin.cpp)
 target_link_libraries(hexforge_plugin_topology PRIVATE hexforge_ops_topology)
+
+hexforge_operator_library(hexforge_ops_conform
+  conform/make_conforming.cpp
+  conform/refined_region.cpp
+  conform/register.cpp
+  conform/transition_plan.cpp
+)
+target_link_libraries(hexforge_ops_conform PUBLIC hexforge_ops_common)
+hexforge_add_plugin(conform conform/plugin.cpp)
+target_link_libraries(hexforge_plugin_conform PRIVATE hexforge_ops_conform)

@@ -1,6 +1,7 @@
 #include "common/lattice_vertices.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/mesh.hpp"
@@ -71,9 +72,19 @@ LatticePoint pointFrom(int a, int b, int s, int c, int t, int n) {
 
 }  // namespace
 
-LatticeVertices::LatticeVertices(kernel::Transaction& tx, int resolution, std::vector<HexId> hexes)
+PointIndex::Key PointIndex::key(const Vec3& p) {
+  Key k;
+  std::memcpy(&k.x, &p.x(), 8);
+  std::memcpy(&k.y, &p.y(), 8);
+  std::memcpy(&k.z, &p.z(), 8);
+  return k;
+}
+
+LatticeVertices::LatticeVertices(kernel::Transaction& tx, int resolution, std::vector<HexId> hexes,
+                                 const PointIndex* known)
     : tx_(tx),
       mesh_(tx.mesh()),
+      known_(known),
       n_(resolution),
       cube_(std::size_t(resolution + 1) * (resolution + 1) * (resolution + 1)),
       hexes_(std::move(hexes)) {
@@ -214,6 +225,8 @@ VertexId LatticeVertices::interiorPoint(std::uint32_t slot, const LatticePoint& 
 }
 
 VertexId LatticeVertices::existingVertexAt(const Vec3& position, std::span<const VertexId> near) const {
+  if (known_)
+    if (const VertexId v = known_->find(position); v != kNone && mesh_.isVertexLive(v)) return v;
   VertexId found = kNone;
   for (VertexId v : near)
     mesh_.forEachCorner(v, [&](HexId other, int) {

@@ -29,10 +29,43 @@
 
 namespace hexforge::operators {
 
+// Live vertices by exact position, for lattice points on faces and edges whose earlier
+// refinement is deeper than one level: a point created by a grandchild's neighbour is not
+// in the star of the face corners, but it sits at the same bits (see above), so a lookup by
+// position finds it. Filled by the caller (make-conforming) from the refined region.
+class PointIndex {
+ public:
+  void add(const kernel::Vec3& p, kernel::VertexId v) { points_.emplace(key(p), v); }
+  kernel::VertexId find(const kernel::Vec3& p) const {
+    const auto it = points_.find(key(p));
+    return it == points_.end() ? kernel::kNone : it->second;
+  }
+  std::size_t size() const { return points_.size(); }
+
+ private:
+  struct Key {
+    std::uint64_t x, y, z;
+    friend bool operator==(const Key&, const Key&) = default;
+  };
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
+      h ^= k.y + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+      h ^= k.z + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+      return std::size_t(h);
+    }
+  };
+  static Key key(const kernel::Vec3& p);
+  std::unordered_map<Key, kernel::VertexId, Hash> points_;
+};
+
 class LatticeVertices {
  public:
-  // `hexes`: the live hexes being refined, ascending, without duplicates.
-  LatticeVertices(kernel::Transaction& tx, int resolution, std::vector<kernel::HexId> hexes);
+  // `hexes`: the live hexes being refined, ascending, without duplicates. `known`: an
+  // optional index of existing vertices tried before creating a point on an exposed edge
+  // or face.
+  LatticeVertices(kernel::Transaction& tx, int resolution, std::vector<kernel::HexId> hexes,
+                  const PointIndex* known = nullptr);
 
   // The vertex at lattice point p of the slot-th hex, created on first use.
   kernel::VertexId at(std::uint32_t slot, const LatticePoint& p);
@@ -59,6 +92,7 @@ class LatticeVertices {
 
   kernel::Transaction& tx_;
   const kernel::Mesh& mesh_;
+  const PointIndex* known_;
   int n_;
   std::size_t cube_;  // (n+1)^3 points per hex
   std::vector<kernel::HexId> hexes_;

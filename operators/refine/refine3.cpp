@@ -1,6 +1,6 @@
 #include "common/labels.hpp"
 #include "hexforge/kernel/mesh.hpp"
-#include "refine/refine_hexes.hpp"
+#include "common/refine_hexes.hpp"
 #include "refine/refine_operators.hpp"
 
 namespace hexforge::operators {

@@ -4,6 +4,7 @@ add_executable(operator_tests
   face_refine_test.cpp
   fig2_prisms_test.cpp
   hex_rotations_test.cpp
+  make_conforming_test.cpp
   plugin_modules_test.cpp
   random_edits_test.cpp
   refine3_test.cpp
@@ -11,12 +12,13 @@ add_executable(operator_tests
   remove_test.cpp
   subdivide2_test.cpp
 )
-target_link_libraries(operator_tests PRIVATE hexforge_ops_refine hexforge_ops_topology hexforge_storage hexforge_plugins
+target_link_libraries(operator_tests PRIVATE hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform hexforge_storage hexforge_plugins
                       GTest::gtest_main)
 target_include_directories(operator_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(operator_tests PRIVATE
   HEXFORGE_MODELS_DIR="${HEXFORGE_SHARED_MODELS}"
   HEXFORGE_REFINE_MODULE="$<TARGET_FILE:hexforge_plugin_refine>"
-  HEXFORGE_TOPOLOGY_MODULE="$<TARGET_FILE:hexforge_plugin_topology>")
-add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology)
+  HEXFORGE_TOPOLOGY_MODULE="$<TARGET_FILE:hexforge_plugin_topology>"
+  HEXFORGE_CONFORM_MODULE="$<TARGET_FILE:hexforge_plugin_conform>")
+add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology hexforge_plugin_conform)
 gtest_discover_tests(operator_tests DISCOVERY_MODE PRE_TEST)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/hex_rotations.hpp"
+#include "common/lattice_vertices.hpp"
 #include "common/refinement_templates.hpp"
 #include "hexforge/kernel/progress.hpp"
 #include "hexforge/kernel/transaction.hpp"
@@ -15,14 +16,19 @@ namespace hexforge::operators {
 
 struct RefineJob {
   kernel::HexId hex;
-  const HexRotation* rotation;  // template frame -> hex frame
+  const HexRotation* rotation;        // template frame -> hex frame
+  const RefinementTemplate* pattern = nullptr;  // nullptr: the call's template
 };
 
 // `jobs`: distinct live hexes in ascending id order (ids of new elements follow that
 // order, so the result depends only on the state and the selection). Records one DAG
-// node of kind `kind` per job: the parent in, its children out.
-void refineHexes(kernel::Transaction& tx, const kernel::Progress& progress, const RefinementTemplate& tpl,
-                 const std::vector<RefineJob>& jobs, const std::string& kind);
+// node of kind `kind` per job: the parent in, its children out. Jobs may carry their own
+// template (make-conforming mixes them); all must share `tpl`'s resolution. `known`:
+// vertices already in the mesh, by exact position, that new lattice points reuse (see
+// lattice_vertices.hpp). Returns the children of each job, in job order.
+std::vector<std::vector<kernel::HexId>> refineHexes(kernel::Transaction& tx, const kernel::Progress& progress,
+                                                    const RefinementTemplate& tpl, const std::vector<RefineJob>& jobs,
+                                                    const std::string& kind, const PointIndex* known = nullptr);
 
 // Ascending, distinct: the order refineHexes wants.
 std::vector<kernel::HexId> sortedUnique(std::vector<kernel::HexId> hexes);

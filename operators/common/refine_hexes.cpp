@@ -1,6 +1,7 @@
-#include "refine/refine_hexes.hpp"
+#include "common/refine_hexes.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "common/lattice_vertices.hpp"
 #include "hexforge/kernel/mesh.hpp"
@@ -20,8 +21,12 @@ std::vector<HexId> sortedUnique(std::vector<HexId> hexes) {
   return hexes;
 }
 
-void refineHexes(kernel::Transaction& tx, const kernel::Progress& progress, const RefinementTemplate& tpl,
-                          const std::vector<RefineJob>& jobs, const std::string& kind) {
+std::vector<std::vector<HexId>> refineHexes(kernel::Transaction& tx, const kernel::Progress& progress,
+                                            const RefinementTemplate& tpl, const std::vector<RefineJob>& jobs,
+                                            const std::string& kind, const PointIndex* known) {
+  const auto patternOf = [&](const RefineJob& j) -> const RefinementTemplate& { return j.pattern ? *j.pattern : tpl; };
+  for (const RefineJob& j : jobs)
+    if (patternOf(j).resolution != tpl.resolution) throw std::logic_error("refineHexes: templates of different resolution");
   std::vector<HexId> hexes;
   hexes.reserve(jobs.size());
   for (const RefineJob& j : jobs) hexes.push_back(j.hex);
@@ -31,7 +36,7 @@ void refineHexes(kernel::Transaction& tx, const kernel::Progress& progress, cons
   const double m = tpl.resolution - 1;
   const double pointsPerHex = 1.1 * (m * m * m + 3 * m * m + 3 * m);
   tx.reserve(std::size_t(double(jobs.size()) * pointsPerHex), jobs.size() * tpl.children.size());
-  LatticeVertices lattice(tx, tpl.resolution, std::move(hexes));
+  LatticeVertices lattice(tx, tpl.resolution, std::move(hexes), known);
   const int n = tpl.resolution;
 
   // 1. Every point the children need, while the adjacency is still the parents'.
@@ -40,26 +45,29 @@ void refineHexes(kernel::Transaction& tx, const kernel::Progress& progress, cons
       progress.checkpoint();
       progress.report(0.5 * double(slot) / double(jobs.size()), "placing vertices");
     }
-    for (const ChildCorners& child : tpl.children)
+    for (const ChildCorners& child : patternOf(jobs[slot]).children)
       for (const LatticePoint& p : child) lattice.at(slot, jobs[slot].rotation->apply(p, n));
   }
   // 2. Parents out before the children take their faces.
   for (const RefineJob& j : jobs) tx.removeHex(j.hex);
   // 3. Children in, one DAG node per parent.
+  std::vector<std::vector<HexId>> out(jobs.size());
   for (std::uint32_t slot = 0; slot < jobs.size(); ++slot) {
     if (slot % kCheckpointEvery == 0) {
       progress.checkpoint();
       progress.report(0.5 + 0.5 * double(slot) / double(jobs.size()), "adding hexes");
     }
     std::vector<HexId> children;
-    children.reserve(tpl.children.size());
-    for (const ChildCorners& child : tpl.children) {
+    children.reserve(patternOf(jobs[slot]).children.size());
+    for (const ChildCorners& child : patternOf(jobs[slot]).children) {
       HexVertices hv;
       for (int c = 0; c < 8; ++c) hv[c] = lattice.known(slot, jobs[slot].rotation->apply(child[c], n));
       children.push_back(tx.addHex(hv));
     }
+    out[slot] = children;
     tx.addOperation(kind, {jobs[slot].hex}, std::move(children));
   }
+  return out;
 }
 
 }  // namespace hexforge::operators

@@ -1,0 +1,184 @@
+// Make conforming (HexBox §3.1.1): decide every hex around the refined region
+// (transition_plan.hpp), 3×3×3-refine those no template fits, decide their neighbours
+// again, and repeat until only template cases remain; then install all templates at once,
+// so the T points of faces shared by two templates are created once. A hex is only
+// refined when a neighbour is finer than it, so the rounds end; a bound guards them anyway.
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "common/hex_rotations.hpp"
+#include "common/labels.hpp"
+#include "common/refine_hexes.hpp"
+#include "conform/conform_operators.hpp"
+#include "conform/transition_plan.hpp"
+#include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/mesh.hpp"
+#include "hexforge/kernel/quality.hpp"
+
+namespace hexforge::operators {
+
+using namespace kernel;
+using conform::Action;
+using conform::HexPlan;
+using conform::RefinedRegion;
+
+namespace {
+
+const std::string kKind = "core.make-conforming";
+constexpr int kMaxRounds = 256;
+
+const HexRotation& rotationTakingEdge(int a, int b) {
+  const auto [ra, rb] = kEdgeTransitionCorners;
+  for (const HexRotation& r : kHexRotations)
+    if ((r.corner[ra] == a && r.corner[rb] == b) || (r.corner[ra] == b && r.corner[rb] == a)) return r;
+  throw std::logic_error("make-conforming: no rotation takes the reference edge to " + std::to_string(a) + "-" +
+                         std::to_string(b));
+}
+
+void addStar(const Mesh& mesh, VertexId v, std::set<HexId>& out) {
+  mesh.forEachCorner(v, [&](HexId h, int) { out.insert(h); });
+}
+
+void addParentNeighbourhood(const Mesh& mesh, HexId parent, std::set<HexId>& out) {
+  for (VertexId v : mesh.vertices(parent)) addStar(mesh, v, out);
+}
+
+void indexVertices(const Mesh& mesh, HexId h, PointIndex& points) {
+  for (VertexId v : mesh.vertices(h)) points.add(mesh.position(v), v);
+}
+
+}  // namespace
+
+const OperatorDeclaration& MakeConforming::declaration() const {
+  static const OperatorDeclaration d{
+      kKind,
+      "Make conforming",
+      "Removes every hanging vertex left by Refine 3×3×3 and Face refine since the last Make conforming: hexes next "
+      "to one refined edge or one refined face get a transition template (5 or 13 hexes), a hex facing a face-refined "
+      "hex is face-refined too, and hexes no template fits (two refined faces, a concave corner, more than one level "
+      "of difference) are refined 3×3×3 and their neighbours decided again. One step in the history.",
+      {},
+      kSelectNothing,
+      false};
+  return d;
+}
+
+OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) const {
+  const Mesh& mesh = tx.mesh();
+  RefinedRegion region(mesh, input.dag, kKind);
+  const auto nothingToDo = [] {
+    return KernelError(
+        "core.make-conforming: nothing to do — no vertex hangs next to the refinements since the last Make "
+        "conforming; the mesh is unchanged");
+  };
+  if (region.parents().empty()) throw nothingToDo();
+
+  PointIndex points;
+  std::set<HexId> affected;
+  for (const auto& p : region.parents()) {
+    addParentNeighbourhood(mesh, p.hex, affected);
+    for (HexId c : p.children)
+      if (mesh.isLive(c)) indexVertices(mesh, c, points);
+  }
+
+  std::map<HexId, HexPlan> plans;
+  std::size_t refined = 0;
+  for (int round = 0;; ++round) {
+    input.progress.checkpoint();
+    input.progress.report(std::min(0.9, 0.1 * round), "deciding transitions");
+    for (HexId h : affected) {
+      if (!mesh.isLive(h)) {
+        plans.erase(h);
+        continue;
+      }
+      HexPlan plan = conform::planHex(mesh, region, h);
+      if (plan.action == Action::Refuse) throw KernelError(plan.reason);
+      if (plan.action == Action::None) plans.erase(h);
+      else plans[h] = std::move(plan);
+    }
+    int urgency = -1;
+    for (const auto& [h, plan] : plans)
+      if (plan.action == Action::Refine) urgency = std::max(urgency, plan.urgency);
+    std::vector<RefineJob> jobs;
+    for (const auto& [h, plan] : plans)
+      if (plan.action == Action::Refine && plan.urgency == urgency) jobs.push_back({h, &kHexRotations[0]});
+    if (jobs.empty()) break;
+    if (round == kMaxRounds)
+      throw KernelError("core.make-conforming: the refinement did not settle after " + std::to_string(kMaxRounds) +
+                        " rounds (" + std::to_string(refined) + " hexes refined); the mesh is unchanged");
+    const auto children = refineHexes(tx, input.progress, kRefine3Template, jobs, kKind, &points);
+    refined += jobs.size();
+    affected.clear();
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const HexId r = jobs[i].hex;
+      plans.erase(r);
+      // A refined child changes what its parent's other neighbours see (one level more).
+      if (const std::uint32_t p = region.parentOfChild(r); p != kNone)
+        addParentNeighbourhood(mesh, region.parents()[p].hex, affected);
+      region.addPassRefinement(r, children[i]);
+      addParentNeighbourhood(mesh, r, affected);
+      for (HexId c : children[i]) {
+        affected.insert(c);
+        indexVertices(mesh, c, points);
+      }
+    }
+  }
+
+  std::vector<RefineJob> templates;
+  std::size_t edgeCount = 0, faceCount = 0, faceRefineCount = 0;
+  for (const auto& [h, plan] : plans) {
+    switch (plan.action) {
+      case Action::EdgeTransition: {
+        const auto& e = hex::kEdgeCorners[plan.local];
+        templates.push_back({h, &rotationTakingEdge(e[0], e[1]), &kEdgeTransitionTemplate});
+        ++edgeCount;
+        break;
+      }
+      case Action::FaceTransition:
+        templates.push_back({h, &rotationTakingFace(kFaceTransitionFace, plan.local), &kFaceTransitionTemplate});
+        ++faceCount;
+        break;
+      case Action::FaceRefine:
+        templates.push_back({h, &rotationTakingFace(kFaceRefineFace, plan.local), &kFaceRefineTemplate});
+        ++faceRefineCount;
+        break;
+      default:
+        throw std::logic_error("make-conforming: hex " + std::to_string(h) + " left undecided");
+    }
+  }
+  if (templates.empty() && refined == 0) throw nothingToDo();
+
+  const auto children = refineHexes(tx, input.progress, kFaceTransitionTemplate, templates, kKind, &points);
+  double minQuality = 1;
+  for (std::size_t i = 0; i < templates.size(); ++i)
+    for (HexId c : children[i]) {
+      const double q = scaledJacobian(mesh, c);
+      if (!(q > 0))
+        throw KernelError("core.make-conforming: the transition for hex " + std::to_string(templates[i].hex) +
+                          " would invert a hex (scaled Jacobian " + std::to_string(q) +
+                          "): the hex is too far from convex; smooth or reshape it first. The mesh is unchanged");
+      minQuality = std::min(minQuality, q);
+    }
+
+  // Nothing may be left hanging while the pass reports success.
+  std::set<HexId> around;
+  for (const auto& p : region.parents()) addParentNeighbourhood(mesh, p.hex, around);
+  for (HexId h : around)
+    if (conform::planHex(mesh, region, h).action != Action::None)
+      throw std::logic_error("make-conforming: hex " + std::to_string(h) + " still next to a refinement after the pass");
+
+  std::string label = "Make conforming: " + count(edgeCount, "edge", "edge") + ", " + count(faceCount, "face", "face") +
+                      (faceRefineCount ? ", " + count(faceRefineCount, "face-refine", "face-refine") : std::string()) +
+                      " transitions";
+  if (refined) label += ", " + count(refined, "hex", "hexes") + " refined 3×3×3";
+  if (!templates.empty()) {
+    char q[32];
+    std::snprintf(q, sizeof q, "%.3f", minQuality);
+    label += " (min scaled Jacobian " + std::string(q) + ")";
+  }
+  return {label};
+}
+
+}  // namespace hexforge::operators

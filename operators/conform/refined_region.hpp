@@ -1,0 +1,72 @@
+#pragma once
+// The refinements make-conforming has to answer for: every hex split by core.refine3 or
+// core.face-refine since the last Make conforming (read off the DAG of the state, newest
+// first, stopping at the previous pass: a committed pass leaves nothing non-conforming
+// behind it), plus the hexes the running pass refines itself. Faces and edges of these
+// parents are indexed by vertex ids, so a live hex finds every refined parent it shares a
+// face or an edge with in 18 hash lookups — the cost follows the refined region, never
+// the mesh or the history before the last pass.
+
+#include <array>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "hexforge/kernel/dag.hpp"
+#include "hexforge/kernel/mesh.hpp"
+
+namespace hexforge::operators::conform {
+
+enum class ParentKind { Grid3, FaceSplit };
+
+struct RefinedParent {
+  kernel::HexId hex;                   // dead now; its vertex list is kept by the mesh
+  ParentKind kind;
+  int splitFace = -1;                  // FaceSplit: the local face that was split into 5
+  std::vector<kernel::HexId> children;  // in template order
+};
+
+// A face or edge of a refined parent shared with a live hex.
+struct Relation {
+  std::uint32_t parent;  // index into RefinedRegion::parents()
+  int local;             // the parent's local face or edge
+};
+
+class RefinedRegion {
+ public:
+  // The refinements since the last pass of `passKind`, from the DAG of the mesh's state.
+  RefinedRegion(const kernel::Mesh& mesh, const kernel::Dag& dag, const std::string& passKind);
+
+  // A hex this pass 3-refines: its children in kGrid3Children order.
+  void addPassRefinement(kernel::HexId parent, std::vector<kernel::HexId> children);
+
+  const std::vector<RefinedParent>& parents() const { return parents_; }
+  // The refined parent that produced h, or kNone.
+  std::uint32_t parentOfChild(kernel::HexId h) const;
+  // Was this dead hex split again (by a refinement in the DAG or by this pass)?
+  bool wasRefined(kernel::HexId h) const;
+
+  // Parents sharing (by vertex ids) local face f / edge e of live hex h.
+  const Relation* faceRelation(kernel::HexId h, int f) const;
+  void edgeRelations(kernel::HexId h, int e, std::vector<Relation>& out) const;
+
+ private:
+  using FaceKey = std::array<kernel::VertexId, 4>;
+  using EdgeKey = std::uint64_t;
+  struct FaceHash {
+    std::size_t operator()(const FaceKey& k) const;
+  };
+  void index(std::uint32_t p);
+  static FaceKey faceKey(const kernel::HexVertices& hv, int f);
+  static EdgeKey edgeKey(kernel::VertexId a, kernel::VertexId b);
+
+  const kernel::Mesh& mesh_;
+  const kernel::Dag& dag_;
+  std::vector<RefinedParent> parents_;
+  std::unordered_map<kernel::HexId, std::uint32_t> parentOfChild_;
+  std::unordered_set<kernel::HexId> refinedByPass_;
+  std::unordered_map<FaceKey, Relation, FaceHash> faces_;
+  std::unordered_multimap<EdgeKey, Relation> edges_;
+};
+
+}  // namespace hexforge::operators::conform

@@ -1,0 +1,123 @@
+#include "conform/transition_plan.hpp"
+
+#include <bitset>
+#include <vector>
+
+#include "common/labels.hpp"
+#include "common/lattice.hpp"
+#include "hexforge/kernel/hex_tables.hpp"
+
+namespace hexforge::operators::conform {
+
+using kernel::HexId;
+namespace hex = kernel::hex;
+
+namespace {
+
+// How the children of a parent that touch one of its faces or edges are doing.
+struct Touching {
+  int live = 0;
+  bool refinedAgain = false;  // at least one was split again: more than one level deeper
+  bool active() const { return live > 0 || refinedAgain; }  // all removed: nothing hangs
+};
+
+void account(const kernel::Mesh& mesh, const RefinedRegion& region, HexId child, Touching& t) {
+  if (mesh.isLive(child)) ++t.live;
+  else if (region.wasRefined(child)) t.refinedAgain = true;
+}
+
+// Children of a 3×3×3 parent (kGrid3Children order: x fastest) on its face f or edge e.
+Touching touchingFace(const kernel::Mesh& mesh, const RefinedRegion& region, const RefinedParent& p, int f) {
+  int axis = 0, side = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 2; ++s)
+      if (lattice::kFaceOfAxisSide[a][s] == f) axis = a, side = s;
+  Touching t;
+  for (int k = 0; k < 27; ++k) {
+    const int cell[3] = {k % 3, (k / 3) % 3, k / 9};
+    if (cell[axis] == 2 * side) account(mesh, region, p.children[k], t);
+  }
+  return t;
+}
+
+Touching touchingEdge(const kernel::Mesh& mesh, const RefinedRegion& region, const RefinedParent& p, int e) {
+  const auto& a = hex::kCornerLattice[hex::kEdgeCorners[e][0]];
+  const auto& b = hex::kCornerLattice[hex::kEdgeCorners[e][1]];
+  Touching t;
+  for (int k = 0; k < 27; ++k) {
+    const int cell[3] = {k % 3, (k / 3) % 3, k / 9};
+    bool on = true;
+    for (int d = 0; d < 3; ++d)
+      if (a[d] == b[d]) on = on && cell[d] == 2 * a[d];
+    if (on) account(mesh, region, p.children[k], t);
+  }
+  return t;
+}
+
+std::string faceLabel(HexId h, int f) { return faceName({h, std::uint8_t(f)}); }
+
+}  // namespace
+
+HexPlan planHex(const kernel::Mesh& mesh, const RefinedRegion& region, HexId h) {
+  std::vector<int> gridFaces, splitFaces;
+  std::bitset<12> splitEdges;
+  bool deeper = false;
+  for (int f = 0; f < hex::kFaces; ++f) {
+    const Relation* rel = region.faceRelation(h, f);
+    if (!rel) continue;
+    const RefinedParent& p = region.parents()[rel->parent];
+    if (p.kind == ParentKind::Grid3) {
+      const Touching t = touchingFace(mesh, region, p, rel->local);
+      if (!t.active()) continue;
+      gridFaces.push_back(f);
+      deeper = deeper || t.refinedAgain;
+      for (int e : hex::kFaceEdges[f]) splitEdges.set(e);
+    } else {
+      Touching t;
+      for (std::size_t k = 0; k < p.children.size(); ++k)
+        if (k != 1) account(mesh, region, p.children[k], t);  // child 1 keeps the far face
+      if (t.refinedAgain)
+        return {Action::Refuse, f, 0,
+                "core.make-conforming: the face-refined hex across face " + faceLabel(h, f) +
+                    " was refined again next to it; no template conforms that — undo that refinement, or refine hex " +
+                    std::to_string(h) + " and its face-refined neighbour 3×3×3 instead"};
+      if (t.active()) splitFaces.push_back(f);
+    }
+  }
+  std::vector<Relation> rels;
+  for (int e = 0; e < hex::kEdges; ++e) {
+    rels.clear();
+    region.edgeRelations(h, e, rels);
+    for (const Relation& rel : rels) {
+      const Touching t = touchingEdge(mesh, region, region.parents()[rel.parent], rel.local);
+      if (!t.active()) continue;
+      splitEdges.set(e);
+      deeper = deeper || t.refinedAgain;
+    }
+  }
+
+  if (!splitFaces.empty()) {
+    if (splitFaces.size() == 1 && gridFaces.empty() && splitEdges.none()) return {Action::FaceRefine, splitFaces[0], 0, {}};
+    return {Action::Refuse, splitFaces[0], 0,
+            "core.make-conforming: hex " + std::to_string(h) + " faces a face-refined hex across face " +
+                faceLabel(h, splitFaces[0]) +
+                " and other refinements at once; no template conforms both — undo one of them (a face-refined "
+                "interface is conformed by face-refining its other side, which needs nothing else refined there)"};
+  }
+  if (gridFaces.empty() && splitEdges.none()) return {};
+  if (deeper) return {Action::Refine, -1, 3, {}};
+  if (gridFaces.size() >= 2) return {Action::Refine, -1, 2, {}};
+  if (gridFaces.size() == 1) {
+    std::bitset<12> own;
+    for (int e : hex::kFaceEdges[gridFaces[0]]) own.set(e);
+    if (splitEdges == own) return {Action::FaceTransition, gridFaces[0], 0, {}};
+    return {Action::Refine, -1, 1, {}};
+  }
+  if (splitEdges.count() == 1) {
+    for (int e = 0; e < hex::kEdges; ++e)
+      if (splitEdges.test(e)) return {Action::EdgeTransition, e, 0, {}};
+  }
+  return {Action::Refine, -1, 0, {}};
+}
+
+}  // namespace hexforge::operators::conform
