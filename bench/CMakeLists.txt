@@ -2,6 +2,7 @@
 # are read by people and copied into README's performance table; CI only smoke-runs --quick.
 add_executable(hexforge-bench
   main.cpp
+  conform_benchmarks.cpp
   document_benchmarks.cpp
   harness.cpp
   kernel_benchmarks.cpp
@@ -11,5 +12,5 @@ add_executable(hexforge-bench
 # The document benchmarks drive the kernel with the tests' tiny operators, so their
 # figures measure the document and the project file, not an operator's algorithm.
 target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
-target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_refine hexforge_ops_topology)
+target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform)
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -49,6 +49,8 @@ void checkHex(const Mesh& mesh, HexId h, const InvariantOptions& options, std::v
   mesh.forEachCorner(hv[0], [&](HexId other, int) {
     if (other == h || duplicate) return;
     auto s = mesh.vertices(other);
+    // Cheap reject before sorting: a duplicate also has the corner opposite hv[0].
+    if (std::find(s.begin(), s.end(), hv[6]) == s.end()) return;
     std::sort(s.begin(), s.end());
     if (s == sorted) {
       out.push_back(hexName(h) + ": same vertices as hex " + std::to_string(other));

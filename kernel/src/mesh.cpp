@@ -186,7 +186,14 @@ FaceHandle Mesh::findPartner(HexId h, int f, bool* overfull) const {
   for (std::uint32_t c = starHead_[quad[0]]; c != kNone; c = cornerNext_[c >> 3][c & 7]) {
     const HexId other = c >> 3;
     if (other == h) continue;
+    const auto& ov = hexVertices_[other];
     for (int g : hex::kCornerFaces[c & 7]) {
+      // Cheap reject first: a partner face has quad[0] at this corner, so the corner
+      // diagonally across must hold quad[2] (most candidates fail here).
+      const auto& fc = hex::kFaceCorners[g];
+      int k = 0;
+      while (fc[k] != int(c & 7)) ++k;
+      if (ov[fc[(k + 2) & 3]] != quad[2]) continue;
       if (!sameQuad(quad, faceVertices({other, std::uint8_t(g)}))) continue;
       if (faceNeighbor_[other][g] != kNone || partner != kNone) {
         if (overfull) {

@@ -24,6 +24,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/flat_hash_map.hpp"
 #include "common/lattice.hpp"
 #include "hexforge/kernel/transaction.hpp"
 
@@ -35,10 +36,11 @@ namespace hexforge::operators {
 // position finds it. Filled by the caller (make-conforming) from the refined region.
 class PointIndex {
  public:
-  void add(const kernel::Vec3& p, kernel::VertexId v) { points_.emplace(key(p), v); }
+  void reserve(std::size_t n) { points_.reserve(n); }
+  void add(const kernel::Vec3& p, kernel::VertexId v) { points_.insert(key(p), v); }
   kernel::VertexId find(const kernel::Vec3& p) const {
-    const auto it = points_.find(key(p));
-    return it == points_.end() ? kernel::kNone : it->second;
+    const kernel::VertexId* v = points_.find(key(p));
+    return v ? *v : kernel::kNone;
   }
   std::size_t size() const { return points_.size(); }
 
@@ -50,13 +52,14 @@ class PointIndex {
   struct Hash {
     std::size_t operator()(const Key& k) const {
       std::uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
-      h ^= k.y + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-      h ^= k.z + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-      return std::size_t(h);
+      h ^= (k.y + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2)) * 0xBF58476D1CE4E5B9ull;
+      h ^= (k.z + 0x94D049BB133111EBull + (h << 6) + (h >> 2)) * 0x94D049BB133111EBull;
+      return std::size_t(h ^ (h >> 31));
     }
   };
   static Key key(const kernel::Vec3& p);
-  std::unordered_map<Key, kernel::VertexId, Hash> points_;
+  // No finite position has all-ones bits (that is a NaN), so it marks empty slots.
+  FlatHashMap<Key, kernel::VertexId, Hash> points_{Key{~0ull, ~0ull, ~0ull}};
 };
 
 class LatticeVertices {

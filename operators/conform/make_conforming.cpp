@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 
 #include "common/hex_rotations.hpp"
 #include "common/labels.hpp"
@@ -37,12 +36,31 @@ const HexRotation& rotationTakingEdge(int a, int b) {
                          std::to_string(b));
 }
 
-void addStar(const Mesh& mesh, VertexId v, std::set<HexId>& out) {
-  mesh.forEachCorner(v, [&](HexId h, int) { out.insert(h); });
+// Hexes to decide (again), collected with repeats and made ascending and distinct once.
+using HexList = std::vector<HexId>;
+
+// The live hexes sharing at least an edge with `parent` (the only ones a refined parent
+// can hang vertices on): at each corner of the parent, the hexes of its star with an edge
+// to one of the corner's three neighbours in the parent.
+void addParentNeighbourhood(const Mesh& mesh, HexId parent, HexList& out) {
+  const auto& pv = mesh.vertices(parent);
+  for (int pc = 0; pc < hex::kCorners; ++pc) {
+    const auto& frame = hex::kCornerFrame[pc];
+    const VertexId w0 = pv[frame[0]], w1 = pv[frame[1]], w2 = pv[frame[2]];
+    mesh.forEachCorner(pv[pc], [&](HexId h, int c) {
+      const auto& hv = mesh.vertices(h);
+      for (int n : hex::kCornerFrame[c])
+        if (hv[n] == w0 || hv[n] == w1 || hv[n] == w2) {
+          out.push_back(h);
+          return;
+        }
+    });
+  }
 }
 
-void addParentNeighbourhood(const Mesh& mesh, HexId parent, std::set<HexId>& out) {
-  for (VertexId v : mesh.vertices(parent)) addStar(mesh, v, out);
+void makeDistinct(HexList& hexes) {
+  std::sort(hexes.begin(), hexes.end());
+  hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
 }
 
 void indexVertices(const Mesh& mesh, HexId h, PointIndex& points) {
@@ -76,7 +94,10 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   if (region.parents().empty()) throw nothingToDo();
 
   PointIndex points;
-  std::set<HexId> affected;
+  HexList affected;
+  std::size_t childCount = 0;
+  for (const auto& p : region.parents()) childCount += p.children.size();
+  points.reserve(4 * childCount);  // about half of 8 corners per child are distinct
   for (const auto& p : region.parents()) {
     addParentNeighbourhood(mesh, p.hex, affected);
     for (HexId c : p.children)
@@ -88,6 +109,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   for (int round = 0;; ++round) {
     input.progress.checkpoint();
     input.progress.report(std::min(0.9, 0.1 * round), "deciding transitions");
+    makeDistinct(affected);
     for (HexId h : affected) {
       if (!mesh.isLive(h)) {
         plans.erase(h);
@@ -120,7 +142,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
       region.addPassRefinement(r, children[i]);
       addParentNeighbourhood(mesh, r, affected);
       for (HexId c : children[i]) {
-        affected.insert(c);
+        affected.push_back(c);
         indexVertices(mesh, c, points);
       }
     }
@@ -163,8 +185,9 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
     }
 
   // Nothing may be left hanging while the pass reports success.
-  std::set<HexId> around;
+  HexList around;
   for (const auto& p : region.parents()) addParentNeighbourhood(mesh, p.hex, around);
+  makeDistinct(around);
   for (HexId h : around)
     if (conform::planHex(mesh, region, h).action != Action::None)
       throw std::logic_error("make-conforming: hex " + std::to_string(h) + " still next to a refinement after the pass");

@@ -35,7 +35,7 @@ RefinedRegion::EdgeKey RefinedRegion::edgeKey(VertexId a, VertexId b) {
 }
 
 RefinedRegion::RefinedRegion(const kernel::Mesh& mesh, const kernel::Dag& dag, const std::string& passKind)
-    : mesh_(mesh), dag_(dag) {
+    : mesh_(mesh) {
   // Newest first; oldest first once collected, so parent indices follow history.
   std::vector<kernel::OperationId> ops;
   for (kernel::OperationId op = kernel::OperationId(dag.operationCount()); op-- > 0;) {
@@ -66,50 +66,50 @@ RefinedRegion::RefinedRegion(const kernel::Mesh& mesh, const kernel::Dag& dag, c
 }
 
 void RefinedRegion::addPassRefinement(HexId parent, std::vector<HexId> children) {
-  refinedByPass_.insert(parent);
   parents_.push_back({parent, ParentKind::Grid3, -1, std::move(children)});
   index(std::uint32_t(parents_.size() - 1));
 }
 
 void RefinedRegion::index(std::uint32_t p) {
   const RefinedParent& parent = parents_[p];
-  for (HexId c : parent.children) parentOfChild_[c] = p;
+  isParent_.insert(parent.hex, true);
+  for (HexId c : parent.children) parentOfChild_.insert(c, p);
   const auto& hv = mesh_.vertices(parent.hex);
   if (parent.kind == ParentKind::FaceSplit) {
-    faces_[faceKey(hv, parent.splitFace)] = {p, parent.splitFace};
+    faces_.insert(faceKey(hv, parent.splitFace), {p, parent.splitFace});
     return;
   }
-  for (int f = 0; f < hex::kFaces; ++f) faces_[faceKey(hv, f)] = {p, f};
-  for (int e = 0; e < hex::kEdges; ++e)
-    edges_.emplace(edgeKey(hv[hex::kEdgeCorners[e][0]], hv[hex::kEdgeCorners[e][1]]), Relation{p, e});
+  for (int f = 0; f < hex::kFaces; ++f) faces_.insert(faceKey(hv, f), {p, f});
+  for (int e = 0; e < hex::kEdges; ++e) {
+    const EdgeKey key = edgeKey(hv[hex::kEdgeCorners[e][0]], hv[hex::kEdgeCorners[e][1]]);
+    const std::uint32_t* head = edgeChains_.find(key);
+    edgeLinks_.push_back({{p, e}, head ? *head : kNone});
+    edgeChains_.insert(key, std::uint32_t(edgeLinks_.size() - 1));
+  }
 }
 
 std::uint32_t RefinedRegion::parentOfChild(HexId h) const {
-  const auto it = parentOfChild_.find(h);
-  return it == parentOfChild_.end() ? kNone : it->second;
+  const std::uint32_t* p = parentOfChild_.find(h);
+  return p ? *p : kNone;
 }
 
 bool RefinedRegion::wasRefined(HexId h) const {
-  if (refinedByPass_.count(h)) return true;
-  if (h >= dag_.elementCount()) return false;  // born in this pass
-  for (kernel::OperationId op : dag_.consumersOf(h)) {
-    const std::string& kind = dag_.operation(op).kind;
-    if (kind == kRefine3 || kind == kFaceRefine || kind == "core.subdivide2") return true;
-  }
-  return false;
+  // A child split again was split after its parent, so after the last pass: it is a
+  // parent here itself.
+  return isParent_.find(h) != nullptr;
 }
 
 const Relation* RefinedRegion::faceRelation(HexId h, int f) const {
-  const auto it = faces_.find(faceKey(mesh_.vertices(h), f));
-  if (it == faces_.end() || parents_[it->second.parent].hex == h) return nullptr;
-  return &it->second;
+  const Relation* r = faces_.find(faceKey(mesh_.vertices(h), f));
+  if (!r || parents_[r->parent].hex == h) return nullptr;
+  return r;
 }
 
 void RefinedRegion::edgeRelations(HexId h, int e, std::vector<Relation>& out) const {
   const auto& hv = mesh_.vertices(h);
-  const auto range = edges_.equal_range(edgeKey(hv[hex::kEdgeCorners[e][0]], hv[hex::kEdgeCorners[e][1]]));
-  for (auto it = range.first; it != range.second; ++it)
-    if (parents_[it->second.parent].hex != h) out.push_back(it->second);
+  const std::uint32_t* head = edgeChains_.find(edgeKey(hv[hex::kEdgeCorners[e][0]], hv[hex::kEdgeCorners[e][1]]));
+  for (std::uint32_t link = head ? *head : kNone; link != kNone; link = edgeLinks_[link].next)
+    if (parents_[edgeLinks_[link].relation.parent].hex != h) out.push_back(edgeLinks_[link].relation);
 }
 
 }  // namespace hexforge::operators::conform

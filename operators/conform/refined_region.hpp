@@ -8,10 +8,9 @@
 // the mesh or the history before the last pass.
 
 #include <array>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
+#include "common/flat_hash_map.hpp"
 #include "hexforge/kernel/dag.hpp"
 #include "hexforge/kernel/mesh.hpp"
 
@@ -43,7 +42,7 @@ class RefinedRegion {
   const std::vector<RefinedParent>& parents() const { return parents_; }
   // The refined parent that produced h, or kNone.
   std::uint32_t parentOfChild(kernel::HexId h) const;
-  // Was this dead hex split again (by a refinement in the DAG or by this pass)?
+  // Was this dead child split again (by a refinement in the DAG or by this pass)?
   bool wasRefined(kernel::HexId h) const;
 
   // Parents sharing (by vertex ids) local face f / edge e of live hex h.
@@ -60,13 +59,21 @@ class RefinedRegion {
   static FaceKey faceKey(const kernel::HexVertices& hv, int f);
   static EdgeKey edgeKey(kernel::VertexId a, kernel::VertexId b);
 
+  struct IdHash {
+    std::size_t operator()(std::uint64_t k) const { return std::size_t((k * 0x9E3779B97F4A7C15ull) >> 17); }
+  };
+  struct EdgeLink {
+    Relation relation;
+    std::uint32_t next;  // kNone ends the chain
+  };
+
   const kernel::Mesh& mesh_;
-  const kernel::Dag& dag_;
   std::vector<RefinedParent> parents_;
-  std::unordered_map<kernel::HexId, std::uint32_t> parentOfChild_;
-  std::unordered_set<kernel::HexId> refinedByPass_;
-  std::unordered_map<FaceKey, Relation, FaceHash> faces_;
-  std::unordered_multimap<EdgeKey, Relation> edges_;
+  FlatHashMap<kernel::HexId, std::uint32_t, IdHash> parentOfChild_{kernel::kNone};
+  FlatHashMap<kernel::HexId, bool, IdHash> isParent_{kernel::kNone};
+  FlatHashMap<FaceKey, Relation, FaceHash> faces_{FaceKey{kernel::kNone, kernel::kNone, kernel::kNone, kernel::kNone}};
+  FlatHashMap<EdgeKey, std::uint32_t, IdHash> edgeChains_{~0ull};  // edge -> first link
+  std::vector<EdgeLink> edgeLinks_;
 };
 
 }  // namespace hexforge::operators::conform

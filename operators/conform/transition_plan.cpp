@@ -1,5 +1,6 @@
 #include "conform/transition_plan.hpp"
 
+#include <array>
 #include <bitset>
 #include <vector>
 
@@ -26,31 +27,51 @@ void account(const kernel::Mesh& mesh, const RefinedRegion& region, HexId child,
   else if (region.wasRefined(child)) t.refinedAgain = true;
 }
 
-// Children of a 3×3×3 parent (kGrid3Children order: x fastest) on its face f or edge e.
-Touching touchingFace(const kernel::Mesh& mesh, const RefinedRegion& region, const RefinedParent& p, int f) {
-  int axis = 0, side = 0;
-  for (int a = 0; a < 3; ++a)
-    for (int s = 0; s < 2; ++s)
-      if (lattice::kFaceOfAxisSide[a][s] == f) axis = a, side = s;
-  Touching t;
-  for (int k = 0; k < 27; ++k) {
-    const int cell[3] = {k % 3, (k / 3) % 3, k / 9};
-    if (cell[axis] == 2 * side) account(mesh, region, p.children[k], t);
+// Children of a 3×3×3 parent (kGrid3Children order: x fastest) on each local face (9)
+// and each local edge (3), derived once from the corner lattice.
+struct GridTouching {
+  std::array<std::array<int, 9>, 6> face{};
+  std::array<std::array<int, 3>, 12> edge{};
+};
+
+constexpr GridTouching makeGridTouching() {
+  GridTouching t;
+  for (int f = 0; f < 6; ++f) {
+    int n = 0;
+    for (int k = 0; k < 27; ++k) {
+      const int cell[3] = {k % 3, (k / 3) % 3, k / 9};
+      bool on = true;
+      for (int c : hex::kFaceCorners[f])
+        for (int d = 0; d < 3; ++d) {
+          // The face is where every one of its corners agrees on coordinate d.
+          bool agree = true;
+          for (int c2 : hex::kFaceCorners[f]) agree = agree && hex::kCornerLattice[c2][d] == hex::kCornerLattice[c][d];
+          if (agree) on = on && cell[d] == 2 * hex::kCornerLattice[c][d];
+        }
+      if (on) t.face[f][n++] = k;
+    }
+  }
+  for (int e = 0; e < 12; ++e) {
+    const auto& a = hex::kCornerLattice[hex::kEdgeCorners[e][0]];
+    const auto& b = hex::kCornerLattice[hex::kEdgeCorners[e][1]];
+    int n = 0;
+    for (int k = 0; k < 27; ++k) {
+      const int cell[3] = {k % 3, (k / 3) % 3, k / 9};
+      bool on = true;
+      for (int d = 0; d < 3; ++d)
+        if (a[d] == b[d]) on = on && cell[d] == 2 * a[d];
+      if (on) t.edge[e][n++] = k;
+    }
   }
   return t;
 }
+constexpr GridTouching kGridTouching = makeGridTouching();
 
-Touching touchingEdge(const kernel::Mesh& mesh, const RefinedRegion& region, const RefinedParent& p, int e) {
-  const auto& a = hex::kCornerLattice[hex::kEdgeCorners[e][0]];
-  const auto& b = hex::kCornerLattice[hex::kEdgeCorners[e][1]];
+template <std::size_t N>
+Touching touching(const kernel::Mesh& mesh, const RefinedRegion& region, const RefinedParent& p,
+                  const std::array<int, N>& children) {
   Touching t;
-  for (int k = 0; k < 27; ++k) {
-    const int cell[3] = {k % 3, (k / 3) % 3, k / 9};
-    bool on = true;
-    for (int d = 0; d < 3; ++d)
-      if (a[d] == b[d]) on = on && cell[d] == 2 * a[d];
-    if (on) account(mesh, region, p.children[k], t);
-  }
+  for (int k : children) account(mesh, region, p.children[k], t);
   return t;
 }
 
@@ -67,7 +88,7 @@ HexPlan planHex(const kernel::Mesh& mesh, const RefinedRegion& region, HexId h) 
     if (!rel) continue;
     const RefinedParent& p = region.parents()[rel->parent];
     if (p.kind == ParentKind::Grid3) {
-      const Touching t = touchingFace(mesh, region, p, rel->local);
+      const Touching t = touching(mesh, region, p, kGridTouching.face[rel->local]);
       if (!t.active()) continue;
       gridFaces.push_back(f);
       deeper = deeper || t.refinedAgain;
@@ -89,7 +110,7 @@ HexPlan planHex(const kernel::Mesh& mesh, const RefinedRegion& region, HexId h) 
     rels.clear();
     region.edgeRelations(h, e, rels);
     for (const Relation& rel : rels) {
-      const Touching t = touchingEdge(mesh, region, region.parents()[rel.parent], rel.local);
+      const Touching t = touching(mesh, region, region.parents()[rel.parent], kGridTouching.edge[rel.local]);
       if (!t.active()) continue;
       splitEdges.set(e);
       deeper = deeper || t.refinedAgain;
