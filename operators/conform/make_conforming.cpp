@@ -11,6 +11,7 @@
 #include "common/labels.hpp"
 #include "common/refine_hexes.hpp"
 #include "conform/conform_operators.hpp"
+#include "conform/grid_touching.hpp"
 #include "conform/transition_plan.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/mesh.hpp"
@@ -63,9 +64,52 @@ void makeDistinct(HexList& hexes) {
   hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
 }
 
-void indexVertices(const Mesh& mesh, HexId h, PointIndex& points) {
-  for (VertexId v : mesh.vertices(h)) points.add(mesh.position(v), v);
-}
+// The vertices of every live descendant of parent p lying on its local face or edge
+// `local` (recursing through children refined again), so refining a hex across from it
+// reuses points several levels deep. Each (parent, face|edge) once.
+class DescendantPoints {
+ public:
+  DescendantPoints(const Mesh& mesh, const RefinedRegion& region) : mesh_(mesh), region_(region) {}
+  const PointIndex& index() const { return points_; }
+
+  void addRelations(HexId h) {
+    for (int f = 0; f < hex::kFaces; ++f)
+      if (const conform::Relation* r = region_.faceRelation(h, f)) add(r->parent, r->local, false);
+    for (int e = 0; e < hex::kEdges; ++e) {
+      relations_.clear();
+      region_.edgeRelations(h, e, relations_);
+      for (const conform::Relation& r : relations_) add(r.parent, r.local, true);
+    }
+  }
+
+ private:
+  void add(std::uint32_t parent, int local, bool edge) {
+    const conform::RefinedParent& p = region_.parents()[parent];
+    if (p.kind != conform::ParentKind::Grid3) return;
+    const std::uint64_t key = (std::uint64_t(parent) << 5) | (std::uint64_t(edge) << 4) | std::uint64_t(local);
+    if (done_.find(key)) return;
+    done_.insert(key, true);
+    const auto visit = [&](int k) {
+      const HexId c = p.children[k];
+      if (mesh_.isLive(c)) {
+        for (VertexId v : mesh_.vertices(c)) points_.add(mesh_.position(v), v);
+      } else if (const std::uint32_t q = region_.parentIndexOf(c); q != kNone) {
+        add(q, local, edge);  // the child's own face/edge `local` lies on the parent's
+      }
+    };
+    if (edge) for (int k : conform::kGridTouching.edge[local]) visit(k);
+    else for (int k : conform::kGridTouching.face[local]) visit(k);
+  }
+
+  struct KeyHash {
+    std::size_t operator()(std::uint64_t k) const { return std::size_t((k * 0x9E3779B97F4A7C15ull) >> 11); }
+  };
+  const Mesh& mesh_;
+  const RefinedRegion& region_;
+  PointIndex points_;
+  FlatHashMap<std::uint64_t, bool, KeyHash> done_{~0ull};
+  std::vector<conform::Relation> relations_;
+};
 
 }  // namespace
 
@@ -93,16 +137,9 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   };
   if (region.parents().empty()) throw nothingToDo();
 
-  PointIndex points;
+  DescendantPoints points(mesh, region);
   HexList affected;
-  std::size_t childCount = 0;
-  for (const auto& p : region.parents()) childCount += p.children.size();
-  points.reserve(4 * childCount);  // about half of 8 corners per child are distinct
-  for (const auto& p : region.parents()) {
-    addParentNeighbourhood(mesh, p.hex, affected);
-    for (HexId c : p.children)
-      if (mesh.isLive(c)) indexVertices(mesh, c, points);
-  }
+  for (const auto& p : region.parents()) addParentNeighbourhood(mesh, p.hex, affected);
 
   std::map<HexId, HexPlan> plans;
   std::size_t refined = 0;
@@ -117,8 +154,12 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
       }
       HexPlan plan = conform::planHex(mesh, region, h);
       if (plan.action == Action::Refuse) throw KernelError(plan.reason);
-      if (plan.action == Action::None) plans.erase(h);
-      else plans[h] = std::move(plan);
+      if (plan.action == Action::None) {
+        plans.erase(h);
+        continue;
+      }
+      points.addRelations(h);
+      plans[h] = std::move(plan);
     }
     int urgency = -1;
     for (const auto& [h, plan] : plans)
@@ -130,7 +171,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
     if (round == kMaxRounds)
       throw KernelError("core.make-conforming: the refinement did not settle after " + std::to_string(kMaxRounds) +
                         " rounds (" + std::to_string(refined) + " hexes refined); the mesh is unchanged");
-    const auto children = refineHexes(tx, input.progress, kRefine3Template, jobs, kKind, &points);
+    const auto children = refineHexes(tx, input.progress, kRefine3Template, jobs, kKind, &points.index());
     refined += jobs.size();
     affected.clear();
     for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -141,10 +182,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
         addParentNeighbourhood(mesh, region.parents()[p].hex, affected);
       region.addPassRefinement(r, children[i]);
       addParentNeighbourhood(mesh, r, affected);
-      for (HexId c : children[i]) {
-        affected.push_back(c);
-        indexVertices(mesh, c, points);
-      }
+      for (HexId c : children[i]) affected.push_back(c);
     }
   }
 
@@ -172,7 +210,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   }
   if (templates.empty() && refined == 0) throw nothingToDo();
 
-  const auto children = refineHexes(tx, input.progress, kFaceTransitionTemplate, templates, kKind, &points);
+  const auto children = refineHexes(tx, input.progress, kFaceTransitionTemplate, templates, kKind, &points.index());
   double minQuality = 1;
   for (std::size_t i = 0; i < templates.size(); ++i)
     for (HexId c : children[i]) {

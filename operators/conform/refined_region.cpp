@@ -35,7 +35,7 @@ RefinedRegion::EdgeKey RefinedRegion::edgeKey(VertexId a, VertexId b) {
 }
 
 RefinedRegion::RefinedRegion(const kernel::Mesh& mesh, const kernel::Dag& dag, const std::string& passKind)
-    : mesh_(mesh) {
+    : mesh_(mesh), dag_(dag) {
   // Newest first; oldest first once collected, so parent indices follow history.
   std::vector<kernel::OperationId> ops;
   for (kernel::OperationId op = kernel::OperationId(dag.operationCount()); op-- > 0;) {
@@ -66,14 +66,14 @@ RefinedRegion::RefinedRegion(const kernel::Mesh& mesh, const kernel::Dag& dag, c
 }
 
 void RefinedRegion::addPassRefinement(HexId parent, std::vector<HexId> children) {
+  for (HexId c : children) passChildParent_.insert(c, std::uint32_t(parents_.size()));
   parents_.push_back({parent, ParentKind::Grid3, -1, std::move(children)});
   index(std::uint32_t(parents_.size() - 1));
 }
 
 void RefinedRegion::index(std::uint32_t p) {
   const RefinedParent& parent = parents_[p];
-  isParent_.insert(parent.hex, true);
-  for (HexId c : parent.children) parentOfChild_.insert(c, p);
+  parentIndex_.insert(parent.hex, p);
   const auto& hv = mesh_.vertices(parent.hex);
   if (parent.kind == ParentKind::FaceSplit) {
     faces_.insert(faceKey(hv, parent.splitFace), {p, parent.splitFace});
@@ -89,14 +89,21 @@ void RefinedRegion::index(std::uint32_t p) {
 }
 
 std::uint32_t RefinedRegion::parentOfChild(HexId h) const {
-  const std::uint32_t* p = parentOfChild_.find(h);
+  if (const std::uint32_t* p = passChildParent_.find(h)) return *p;
+  if (h >= dag_.elementCount()) return kNone;
+  const kernel::DagOperation& op = dag_.operation(dag_.producerOf(h));
+  return op.inputs.size() == 1 ? parentIndexOf(op.inputs[0]) : kNone;
+}
+
+std::uint32_t RefinedRegion::parentIndexOf(HexId h) const {
+  const std::uint32_t* p = parentIndex_.find(h);
   return p ? *p : kNone;
 }
 
 bool RefinedRegion::wasRefined(HexId h) const {
   // A child split again was split after its parent, so after the last pass: it is a
   // parent here itself.
-  return isParent_.find(h) != nullptr;
+  return parentIndex_.find(h) != nullptr;
 }
 
 const Relation* RefinedRegion::faceRelation(HexId h, int f) const {

@@ -42,6 +42,8 @@ class RefinedRegion {
   const std::vector<RefinedParent>& parents() const { return parents_; }
   // The refined parent that produced h, or kNone.
   std::uint32_t parentOfChild(kernel::HexId h) const;
+  // The index of dead hex h among the parents, or kNone.
+  std::uint32_t parentIndexOf(kernel::HexId h) const;
   // Was this dead child split again (by a refinement in the DAG or by this pass)?
   bool wasRefined(kernel::HexId h) const;
 
@@ -68,9 +70,11 @@ class RefinedRegion {
   };
 
   const kernel::Mesh& mesh_;
+  const kernel::Dag& dag_;
   std::vector<RefinedParent> parents_;
-  FlatHashMap<kernel::HexId, std::uint32_t, IdHash> parentOfChild_{kernel::kNone};
-  FlatHashMap<kernel::HexId, bool, IdHash> isParent_{kernel::kNone};
+  FlatHashMap<kernel::HexId, std::uint32_t, IdHash> parentIndex_{kernel::kNone};
+  // Children of this pass's refinements (the DAG knows the others' producers).
+  FlatHashMap<kernel::HexId, std::uint32_t, IdHash> passChildParent_{kernel::kNone};
   FlatHashMap<FaceKey, Relation, FaceHash> faces_{FaceKey{kernel::kNone, kernel::kNone, kernel::kNone, kernel::kNone}};
   FlatHashMap<EdgeKey, std::uint32_t, IdHash> edgeChains_{~0ull};  // edge -> first link
   std::vector<EdgeLink> edgeLinks_;
