@@ -25,25 +25,29 @@ using namespace hexforge::kernel;
 const operators::Refine3 kRefine3;
 const operators::MakeConforming kMakeConforming;
 
-// Live hexes whose centroid lies in the open cube centre ± half.
-Selection hexesNear(const Mesh& m, const Vec3& centre, double half) {
+// Live hexes whose centroid lies in the open box centre ± half.
+Selection hexesNear(const Mesh& m, const Vec3& centre, const Vec3& half) {
   Selection s;
   for (HexId h = 0; h < m.hexCount(); ++h) {
     if (!m.isLive(h)) continue;
     Vec3 c = Vec3::Zero();
     for (const Vec3& p : m.cornerPositions(h)) c += p / 8.0;
-    if (((c - centre).cwiseAbs().array() < half).all()) s.hexes.push_back(h);
+    if (((c - centre).cwiseAbs().array() < half.array()).all()) s.hexes.push_back(h);
   }
   return s;
 }
 
-// An n³ grid with nested refinements around its centre: each (half-width) refines the
-// live hexes inside that cube, in order.
-std::unique_ptr<Document> refinedGrid(int n, const std::vector<double>& levels) {
+// An n³ grid with nested refinements around `centre`: each half-width refines the live
+// hexes inside that box, in order.
+std::unique_ptr<Document> refinedGrid(int n, const std::vector<Vec3>& levels, const Vec3& centre) {
   auto doc = std::make_unique<Document>(makeGrid(n, n, n), "grid", 0);
-  const Vec3 centre = Vec3::Constant(n / 2.0);
-  for (double half : levels) doc->apply(kRefine3, {}, hexesNear(doc->mesh(), centre, half));
+  for (const Vec3& half : levels) doc->apply(kRefine3, {}, hexesNear(doc->mesh(), centre, half));
   return doc;
+}
+std::unique_ptr<Document> refinedGrid(int n, const std::vector<double>& levels) {
+  std::vector<Vec3> boxes;
+  for (double h : levels) boxes.push_back(Vec3::Constant(h));
+  return refinedGrid(n, boxes, Vec3::Constant(n / 2.0));
 }
 
 // Times make-conforming on fresh copies of one prepared state; reports hexes before and
@@ -93,7 +97,7 @@ Register scaling("conform.scaling", [](const Context& ctx) {
         // Block edge k centred on the grid's centre, snapped to whole cells.
         auto doc = std::make_unique<Document>(makeGrid(n, n, n), "grid", 0);
         const Vec3 centre = Vec3::Constant(n / 2.0 + (k % 2 ? 0.5 : 0.0));
-        doc->apply(kRefine3, {}, hexesNear(doc->mesh(), centre, k / 2.0));
+        doc->apply(kRefine3, {}, hexesNear(doc->mesh(), centre, Vec3::Constant(k / 2.0)));
         return doc;
       };
       timeConforming(ctx, "conform.scaling.block" + std::to_string(k) + ".grid" + std::to_string(n), make,
@@ -103,12 +107,15 @@ Register scaling("conform.scaling", [](const Context& ctx) {
 });
 
 Register extreme("conform.extreme", [](const Context& ctx) {
-  // Level difference 4: a 2³ block of a 24³ grid refined four times over (all descendants
-  // each time), conformed to about 8M hexes. Quick: three levels on 8³.
+  // Level difference 4: a 2×2×3 block of a 24³ grid refined four times over (all
+  // descendants each time: 6.4M hexes), conformed to about 7M. Quick: a 2³ block, three
+  // levels, on 8³.
   std::vector<Result> out;
   const int n = ctx.quick ? 8 : 24;
-  const std::vector<double> levels(ctx.quick ? 3 : 4, 1.0);
-  timeConforming(ctx, "conform.extreme", [&] { return refinedGrid(n, levels); }, 1, out);
+  const Vec3 half = ctx.quick ? Vec3(1, 1, 1) : Vec3(1, 1, 1.5);
+  const Vec3 centre = ctx.quick ? Vec3(4, 4, 4) : Vec3(12, 12, 12.5);
+  const std::vector<Vec3> levels(ctx.quick ? 3 : 4, half);
+  timeConforming(ctx, "conform.extreme", [&] { return refinedGrid(n, levels, centre); }, 1, out);
   return out;
 });
 

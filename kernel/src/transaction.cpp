@@ -3,6 +3,7 @@
 #include <string>
 
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/invariants.hpp"
 
 namespace hexforge::kernel {
@@ -25,10 +26,10 @@ void Transaction::requireOpen() const {
 void Transaction::reserve(std::size_t vertices, std::size_t hexes) {
   requireOpen();
   mesh_.reserve(mesh_.vertexCount() + vertices, mesh_.hexCount() + hexes);
-  delta_.addedVertices.reserve(vertices);
-  delta_.bornHexes.reserve(hexes);
-  delta_.bornLive.reserve(hexes);
-  produced_.reserve(hexes);
+  reserveGrowing(delta_.addedVertices, delta_.addedVertices.size() + vertices);
+  reserveGrowing(delta_.bornHexes, delta_.bornHexes.size() + hexes);
+  reserveGrowing(delta_.bornLive, delta_.bornLive.size() + hexes);
+  reserveGrowing(produced_, produced_.size() + hexes);
 }
 
 VertexId Transaction::addVertex(Vec3 p) {

@@ -40,25 +40,6 @@ const HexRotation& rotationTakingEdge(int a, int b) {
 // Hexes to decide (again), collected with repeats and made ascending and distinct once.
 using HexList = std::vector<HexId>;
 
-// The live hexes sharing at least an edge with `parent` (the only ones a refined parent
-// can hang vertices on): at each corner of the parent, the hexes of its star with an edge
-// to one of the corner's three neighbours in the parent.
-void addParentNeighbourhood(const Mesh& mesh, HexId parent, HexList& out) {
-  const auto& pv = mesh.vertices(parent);
-  for (int pc = 0; pc < hex::kCorners; ++pc) {
-    const auto& frame = hex::kCornerFrame[pc];
-    const VertexId w0 = pv[frame[0]], w1 = pv[frame[1]], w2 = pv[frame[2]];
-    mesh.forEachCorner(pv[pc], [&](HexId h, int c) {
-      const auto& hv = mesh.vertices(h);
-      for (int n : hex::kCornerFrame[c])
-        if (hv[n] == w0 || hv[n] == w1 || hv[n] == w2) {
-          out.push_back(h);
-          return;
-        }
-    });
-  }
-}
-
 void makeDistinct(HexList& hexes) {
   std::sort(hexes.begin(), hexes.end());
   hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
@@ -138,8 +119,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   if (region.parents().empty()) throw nothingToDo();
 
   DescendantPoints points(mesh, region);
-  HexList affected;
-  for (const auto& p : region.parents()) addParentNeighbourhood(mesh, p.hex, affected);
+  HexList affected = region.initialSharers();
 
   std::map<HexId, HexPlan> plans;
   std::size_t refined = 0;
@@ -171,6 +151,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
     if (round == kMaxRounds)
       throw KernelError("core.make-conforming: the refinement did not settle after " + std::to_string(kMaxRounds) +
                         " rounds (" + std::to_string(refined) + " hexes refined); the mesh is unchanged");
+    for (const RefineJob& j : jobs) region.indexChildrenFacing(j.hex);
     const auto children = refineHexes(tx, input.progress, kRefine3Template, jobs, kKind, &points.index());
     refined += jobs.size();
     affected.clear();
@@ -179,9 +160,9 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
       plans.erase(r);
       // A refined child changes what its parent's other neighbours see (one level more).
       if (const std::uint32_t p = region.parentOfChild(r); p != kNone)
-        addParentNeighbourhood(mesh, region.parents()[p].hex, affected);
+        region.sharersOf(region.parents()[p].hex, affected);
       region.addPassRefinement(r, children[i]);
-      addParentNeighbourhood(mesh, r, affected);
+      region.sharersOf(r, affected);
       for (HexId c : children[i]) affected.push_back(c);
     }
   }
@@ -224,7 +205,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
 
   // Nothing may be left hanging while the pass reports success.
   HexList around;
-  for (const auto& p : region.parents()) addParentNeighbourhood(mesh, p.hex, around);
+  for (const auto& p : region.parents()) region.sharersOf(p.hex, around);
   makeDistinct(around);
   for (HexId h : around)
     if (conform::planHex(mesh, region, h).action != Action::None)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "conform/grid_touching.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 
 namespace hexforge::operators::conform {
@@ -9,8 +10,6 @@ namespace hexforge::operators::conform {
 using kernel::HexId;
 using kernel::kNone;
 using kernel::VertexId;
-namespace hex = kernel::hex;
-
 namespace {
 const std::string kRefine3 = "core.refine3";
 const std::string kFaceRefine = "core.face-refine";
@@ -60,20 +59,44 @@ RefinedRegion::RefinedRegion(const kernel::Mesh& mesh, const kernel::Dag& dag, c
       }
       if (p.splitFace < 0) continue;
     }
+    const std::size_t before = initialSharers_.size();
+    sharersOf(p.hex, initialSharers_);
+    const bool shared = initialSharers_.size() > before;
     parents_.push_back(std::move(p));
-    index(std::uint32_t(parents_.size() - 1));
+    index(std::uint32_t(parents_.size() - 1), shared);
+  }
+}
+
+void RefinedRegion::sharersOf(HexId parent, std::vector<HexId>& out) const {
+  // At each corner of the parent, the hexes of its star with an edge to one of the
+  // corner's three neighbours in the parent.
+  const auto& pv = mesh_.vertices(parent);
+  for (int pc = 0; pc < hex::kCorners; ++pc) {
+    const auto& frame = hex::kCornerFrame[pc];
+    const VertexId w0 = pv[frame[0]], w1 = pv[frame[1]], w2 = pv[frame[2]];
+    mesh_.forEachCorner(pv[pc], [&](HexId h, int c) {
+      const auto& hv = mesh_.vertices(h);
+      for (int n : hex::kCornerFrame[c])
+        if (hv[n] == w0 || hv[n] == w1 || hv[n] == w2) {
+          out.push_back(h);
+          return;
+        }
+    });
   }
 }
 
 void RefinedRegion::addPassRefinement(HexId parent, std::vector<HexId> children) {
   for (HexId c : children) passChildParent_.insert(c, std::uint32_t(parents_.size()));
   parents_.push_back({parent, ParentKind::Grid3, -1, std::move(children)});
-  index(std::uint32_t(parents_.size() - 1));
+  index(std::uint32_t(parents_.size() - 1), true);
 }
 
-void RefinedRegion::index(std::uint32_t p) {
+void RefinedRegion::index(std::uint32_t p, bool facesAndEdges) {
   const RefinedParent& parent = parents_[p];
   parentIndex_.insert(parent.hex, p);
+  indexed_.resize(parents_.size(), false);
+  if (!facesAndEdges) return;
+  indexed_[p] = true;
   const auto& hv = mesh_.vertices(parent.hex);
   if (parent.kind == ParentKind::FaceSplit) {
     faces_.insert(faceKey(hv, parent.splitFace), {p, parent.splitFace});
@@ -86,6 +109,24 @@ void RefinedRegion::index(std::uint32_t p) {
     edgeLinks_.push_back({{p, e}, head ? *head : kNone});
     edgeChains_.insert(key, std::uint32_t(edgeLinks_.size() - 1));
   }
+}
+
+void RefinedRegion::indexChildrenFacing(HexId h) {
+  std::vector<std::pair<std::uint32_t, const std::array<int, 9>*>> faces;
+  for (int f = 0; f < hex::kFaces; ++f)
+    if (const Relation* r = faceRelation(h, f); r && parents_[r->parent].kind == ParentKind::Grid3)
+      faces.push_back({r->parent, &kGridTouching.face[r->local]});
+  std::vector<Relation> edges;
+  for (int e = 0; e < hex::kEdges; ++e) edgeRelations(h, e, edges);
+  const auto indexChild = [&](std::uint32_t parent, int k) {
+    const std::uint32_t q = parentIndexOf(parents_[parent].children[k]);
+    if (q != kNone && !indexed_[q]) index(q, true);
+  };
+  for (const auto& [parent, children] : faces)
+    for (int k : *children) indexChild(parent, k);
+  for (const Relation& r : edges)
+    if (parents_[r.parent].kind == ParentKind::Grid3)
+      for (int k : kGridTouching.edge[r.local]) indexChild(r.parent, k);
 }
 
 std::uint32_t RefinedRegion::parentOfChild(HexId h) const {

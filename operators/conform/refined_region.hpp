@@ -39,6 +39,18 @@ class RefinedRegion {
   // A hex this pass 3-refines: its children in kGrid3Children order.
   void addPassRefinement(kernel::HexId parent, std::vector<kernel::HexId> children);
 
+  // Before live hex h is refined by this pass: its children will share faces and edges
+  // with the children of the parents h shares with; those of them that were refined
+  // again (and, deep inside the region, not indexed yet) are indexed now.
+  void indexChildrenFacing(kernel::HexId h);
+
+  // The live hexes sharing at least an edge with (dead) hex h, with repeats.
+  void sharersOf(kernel::HexId h, std::vector<kernel::HexId>& out) const;
+  // Sharers of the DAG's parents, found while reading them (the hexes to decide first).
+  // Parents without any (deep inside a refined region) are not indexed by face and edge:
+  // no live hex will ever share them, because this pass only ever splits faces and edges.
+  const std::vector<kernel::HexId>& initialSharers() const { return initialSharers_; }
+
   const std::vector<RefinedParent>& parents() const { return parents_; }
   // The refined parent that produced h, or kNone.
   std::uint32_t parentOfChild(kernel::HexId h) const;
@@ -57,7 +69,7 @@ class RefinedRegion {
   struct FaceHash {
     std::size_t operator()(const FaceKey& k) const;
   };
-  void index(std::uint32_t p);
+  void index(std::uint32_t p, bool facesAndEdges);
   static FaceKey faceKey(const kernel::HexVertices& hv, int f);
   static EdgeKey edgeKey(kernel::VertexId a, kernel::VertexId b);
 
@@ -78,6 +90,8 @@ class RefinedRegion {
   FlatHashMap<FaceKey, Relation, FaceHash> faces_{FaceKey{kernel::kNone, kernel::kNone, kernel::kNone, kernel::kNone}};
   FlatHashMap<EdgeKey, std::uint32_t, IdHash> edgeChains_{~0ull};  // edge -> first link
   std::vector<EdgeLink> edgeLinks_;
+  std::vector<kernel::HexId> initialSharers_;
+  std::vector<bool> indexed_;  // per parent: its faces and edges are in the maps
 };
 
 }  // namespace hexforge::operators::conform

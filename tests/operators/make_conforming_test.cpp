@@ -132,6 +132,21 @@ TEST(MakeConformingLevels, AFaceFacingTwoThreeAndFourLevelsOfRefinement) {
   }
 }
 
+TEST(MakeConformingLevels, TheBenchmarksNestedBlockTwoLevelsEverywhereAndAThirdAtItsCentre) {
+  // As conform.paper_case, on a 6³ grid: the centre 2³ hexes refined, all their children
+  // again, the 2³ grandchildren at the very centre a third time. The coarse hexes around
+  // the block face two levels and must be refined; the level-2 hexes deep inside only
+  // become neighbours of refined hexes during the pass.
+  Document doc(makeGrid(6, 6, 6));
+  const auto inBox = [&](double half) {
+    return liveHexesWhere(doc.mesh(), [&](const Vec3& c) { return ((c - Vec3(3, 3, 3)).cwiseAbs().array() < half).all(); });
+  };
+  for (double half : {1.0, 1.0, 0.12}) applyChecked(doc, kRefine3, {}, hexes(inBox(half)));
+  ASSERT_EQ(doc.mesh().liveHexCount(), 216u - 8 + 8 * 27 * 27 - 8 + 8 * 27);
+  const std::string label = conformAndCheck(doc);
+  EXPECT_NE(label.find("56 hexes refined 3×3×3"), std::string::npos) << label;
+}
+
 TEST(MakeConformingFaceRefine, TheOtherSideOfAFaceRefinedInteriorFaceIsFaceRefinedToo) {
   Document doc(shearedGrid(2, 1, 1));
   applyChecked(doc, kFaceRefine, {}, faces({{0, 3}}));  // hex 0's +x face, shared with hex 1

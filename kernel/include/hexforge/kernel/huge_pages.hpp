@@ -4,6 +4,7 @@
 // ~10 us, so filling a 100 MB buffer page by page costs ~300 ms in faults alone; with 2 MiB
 // pages it is ~15 ms. Measured on a 1M-hex MEDIT load: parse 380 -> 250 ms.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -24,9 +25,19 @@ inline void adviseHugePages([[maybe_unused]] const void* p, [[maybe_unused]] std
 #endif
 }
 
+// Capacity for n elements, growing by at least half the current capacity: an operation
+// that reserves a little more on every round (make-conforming) must not copy the whole
+// mesh every time, while one big reservation (subdivide2) still gets exactly what it asks.
+template <class Vector>
+void reserveGrowing(Vector& v, std::size_t n) {
+  if (n <= v.capacity()) return;
+  v.reserve(std::max(n, v.capacity() + v.capacity() / 2));
+}
+
 template <class Vector>
 void reserveHuge(Vector& v, std::size_t n) {
-  v.reserve(n);
+  if (n <= v.capacity()) return;
+  reserveGrowing(v, n);
   adviseHugePages(v.data(), v.capacity() * sizeof(typename Vector::value_type));
 }
 
