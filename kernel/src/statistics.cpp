@@ -62,6 +62,30 @@ bool onBilinearQuad(const std::array<Vec3, 4>& q, const Vec3& p, double eps) {
 
 }  // namespace
 
+std::vector<VertexId> verticesHangingOn(const Mesh& mesh, FaceRef face) {
+  const auto ids = mesh.faceVertices(face);
+  std::array<Vec3, 4> q;
+  double size = 0;
+  for (int k = 0; k < 4; ++k) q[k] = mesh.position(ids[k]);
+  for (int k = 0; k < 4; ++k) size = std::max(size, (q[k] - q[(k + 1) % 4]).norm());
+  const double eps = 1e-6 * size;  // as findHangingVertices
+  Vec3 lo = q[0], hi = q[0];
+  for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  std::vector<VertexId> out;
+  for (VertexId corner : ids)
+    mesh.forEachCorner(corner, [&](HexId h, int) {
+      if (h == face.hex) return;
+      for (VertexId v : mesh.vertices(h)) {
+        if (v == ids[0] || v == ids[1] || v == ids[2] || v == ids[3]) continue;
+        const Vec3& p = mesh.position(v);
+        if ((p.array() < lo.array() - eps).any() || (p.array() > hi.array() + eps).any()) continue;
+        if (onBilinearQuad(q, p, eps) && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+      }
+    });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::vector<VertexId> findHangingVertices(const Mesh& mesh) {
   const auto faces = mesh.boundaryFaces();
   if (faces.empty()) return {};

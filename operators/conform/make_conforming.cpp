@@ -16,6 +16,7 @@
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
+#include "hexforge/kernel/statistics.hpp"
 
 namespace hexforge::operators {
 
@@ -123,6 +124,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
 
   std::map<HexId, HexPlan> plans;
   std::size_t refined = 0;
+  std::vector<HexId> born;  // every hex this pass created
   for (int round = 0;; ++round) {
     input.progress.checkpoint();
     input.progress.report(std::min(0.9, 0.1 * round), "deciding transitions");
@@ -153,6 +155,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
                         " rounds (" + std::to_string(refined) + " hexes refined); the mesh is unchanged");
     for (const RefineJob& j : jobs) region.indexChildrenFacing(j.hex);
     const auto children = refineHexes(tx, input.progress, kRefine3Template, jobs, kKind, &points.index());
+    for (const auto& c : children) born.insert(born.end(), c.begin(), c.end());
     refined += jobs.size();
     affected.clear();
     for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -192,6 +195,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   if (templates.empty() && refined == 0) throw nothingToDo();
 
   const auto children = refineHexes(tx, input.progress, kFaceTransitionTemplate, templates, kKind, &points.index());
+  for (const auto& c : children) born.insert(born.end(), c.begin(), c.end());
   double minQuality = 1;
   for (std::size_t i = 0; i < templates.size(); ++i)
     for (HexId c : children[i]) {
@@ -203,7 +207,40 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
       minQuality = std::min(minQuality, q);
     }
 
-  // Nothing may be left hanging while the pass reports success.
+  // Nothing may be left hanging while the pass reports success: no vertex on an open face
+  // of a hex this pass made (the faces toward the refined region are all paired when the
+  // plan was right; open ones are boundary — or a configuration no template conforms, such
+  // as a refinement across an earlier face refinement)...
+  // Also the open faces of the hexes around them: a new point of such a face hangs on them.
+  struct FaceHash {
+    std::size_t operator()(std::uint32_t k) const { return std::size_t(k * 0x9E3779B97F4A7C15ull >> 13); }
+  };
+  FlatHashMap<std::uint32_t, bool, FaceHash> checked{kNone};
+  const auto check = [&](FaceRef face) {
+    const std::uint32_t packed = kernel::packFace(face.hex, face.face);
+    if (checked.find(packed)) return;
+    checked.insert(packed, true);
+    const auto hanging = verticesHangingOn(mesh, face);
+    if (!hanging.empty())
+      throw KernelError("core.make-conforming: the transitions would leave vertex " + std::to_string(hanging[0]) +
+                        " hanging on face " + faceName(face) +
+                        " (a refinement meets a face-refined or otherwise irregular interface there); no template "
+                        "conforms it — undo the face refinement or the refinement next to it. The mesh is unchanged");
+  };
+  for (HexId c : born) {
+    if (!mesh.isLive(c)) continue;
+    for (int f = 0; f < hex::kFaces; ++f) {
+      const FaceRef face{c, std::uint8_t(f)};
+      if (mesh.neighbor(face).valid()) continue;
+      check(face);
+      for (VertexId u : mesh.faceVertices(face))
+        mesh.forEachCorner(u, [&](HexId g, int corner) {
+          for (int gf : hex::kCornerFaces[corner])
+            if (!mesh.neighbor({g, std::uint8_t(gf)}).valid()) check({g, std::uint8_t(gf)});
+        });
+    }
+  }
+  // ...and no hex around the refined region with anything left to do.
   HexList around;
   for (const auto& p : region.parents()) region.sharersOf(p.hex, around);
   makeDistinct(around);

@@ -173,6 +173,23 @@ TEST(MakeConformingFaceRefine, AFaceRefinedNeighbourAndAnotherRefinementIsRefuse
   EXPECT_EQ(doc.history().size(), events);
 }
 
+TEST(MakeConformingFaceRefine, ARefinementAcrossAFaceRefinedFaceIsRefusedNotLeftHanging) {
+  // Hex 0 face-refined towards hex 1, then hex 1 refined 3×3×3: the 3×3 face meets the
+  // 5-quad face. The lateral children of hex 0 share only edges with hex 1; a template on
+  // them would put T points on the trapezoids that do not match the 3×3 lattice.
+  Document doc(makeGrid(2, 1, 1));
+  applyChecked(doc, kFaceRefine, {}, faces({{0, 3}}));
+  applyChecked(doc, kRefine3, {}, hexes({1}));
+  const Mesh before = doc.mesh();
+  try {
+    doc.apply(kMakeConforming, {}, {}, kChecked);
+    FAIL() << "expected a refusal";
+  } catch (const KernelError& e) {
+    EXPECT_NE(std::string(e.what()).find("no template conforms it"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(doc.mesh() == before);
+}
+
 TEST(MakeConformingIdempotence, OnAConformingMeshItChangesNothingAndSaysSo) {
   Document doc(makeGrid(2, 2, 2));
   const auto expectNothingToDo = [&] {
@@ -223,6 +240,36 @@ TEST(MakeConformingProperty, RandomRefinementPatternsBecomeConforming) {
     if (HasFailure()) return;
   }
   EXPECT_GT(refinedPasses, 10);  // the patterns do exercise the refine-and-iterate rounds
+}
+
+TEST(MakeConformingProperty, WithFaceRefinementsItConformsOrRefusesButNeverLeavesAHangingVertex) {
+  std::mt19937 rng(7);
+  int conformed = 0, refused = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    Document doc(shearedGrid(1 + int(rng() % 3), 1 + int(rng() % 3), 1 + int(rng() % 2)));
+    for (int step = 0; step < 1 + int(rng() % 3); ++step) {
+      std::vector<HexId> live;
+      for (HexId h = 0; h < doc.mesh().hexCount(); ++h)
+        if (doc.mesh().isLive(h)) live.push_back(h);
+      const HexId h = live[rng() % live.size()];
+      if (rng() % 2) applyChecked(doc, kRefine3, {}, hexes({h}));
+      else applyChecked(doc, kFaceRefine, {}, faces({{h, std::uint8_t(rng() % 6)}}));
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    if (computeStatistics(doc.mesh()).hangingVertices == 0) continue;
+    const Mesh before = doc.mesh();
+    try {
+      conformAndCheck(doc);
+      ++conformed;
+    } catch (const KernelError& e) {
+      EXPECT_TRUE(doc.mesh() == before) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("core.make-conforming: ", 0), 0u) << e.what();
+      ++refused;
+    }
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(conformed, 20);
+  EXPECT_GT(refused, 0);
 }
 
 }  // namespace

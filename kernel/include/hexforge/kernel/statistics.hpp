@@ -48,4 +48,8 @@ MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report = n
 // the T-junctions left by local refinement. Ascending ids.
 std::vector<VertexId> findHangingVertices(const Mesh& mesh);
 
+// The same test for one face, against the vertices of the hexes around its corners only:
+// what an operator that promises conformity checks on the faces it left open. Ascending.
+std::vector<VertexId> verticesHangingOn(const Mesh& mesh, FaceRef face);
+
 }  // namespace hexforge::kernel
