@@ -13,9 +13,9 @@ add_executable(hexforge
   commands/log.cpp
   commands/new.cpp
   commands/plugins.cpp
+  commands/run.cpp
   commands/stats.cpp
   commands/verify.cpp
-  operator_arguments.cpp
   operator_help.cpp
   statistics_report.cpp
 )

@@ -51,6 +51,11 @@ int main(int argc, char** argv) {
   auto* logCmd = app.add_subcommand("log", "Print the event tree of a project, head marked with *.");
   logCmd->add_option("FILE", logArgs.project, "Project file")->required();
   logCmd->add_flag("--json", logArgs.json, "One JSON object: head and every event (id, parent, children, label, ...)");
+  logCmd->add_option("--journal", logArgs.journal, "Write the journal of the root→head path to this file (- for "
+                                                   "stdout); hexforge run replays it (docs/journal.md)");
+  logCmd->add_flag("--all-branches", logArgs.allBranches, "With --journal: every event of the tree, in id order, "
+                                                          "so the replay has the same event ids and branches");
+  logCmd->add_flag("--force", logArgs.force, "With --journal: replace the file if it exists");
 
   ListArgs listArgs;
   auto* listCmd = app.add_subcommand("list", "List the live elements at head, as ids scripts can select with "
@@ -92,6 +97,17 @@ int main(int argc, char** argv) {
   verifyCmd->add_option("FILE", verifyArgs.project, "Project file")->required();
   verifyCmd->add_flag("--json", verifyArgs.json, "One JSON object");
 
+  RunArgs runArgs;
+  auto* runCmd = app.add_subcommand("run", "Run a journal (.hexj, docs/journal.md) headless, from the unit cube "
+                                           "unless it starts with import. A failing line is one error naming "
+                                           "FILE:LINE:COLUMN; nothing is written then.");
+  runCmd->add_option("JOURNAL", runArgs.journal, "Journal file (- for stdin)")->required();
+  runCmd->add_option("-o,--output", runArgs.project, "Write the resulting project (.hexf), every branch included");
+  runCmd->add_option("--export", runArgs.exportPath, "Write the final state as .mesh, .vtk or .vtu");
+  runCmd->add_flag("--force", runArgs.force, "Replace existing output files (never an input)");
+  runCmd->add_flag("--stats", runArgs.stats, "Print the statistics of the final state (as hexforge stats)");
+  runCmd->add_flag("--json", runArgs.json, "One JSON object (with --stats: the statistics under \"statistics\")");
+
   bool pluginsJson = false, opsJson = false;
   auto* pluginsCmd = app.add_subcommand("plugins", "List loaded plugins with their operators and parameters, the "
                                                    "search path, and skipped modules with the reason.");
@@ -120,6 +136,7 @@ int main(int argc, char** argv) {
     if (*checkoutCmd) return runCheckout(checkoutArgs);
     if (*exportCmd) return runExport(exportArgs);
     if (*verifyCmd) return runVerify(verifyArgs);
+    if (*runCmd) return runJournalFile(runArgs);
     if (*pluginsCmd) return runPlugins(pluginsJson);
     if (*opsCmd) return runOps(opsJson);
     if (*helpCmd) return runHelpOperator(helpOp);

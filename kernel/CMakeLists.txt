@@ -7,8 +7,11 @@ add_library(hexforge_kernel SHARED
   src/grid.cpp
   src/history.cpp
   src/invariants.cpp
+  src/journal.cpp
+  src/journal_replay.cpp
   src/mesh.cpp
   src/operator.cpp
+  src/operator_arguments.cpp
   src/parameters.cpp
   src/quality.cpp
   src/registry.cpp

@@ -1,8 +1,8 @@
 #include <iostream>
 
 #include "commands/commands.hpp"
+#include "hexforge/kernel/operator_arguments.hpp"
 #include "hexforge/storage/project.hpp"
-#include "operator_arguments.hpp"
 #include "operators_session.hpp"
 
 namespace hexforge::cli {
@@ -11,7 +11,7 @@ int runApply(const ApplyArgs& args) {
   OperatorsSession ops;
   const kernel::Operator& op = findOperator(ops, args.op);
   // Parse before opening: a typo costs nothing.
-  const OperatorArguments parsed = parseOperatorArguments(op.declaration(), args.arguments);
+  const kernel::OperatorArguments parsed = kernel::parseOperatorArguments(op.declaration(), args.arguments);
   auto opened = storage::Project::open(args.project);
   const auto result =
       opened.document->apply(op, parsed.parameters, parsed.selection, {.plugin = ops.registry.pluginOf(op)});

@@ -32,6 +32,9 @@ int runNew(const NewArgs& args);
 struct LogArgs {
   std::filesystem::path project;
   bool json = false;
+  std::filesystem::path journal;  // --journal FILE ("-": stdout); empty: the tree
+  bool allBranches = false;       // --all-branches: every event, same event ids on replay
+  bool force = false;
 };
 int runLog(const LogArgs& args);
 
@@ -70,6 +73,17 @@ struct VerifyArgs {
   bool json = false;
 };
 int runVerify(const VerifyArgs& args);
+
+// ---- journals (docs/journal.md) ----
+struct RunArgs {
+  std::filesystem::path journal;     // "-": stdin
+  std::filesystem::path project;     // -o
+  std::filesystem::path exportPath;  // --export
+  bool force = false;
+  bool stats = false;
+  bool json = false;
+};
+int runJournalFile(const RunArgs& args);
 
 // ---- plugins and operators ----
 int runPlugins(bool json);

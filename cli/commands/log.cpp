@@ -5,7 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/commands.hpp"
+#include "hexforge/kernel/journal.hpp"
+#include "hexforge/storage/atomic_write.hpp"
 #include "hexforge/storage/project.hpp"
+#include "operators_session.hpp"
 
 namespace hexforge::cli {
 
@@ -53,10 +56,38 @@ void printTree(const kernel::History& h, std::ostream& out) {
   }
 }
 
+// The root's journal line: an imported root names its file as the import recorded it
+// ("Import part.mesh"), which the replay looks up beside the journal.
+std::string rootLine(const kernel::Event& root) {
+  const std::string prefix = "Import ";
+  if (root.label.starts_with(prefix)) return "import " + kernel::quoteJournalWord(root.label.substr(prefix.size()));
+  return "";
+}
+
+int writeJournal(const LogArgs& args, const storage::Project::Opened& opened) {
+  const OperatorsSession ops;  // for the declarations: defaults are left out of lines
+  kernel::JournalOptions options{rootLine(opened.document->history().event(0)), opened.project->bookmarks(),
+                                 args.allBranches};
+  const std::string text = kernel::formatJournal(opened.document->history(), ops.registry, options);
+  if (args.journal == "-") {
+    std::cout << text;
+    return 0;
+  }
+  std::error_code ec;
+  if (std::filesystem::equivalent(args.journal, args.project, ec))
+    throw storage::FileError(args.journal.string(), 0, "the journal would overwrite the project");
+  if (!args.force && std::filesystem::exists(args.journal))
+    throw storage::FileError(args.journal.string(), 0, "exists; use --force to replace it");
+  storage::writeFileAtomically(args.journal, text);
+  std::cout << "wrote " << args.journal.string() << " (journal of event " << opened.document->head() << ")\n";
+  return 0;
+}
+
 }  // namespace
 
 int runLog(const LogArgs& args) {
   auto opened = storage::Project::open(args.project);
+  if (!args.journal.empty()) return writeJournal(args, opened);
   const kernel::History& h = opened.document->history();
   if (!args.json) {
     printTree(h, std::cout);

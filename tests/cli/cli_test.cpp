@@ -2,60 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <string>
-#include <sys/wait.h>
-
 #include <nlohmann/json.hpp>
 
-namespace fs = std::filesystem;
-
-namespace {
-
-struct CommandResult {
-  int exitCode;
-  std::string out;
-  std::string err;
-};
-
-CommandResult hexforge(const std::string& args) {
-  static int counter = 0;
-  const fs::path errFile = fs::temp_directory_path() / ("hexforge_cli_err_" + std::to_string(::getpid()) + "_" +
-                                                        std::to_string(counter++));
-  const std::string cmd = std::string("'") + HEXFORGE_EXE + "' " + args + " 2>'" + errFile.string() + "'";
-  CommandResult run{0, "", ""};
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) run.out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(errFile);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  fs::remove(errFile);
-  return run;
-}
-
-std::string model(const std::string& name) { return std::string(HEXFORGE_MODELS_DIR) + "/" + name; }
-
-int lineCount(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
-
-class TempDir {
- public:
-  TempDir() : path_(fs::temp_directory_path() / ("hexforge_cli_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
-
-}  // namespace
+#include "cli_support.hpp"
 
 TEST(Cli, StatsJsonHasTheDocumentedKeysAndValues) {
   if (!fs::exists(model("val5.mesh"))) GTEST_SKIP() << "shared models not present";
@@ -146,7 +95,7 @@ TEST(Cli, ConvertNeverOverwritesTheInputOrAnExistingFile) {
 TEST(Cli, HelpForEverySubcommand) {
   for (const char* cmd : {"--help", "stats --help", "convert --help", "new --help", "log --help", "list --help",
                           "apply --help", "undo --help", "redo --help", "checkout --help", "export --help",
-                          "verify --help", "plugins --help", "ops --help", "help --help"}) {
+                          "verify --help", "plugins --help", "ops --help", "help --help", "run --help"}) {
     const CommandResult r = hexforge(cmd);
     EXPECT_EQ(r.exitCode, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

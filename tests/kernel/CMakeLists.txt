@@ -5,6 +5,7 @@ add_executable(kernel_tests
   history_test.cpp
   hex_tables_test.cpp
   invariants_test.cpp
+  journal_test.cpp
   quality_test.cpp
   statistics_test.cpp
 )

@@ -4,6 +4,7 @@ add_executable(operator_tests
   face_refine_test.cpp
   fig2_prisms_test.cpp
   hex_rotations_test.cpp
+  journal_roundtrip_test.cpp
   plugin_modules_test.cpp
   random_edits_test.cpp
   refine3_test.cpp

@@ -1,15 +1,15 @@
-#include "operator_arguments.hpp"
+#include "hexforge/kernel/operator_arguments.hpp"
 
+#include <bit>
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace hexforge::cli {
+namespace hexforge::kernel {
 
 namespace {
 
-using kernel::ParamType;
-using kernel::ParamValue;
 
 [[noreturn]] void bad(const std::string& word, const std::string& expected) {
   throw std::invalid_argument("'" + word + "': " + expected);
@@ -30,12 +30,12 @@ std::vector<std::string> splitList(const std::string& s) {
 std::uint32_t parseId(const std::string& word, const std::string& text) {
   std::uint64_t v = 0;
   auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty() || v >= kernel::kNone)
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty() || v >= kNone)
     bad(word, "'" + text + "' is not an element id");
   return std::uint32_t(v);
 }
 
-ParamValue parseValue(const std::string& word, const kernel::ParamDeclaration& p, const std::string& text) {
+ParamValue parseValue(const std::string& word, const ParamDeclaration& p, const std::string& text) {
   switch (p.type) {
     case ParamType::Bool:
       if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
@@ -50,7 +50,8 @@ ParamValue parseValue(const std::string& word, const kernel::ParamDeclaration& p
     case ParamType::Real: {
       double v = 0;
       auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec != std::errc() || end != text.data() + text.size() || text.empty()) bad(word, p.name + " is a number");
+      if (ec != std::errc() || end != text.data() + text.size() || text.empty() || !std::isfinite(v))
+        bad(word, p.name + " is a finite number");
       return v;
     }
     case ParamType::String:
@@ -61,14 +62,15 @@ ParamValue parseValue(const std::string& word, const kernel::ParamDeclaration& p
 
 std::string formatValue(const ParamValue& v) {
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
-  return kernel::toJson(v);
+  return toJson(v);
 }
 
 }  // namespace
 
-OperatorArguments parseOperatorArguments(const kernel::OperatorDeclaration& decl, const std::vector<std::string>& words) {
+OperatorArguments parseOperatorArguments(const OperatorDeclaration& decl, const std::vector<std::string>& words) {
   OperatorArguments out;
-  for (const std::string& word : words) {
+  for (std::size_t w = 0; w < words.size(); ++w) try {
+    const std::string& word = words[w];
     const auto eq = word.find('=');
     if (eq == std::string::npos || eq == 0) bad(word, "expected name=value");
     const std::string name = word.substr(0, eq), value = word.substr(eq + 1);
@@ -92,7 +94,7 @@ OperatorArguments parseOperatorArguments(const kernel::OperatorDeclaration& decl
         sel.edges.push_back({parseId(word, t.substr(0, dash)), parseId(word, t.substr(dash + 1))});
       }
     } else {
-      const kernel::ParamDeclaration* p = nullptr;
+      const ParamDeclaration* p = nullptr;
       for (const auto& d : decl.parameters)
         if (d.name == name) p = &d;
       if (!p) {
@@ -105,24 +107,16 @@ OperatorArguments parseOperatorArguments(const kernel::OperatorDeclaration& decl
       if (out.parameters.count(name)) bad(word, name + " is given twice");
       out.parameters[name] = parseValue(word, *p, value);
     }
+  } catch (const std::invalid_argument& e) {
+    throw ArgumentError(w, e.what());  // the index lets a journal point at the column
   }
   return out;
 }
 
-std::vector<std::string> formatOperatorArguments(const kernel::OperatorDeclaration& decl,
-                                                 const kernel::Parameters& parameters,
-                                                 const kernel::Selection& s) {
+std::vector<std::string> formatOperatorArguments(const OperatorDeclaration& decl,
+                                                 const Parameters& parameters,
+                                                 const Selection& s) {
   std::vector<std::string> out;
-  for (const auto& p : decl.parameters) {
-    auto it = parameters.find(p.name);
-    if (it == parameters.end()) continue;
-    // Compare through completeParameters' normal form: a Real default 1 equals 1.0.
-    ParamValue def = p.defaultValue;
-    if (p.type == ParamType::Real)
-      if (const auto* i = std::get_if<std::int64_t>(&def)) def = double(*i);
-    if (it->second == def) continue;
-    out.push_back(p.name + "=" + formatValue(it->second));
-  }
   auto join = [](const auto& items, auto&& fmt) {
     std::string text;
     for (const auto& x : items) text += (text.empty() ? "" : ",") + fmt(x);
@@ -130,7 +124,7 @@ std::vector<std::string> formatOperatorArguments(const kernel::OperatorDeclarati
   };
   if (!s.hexes.empty()) out.push_back("hexes=" + join(s.hexes, [](auto h) { return std::to_string(h); }));
   if (!s.faces.empty())
-    out.push_back("faces=" + join(s.faces, [](const kernel::FaceRef& f) {
+    out.push_back("faces=" + join(s.faces, [](const FaceRef& f) {
                     return std::to_string(f.hex) + ":" + std::to_string(int(f.face));
                   }));
   if (!s.edges.empty())
@@ -138,7 +132,20 @@ std::vector<std::string> formatOperatorArguments(const kernel::OperatorDeclarati
                     return std::to_string(e.first) + "-" + std::to_string(e.second);
                   }));
   if (!s.vertices.empty()) out.push_back("vertices=" + join(s.vertices, [](auto v) { return std::to_string(v); }));
+  for (const auto& p : decl.parameters) {
+    auto it = parameters.find(p.name);
+    if (it == parameters.end()) continue;
+    // Compare through completeParameters' normal form: a Real default 1 equals 1.0.
+    ParamValue def = p.defaultValue;
+    if (p.type == ParamType::Real)
+      if (const auto* i = std::get_if<std::int64_t>(&def)) def = double(*i);
+    // Bits, not ==: -0.0 equals a default 0.0 but need not replay the same.
+    const auto* d = std::get_if<double>(&it->second);
+    const auto* dd = std::get_if<double>(&def);
+    if (d && dd ? std::bit_cast<std::uint64_t>(*d) == std::bit_cast<std::uint64_t>(*dd) : it->second == def) continue;
+    out.push_back(p.name + "=" + formatValue(it->second));
+  }
   return out;
 }
 
-}  // namespace hexforge::cli
+}  // namespace hexforge::kernel

@@ -1,0 +1,142 @@
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/commands.hpp"
+#include "hexforge/kernel/journal_replay.hpp"
+#include "hexforge/kernel/statistics.hpp"
+#include "hexforge/storage/file_error.hpp"
+#include "hexforge/storage/mesh_files.hpp"
+#include "hexforge/storage/project.hpp"
+#include "operators_session.hpp"
+#include "statistics_report.hpp"
+
+namespace hexforge::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec);
+}
+
+std::string readJournal(const fs::path& path) {
+  if (path == "-") return {std::istreambuf_iterator<char>(std::cin), {}};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw storage::FileError(path.string(), 0, "cannot read the journal");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void removeProjectFiles(const fs::path& p) {
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
+}
+
+}  // namespace
+
+int runJournalFile(const RunArgs& args) {
+  const std::string name = args.journal == "-" ? "<stdin>" : args.journal.string();
+  // Paths inside a journal are relative to its folder, so examples run from anywhere.
+  const fs::path base = args.journal == "-" ? fs::path(".") : args.journal.parent_path();
+  std::vector<fs::path> inputs;
+  if (args.journal != "-") inputs.push_back(args.journal);
+
+  // Every output is checked before the run: a long run never ends in "exists".
+  auto checkOutput = [&](const fs::path& out) {
+    for (const auto& in : inputs)
+      if (sameFile(in, out)) throw storage::FileError(out.string(), 0, "is an input of this run; refusing to overwrite it");
+    if (!args.force && fs::exists(out)) throw storage::FileError(out.string(), 0, "exists; use --force to replace it");
+  };
+  if (!args.project.empty() && args.project.extension() != storage::kProjectExtension)
+    throw storage::FileError(args.project.string(), 0, "project files end in .hexf");
+  if (!args.exportPath.empty()) storage::requireWritableMeshPath(args.exportPath);
+
+  const OperatorsSession ops;
+  std::vector<kernel::JournalCommand> commands;
+  try {
+    commands = kernel::parseJournal(readJournal(args.journal), ops.registry);
+  } catch (const kernel::JournalError& e) {
+    throw std::runtime_error(name + ":" + e.what());
+  }
+  auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? fs::path(p) : base / p; };
+  if (!commands.empty() && commands[0].kind == kernel::JournalCommandKind::Import)
+    inputs.push_back(resolve(commands[0].path));
+  if (!args.project.empty()) checkOutput(args.project);
+  if (!args.exportPath.empty()) checkOutput(args.exportPath);
+  for (const auto& c : commands) {
+    if (c.kind != kernel::JournalCommandKind::Export) continue;
+    try {
+      storage::requireWritableMeshPath(resolve(c.path));
+      checkOutput(resolve(c.path));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(name + ":" + kernel::JournalError(c.line, c.column, e.what()).what());
+    }
+  }
+
+  // Exports are kept until the whole journal has run: a failing line leaves no file.
+  std::vector<std::pair<fs::path, kernel::Mesh>> exports;
+  kernel::JournalHooks hooks;
+  hooks.import = [&](const kernel::JournalCommand& c) {
+    const fs::path file = resolve(c.path);
+    auto loaded = storage::loadMesh(file);
+    for (const auto& note : loaded.notes) std::cerr << "note: " << note << "\n";
+    // The label `hexforge new --from` gives the root, so a replayed project reads the same.
+    return kernel::Document(storage::compactSoup(loaded.mesh), "Import " + file.filename().string());
+  };
+  hooks.exportState = [&](const kernel::JournalCommand& c, const kernel::Document& doc) {
+    exports.emplace_back(resolve(c.path), doc.mesh());
+  };
+  kernel::JournalRun run;
+  try {
+    run = kernel::runJournal(commands, ops.registry, hooks);
+  } catch (const kernel::JournalError& e) {
+    throw std::runtime_error(name + ":" + e.what());
+  }
+  const kernel::Document& doc = *run.document;
+
+  std::vector<std::string> wrote;
+  for (const auto& [path, mesh] : exports) {
+    storage::saveMesh(path, mesh, {.overwrite = true});  // checked above
+    wrote.push_back(path.string());
+  }
+  if (!args.exportPath.empty()) {
+    storage::saveMesh(args.exportPath, doc.mesh(), {.overwrite = true});
+    wrote.push_back(args.exportPath.string());
+  }
+  if (!args.project.empty()) {
+    if (fs::exists(args.project)) removeProjectFiles(args.project);  // --force, checked above
+    auto project = storage::Project::create(args.project, *run.document);
+    for (const auto& [event, bookmark] : run.bookmarks) project->setBookmark(event, bookmark);
+    wrote.push_back(args.project.string());
+  }
+
+  const kernel::Event& head = doc.history().event(doc.head());
+  if (args.json) {
+    nlohmann::json j{{"journal", name},
+                     {"commands", commands.size()},
+                     {"events", doc.history().size()},
+                     {"head", doc.head()},
+                     {"head_label", head.label},
+                     {"hexes", doc.mesh().liveHexCount()},
+                     {"unchanged", run.unchanged},
+                     {"wrote", wrote}};
+    if (args.stats) j["statistics"] = statisticsJson(kernel::computeStatistics(doc.mesh()));
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::cout << "ran " << name << ": " << commands.size() << " commands, " << doc.history().size()
+            << " events, head event " << doc.head() << " (" << head.label << ", " << doc.mesh().liveHexCount()
+            << " hexes)\n";
+  if (run.unchanged) std::cout << "note: " << run.unchanged << " operator lines changed nothing\n";
+  for (const auto& w : wrote) std::cout << "wrote " << w << "\n";
+  if (args.stats) std::cout << statisticsTable(kernel::computeStatistics(doc.mesh()));
+  return 0;
+}
+
+}  // namespace hexforge::cli

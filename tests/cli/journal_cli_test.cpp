@@ -1,0 +1,137 @@
+// hexforge log --journal and hexforge run as a user runs them: a project's journal
+// replays to the same state, errors name FILE:LINE:COLUMN, outputs are never partial and
+// never replace an input or an existing file without --force.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.hpp"
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// A project with a branch and head moved off the newest event.
+void buildBranchedProject(const fs::path& project) {
+  for (const std::string& cmd :
+       {"new " + q(project), "apply " + q(project) + " extrude faces=0:3 distance=0.30000000000000004",
+        "apply " + q(project) + " refine3 hexes=1", "undo " + q(project),
+        "apply " + q(project) + " extrude faces=0:1 distance=0.7", "apply " + q(project) + " face-refine faces=2:1",
+        "checkout " + q(project) + " 3"}) {
+    const CommandResult r = hexforge(cmd);
+    ASSERT_EQ(r.exitCode, 0) << cmd << ": " << r.err;
+  }
+}
+
+TEST(CliJournal, LogJournalThenRunReproducesTheHeadState) {
+  TempDir dir;
+  const fs::path p = dir / "p.hexf", j = dir / "p.hexj", out = dir / "q.hexf";
+  buildBranchedProject(p);
+  CommandResult r = hexforge("log " + q(p) + " --journal " + q(j));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string journal = readFile(j);
+  EXPECT_NE(journal.find("extrude faces=0:3 distance=0.30000000000000004\n"), std::string::npos) << journal;
+  EXPECT_EQ(journal.find("refine3"), std::string::npos) << "an undone branch is not on the head path";
+  EXPECT_EQ(hexforge("log " + q(p) + " --journal -").out, journal);
+
+  r = hexforge("run " + q(j) + " -o " + q(out) + " --export " + q(dir / "q.mesh"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(hexforge("export " + q(p) + " " + q(dir / "p.mesh")).exitCode, 0);
+  // MEDIT coordinates are shortest round-trip text: equal files, equal bits.
+  EXPECT_EQ(readFile(dir / "q.mesh"), readFile(dir / "p.mesh"));
+  for (const char* what : {"hexes", "vertices", "faces"})
+    EXPECT_EQ(hexforge("list " + q(out) + " " + what).out, hexforge("list " + q(p) + " " + what).out) << what;
+  EXPECT_EQ(hexforge("log " + q(out) + " --journal -").out, journal);
+  EXPECT_EQ(hexforge("verify " + q(out)).exitCode, 0);
+}
+
+TEST(CliJournal, AllBranchesReplayTheTreeWithItsEventIds) {
+  TempDir dir;
+  const fs::path p = dir / "p.hexf", j = dir / "all.hexj", out = dir / "all.hexf";
+  buildBranchedProject(p);
+  ASSERT_EQ(hexforge("log " + q(p) + " --journal " + q(j) + " --all-branches").exitCode, 0);
+  const CommandResult r = hexforge("run " + q(j) + " -o " + q(out));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto events = [&](const fs::path& project) {
+    auto log = nlohmann::json::parse(hexforge("log --json " + q(project)).out);
+    for (auto& e : log["events"]) e.erase("time_ms");
+    return log;
+  };
+  EXPECT_EQ(events(out), events(p));
+}
+
+TEST(CliJournal, BookmarksTravelThroughJournals) {
+  TempDir dir;
+  const fs::path j = dir / "b.hexj";
+  writeFile(j, "extrude faces=0:1\nbookmark tall\nundo\nextrude faces=0:3\ncheckout tall\n");
+  ASSERT_EQ(hexforge("run " + q(j) + " -o " + q(dir / "b.hexf")).exitCode, 0);
+  const std::string journal = hexforge("log " + q(dir / "b.hexf") + " --journal - --all-branches").out;
+  EXPECT_NE(journal.find("extrude faces=0:1\nbookmark tall\n"), std::string::npos) << journal;
+}
+
+TEST(CliJournal, FailingLineNamesFileLineColumnAndWritesNothing) {
+  TempDir dir;
+  const fs::path j = dir / "bad.hexj";
+  writeFile(j, "# two good lines, then a hex that does not exist\nextrude faces=0:3\nexport part.mesh\n"
+               "  refine3 hexes=77\n");
+  CommandResult r = hexforge("run " + q(j) + " -o " + q(dir / "out.hexf") + " --export " + q(dir / "out.vtu"));
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(j.string() + ":4:3: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("77"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.hexf"));
+  EXPECT_FALSE(fs::exists(dir / "out.vtu"));
+  EXPECT_FALSE(fs::exists(dir / "part.mesh"));  // the journal's own export, before the bad line
+
+  writeFile(j, "extrude faces=0:3 distance=-2\n");
+  r = hexforge("run " + q(j));
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(j.string() + ":1:19: "), std::string::npos) << r.err;
+}
+
+TEST(CliJournal, OutputsAreCheckedBeforeTheRun) {
+  TempDir dir;
+  const fs::path j = dir / "ok.hexj", existing = dir / "existing.hexf";
+  writeFile(j, "extrude faces=0:3\nexport ok.mesh\n");
+  ASSERT_EQ(hexforge("new " + q(existing)).exitCode, 0);
+  CommandResult r = hexforge("run " + q(j) + " -o " + q(existing));
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("exists"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "ok.mesh")) << "nothing is written when an output is refused";
+  r = hexforge("run " + q(j) + " --export " + q(j));
+  EXPECT_EQ(r.exitCode, 1);
+  r = hexforge("run " + q(j) + " -o " + q(existing) + " --force");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "ok.mesh"));  // relative to the journal, not the working directory
+  EXPECT_EQ(nlohmann::json::parse(hexforge("log --json " + q(existing)).out)["events"].size(), 2u);
+  r = hexforge("run " + q(j));  // ok.mesh now exists
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(j.string() + ":2:1: "), std::string::npos) << r.err;
+  // A journal file named as the journal output of log is refused too.
+  r = hexforge("log " + q(existing) + " --journal " + q(j));
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+}
+
+TEST(CliJournal, RunJsonWithStats) {
+  TempDir dir;
+  const fs::path j = dir / "s.hexj";
+  writeFile(j, "refine3 hexes=0\n");
+  const CommandResult r = hexforge("run " + q(j) + " --stats --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out["hexes"], 27);
+  EXPECT_EQ(out["events"], 2);
+  EXPECT_EQ(out["statistics"]["H"], 27);
+  EXPECT_EQ(out["statistics"]["V"], 64);
+}
+
+}  // namespace
