@@ -4,6 +4,7 @@ add_executable(hexforge-bench
   main.cpp
   document_benchmarks.cpp
   harness.cpp
+  journal_benchmarks.cpp
   kernel_benchmarks.cpp
   operator_benchmarks.cpp
   storage_benchmarks.cpp
@@ -13,3 +14,4 @@ add_executable(hexforge-bench
 target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_refine hexforge_ops_topology)
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_compile_definitions(hexforge-bench PRIVATE HEXFORGE_EXAMPLE_JOURNALS_DIR="${CMAKE_SOURCE_DIR}/examples/journals")

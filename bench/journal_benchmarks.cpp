@@ -1,0 +1,84 @@
+// Journal and history figures with the real operators: running an example journal end to
+// end (read, parse, run; no process start or plugin loading), and moving head between
+// branches of a history (checkout reverts to the common ancestor and re-applies).
+
+#include <fstream>
+#include <sstream>
+
+#include "harness.hpp"
+#include "hexforge/kernel/document.hpp"
+#include "hexforge/kernel/grid.hpp"
+#include "hexforge/kernel/journal.hpp"
+#include "hexforge/kernel/journal_replay.hpp"
+#include "hexforge/kernel/registry.hpp"
+#include "refine/refine_operators.hpp"
+#include "topology/topology_operators.hpp"
+
+namespace hexforge::bench {
+namespace {
+
+using namespace hexforge::kernel;
+
+const Registry& coreRegistry() {
+  static const Registry r = [] {
+    Registry reg;
+    reg.beginPlugin("core", "bench");
+    operators::registerRefineOperators(reg);
+    operators::registerTopologyOperators(reg);
+    reg.commitPlugin();
+    return reg;
+  }();
+  return r;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// size = hexes of the final state (the input is the unit cube).
+Register journalRun("journal.run", [](const Context& ctx) {
+  const std::string path = std::string(HEXFORGE_EXAMPLE_JOURNALS_DIR) + "/tic-tac-toe.hexj";
+  std::size_t hexes = 0;
+  Result r{"journal.run", 0, "ms", {}};
+  r.samples = timeRuns(ctx.quick ? 3 : 21, nullptr, [&] {
+    const auto run = runJournal(parseJournal(readFile(path), coreRegistry()), coreRegistry());
+    hexes = run.document->mesh().liveHexCount();
+  });
+  r.size = hexes;
+  return std::vector<Result>{r};
+});
+
+// From a 20×20×20 grid: two branches of `depth` real extrusions each (different
+// distances, so the states differ everywhere the branches touched), checked out in turn:
+// 2·depth deltas per checkout. The sibling figure is the same with depth 1: what a
+// click on a neighbouring branch costs.
+std::vector<Result> checkoutBetween(const Context& ctx, const std::string& name, std::size_t depth) {
+  const int n = 20;
+  Document doc(makeGrid(n, n, n), "grid", 0);
+  const Operator& extrude = *coreRegistry().find("extrude");
+  for (int b = 0; b < 2; ++b) {
+    doc.checkout(0);
+    for (std::size_t i = 0; i < depth; ++i) {
+      // Walk the top layer's faces; each extrusion lands on a fresh spot of the grid.
+      const HexId h = HexId(n * n * (n - 1) + (i * 7) % (n * n));
+      doc.apply(extrude, {{"distance", 0.25 + 0.5 * b}}, Selection{{}, {{h, 1}}, {}, {}}, {.timeMs = 0});
+    }
+  }
+  const auto leaves = doc.history().leaves();
+  std::size_t k = 0;
+  Result r{name, doc.mesh().liveHexCount(), "ms", {}};
+  r.samples = timeRuns(ctx.quick ? 3 : 21, nullptr, [&] { doc.checkout(leaves[k++ % 2]); });
+  return {r};
+}
+
+Register checkoutBranches("history.checkout_branches", [](const Context& ctx) {
+  auto out = checkoutBetween(ctx, "history.checkout_branches", ctx.quick ? 20 : 200);
+  for (auto& r : checkoutBetween(ctx, "history.checkout_sibling", 1)) out.push_back(std::move(r));
+  return out;
+});
+
+}  // namespace
+}  // namespace hexforge::bench
