@@ -43,7 +43,8 @@ enum class JournalCommandKind { Operator, Undo, Redo, Checkout, Bookmark, Import
 struct JournalCommand {
   JournalCommandKind kind = JournalCommandKind::Operator;
   std::size_t line = 0, column = 0;  // of the command word
-  // Operator: complete parameters (defaults filled in, ranges checked) and selection.
+  // Operator: complete parameters (defaults filled in, ranges checked) and selection;
+  // `op` points into the registry the line was parsed with, which must outlive it.
   const Operator* op = nullptr;
   Parameters parameters;
   Selection selection;
