@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -51,6 +54,58 @@ TEST(CliJournal, LogJournalThenRunReproducesTheHeadState) {
     EXPECT_EQ(hexforge("list " + q(out) + " " + what).out, hexforge("list " + q(p) + " " + what).out) << what;
   EXPECT_EQ(hexforge("log " + q(out) + " --journal -").out, journal);
   EXPECT_EQ(hexforge("verify " + q(out)).exitCode, 0);
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+// Random sessions through the executable (fixed seeds): apply, undo, checkout; then
+// log --journal, run, and compare what the two projects say about their head states.
+TEST(CliJournal, RandomSessionsReplayToTheSameState) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    TempDir dir;
+    const fs::path p = dir / "p.hexf", j = dir / "p.hexj", out = dir / "q.hexf";
+    ASSERT_EQ(hexforge("new " + q(p)).exitCode, 0);
+    std::mt19937 rng(seed);
+    auto pick = [&](const std::vector<std::string>& items) {
+      return items[std::uniform_int_distribution<std::size_t>(0, items.size() - 1)(rng)];
+    };
+    std::size_t events = 1;
+    for (int step = 0; step < 14; ++step) {
+      const int choice = std::uniform_int_distribution<int>(0, 9)(rng);
+      std::string cmd;
+      if (choice <= 4) {
+        const double d = std::uniform_real_distribution<double>(0.1, 2.0)(rng);
+        char distance[32];
+        std::snprintf(distance, sizeof distance, "%.17g", d);
+        cmd = "apply " + q(p) + " extrude faces=" + pick(words(hexforge("list " + q(p) + " faces --boundary").out)) +
+              " distance=" + distance;
+      } else if (choice == 5) {
+        cmd = "apply " + q(p) + " refine3 hexes=" + pick(words(hexforge("list " + q(p) + " hexes").out));
+      } else if (choice == 6) {
+        cmd = "apply " + q(p) + " face-refine faces=" + pick(words(hexforge("list " + q(p) + " faces --boundary").out));
+      } else if (choice <= 8) {
+        cmd = "undo " + q(p);
+      } else {
+        cmd = "checkout " + q(p) + " " + std::to_string(std::uniform_int_distribution<std::size_t>(0, events - 1)(rng));
+      }
+      const CommandResult r = hexforge(cmd);
+      if (r.exitCode == 0 && cmd.starts_with("apply") && r.out.starts_with("event")) ++events;
+      // Refusals (an extrusion into the mesh, undo at the root) are part of a session.
+    }
+    ASSERT_EQ(hexforge("log " + q(p) + " --journal " + q(j)).exitCode, 0);
+    const CommandResult r = hexforge("run " + q(j) + " -o " + q(out) + " --export " + q(dir / "q.mesh"));
+    ASSERT_EQ(r.exitCode, 0) << r.err << readFile(j);
+    ASSERT_EQ(hexforge("export " + q(p) + " " + q(dir / "p.mesh")).exitCode, 0);
+    EXPECT_EQ(readFile(dir / "q.mesh"), readFile(dir / "p.mesh")) << "seed " << seed;
+    for (const char* what : {"hexes", "vertices"})
+      EXPECT_EQ(hexforge("list " + q(out) + " " + what).out, hexforge("list " + q(p) + " " + what).out) << what;
+    EXPECT_GT(events, 3u) << "seed " << seed << " made too few events to mean anything";
+  }
 }
 
 TEST(CliJournal, AllBranchesReplayTheTreeWithItsEventIds) {
