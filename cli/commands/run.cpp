@@ -38,6 +38,27 @@ void removeProjectFiles(const fs::path& p) {
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
 }
 
+// Writes the project; an existing one (--force) is replaced only once the new one is
+// complete and closed, so a failure keeps the old file.
+void writeProject(const fs::path& target, kernel::Document& document,
+                  const std::vector<std::pair<kernel::EventId, std::string>>& bookmarks) {
+  const bool replace = fs::exists(target);
+  const fs::path written = replace ? fs::path(target.string() + ".run.hexf") : target;
+  if (replace) removeProjectFiles(written);
+  {
+    auto project = storage::Project::create(written, document);
+    for (const auto& [event, name] : bookmarks) project->setBookmark(event, name);
+  }
+  if (!replace) return;
+  // The old project's WAL must not meet the new file; the new one's (if SQLite kept it
+  // on close) travels with it.
+  fs::remove(target.string() + "-wal");
+  fs::remove(target.string() + "-shm");
+  fs::remove(written.string() + "-shm");
+  if (fs::exists(written.string() + "-wal")) fs::rename(written.string() + "-wal", target.string() + "-wal");
+  fs::rename(written, target);
+}
+
 }  // namespace
 
 int runJournalFile(const RunArgs& args) {
@@ -110,9 +131,7 @@ int runJournalFile(const RunArgs& args) {
     wrote.push_back(args.exportPath.string());
   }
   if (!args.project.empty()) {
-    if (fs::exists(args.project)) removeProjectFiles(args.project);  // --force, checked above
-    auto project = storage::Project::create(args.project, *run.document);
-    for (const auto& [event, bookmark] : run.bookmarks) project->setBookmark(event, bookmark);
+    writeProject(args.project, *run.document, run.bookmarks);  // an existing one: --force, checked above
     wrote.push_back(args.project.string());
   }
 
