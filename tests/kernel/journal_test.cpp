@@ -166,6 +166,41 @@ TEST(JournalFormat, RealsReadBackToTheSameBits) {
   }
 }
 
+TEST(JournalParse, CrLfAndCommentsAfterQuotes) {
+  const auto cmds = parseJournal("test.extrude faces=0:1\r\nexport \"a # b.vtu\" # the end\r\n", registry());
+  ASSERT_EQ(cmds.size(), 2u);
+  EXPECT_EQ(cmds[0].selection.faces, (std::vector<FaceRef>{{0, 1}}));
+  EXPECT_EQ(cmds[1].path, "a # b.vtu");
+}
+
+TEST(JournalFormat, HeadPathAndEveryBranch) {
+  const auto run = runJournal(parseJournal("test.extrude faces=0:1\n"
+                                           "bookmark tall\n"
+                                           "undo\n"
+                                           "test.extrude faces=0:3 distance=2\n"
+                                           "test.move vertices=8 dz=0.5\n"
+                                           "checkout 1\n",
+                                           registry()),
+                              registry());
+  const History& h = run.document->history();
+  EXPECT_EQ(formatJournal(h, registry(), {.bookmarks = run.bookmarks}),
+            "# hexforge journal: root to head (docs/journal.md)\n"
+            "# root: Unit cube\n"
+            "test.extrude faces=0:1\n"
+            "bookmark tall\n");
+  EXPECT_EQ(formatJournal(h, registry(), {.bookmarks = run.bookmarks, .allBranches = true}),
+            "# hexforge journal: every branch (docs/journal.md)\n"
+            "# root: Unit cube\n"
+            "test.extrude faces=0:1\n"
+            "bookmark tall\n"
+            "checkout 0\n"
+            "test.extrude faces=0:3 distance=2.0\n"
+            "test.move vertices=8 dz=0.5\n"
+            "checkout 1\n");
+  EXPECT_EQ(formatJournal(h, registry(), {.rootLine = "import \"my part.mesh\""}).find("import \"my part.mesh\"\n"),
+            std::string("# hexforge journal: root to head (docs/journal.md)\n# root: Unit cube\n").size());
+}
+
 TEST(JournalRun, RuntimeErrorsNameTheLine) {
   auto runText = [](const std::string& text) { return runJournal(parseJournal(text, registry()), registry()); };
   try {
