@@ -3,6 +3,7 @@
 // branches of a history (checkout reverts to the common ancestor and re-applies).
 
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 
 #include "harness.hpp"
@@ -49,6 +50,40 @@ Register journalRun("journal.run", [](const Context& ctx) {
   });
   r.size = hexes;
   return std::vector<Result>{r};
+});
+
+// A 10,000-event history (real extrusions on a 100×100 slab, every 10th undone and
+// replaced: branches): printing the journal of its head path (~9,000 lines; what File →
+// Export journal costs), parsing it, and running it (checked equal to the original).
+Register journalLong("journal.print_10k", [](const Context& ctx) {
+  const int n = 100;
+  const std::size_t events = ctx.quick ? 500 : 10000;
+  Document doc(makeGrid(n, n, 1), "grid", 0);
+  const Operator& extrude = *coreRegistry().find("extrude");
+  for (std::size_t i = 0; doc.history().size() <= events; ++i) {
+    const HexId h = HexId((i * 37) % (n * n));
+    if (!doc.mesh().isBoundaryFace({h, 1})) continue;
+    doc.apply(extrude, {{"distance", 0.1 + 1e-4 * double(i % 1000)}}, Selection{{}, {{h, 1}}, {}, {}}, {.timeMs = 0});
+    if (i % 10 == 9) doc.undo();
+  }
+  const std::size_t hexes = doc.mesh().liveHexCount();
+  std::string text;
+  Result print{"journal.print_10k", hexes, "ms", {}};
+  // The grid root is "imported" through the hook, so the run below is runJournal's own.
+  const JournalOptions options{.rootLine = "import grid.mesh"};
+  print.samples =
+      timeRuns(ctx.quick ? 3 : 11, nullptr, [&] { text = formatJournal(doc.history(), coreRegistry(), options); });
+  std::vector<JournalCommand> commands;
+  Result parse{"journal.parse_10k", hexes, "ms", {}};
+  parse.samples = timeRuns(ctx.quick ? 3 : 11, nullptr, [&] { commands = parseJournal(text, coreRegistry()); });
+  Result run{"journal.run_10k", hexes, "ms", {}};
+  JournalHooks hooks;
+  hooks.import = [&](const JournalCommand&) { return Document(makeGrid(n, n, 1), "grid", 0); };
+  run.samples = timeRuns(ctx.quick ? 1 : 5, nullptr, [&] {
+    const auto replay = runJournal(commands, coreRegistry(), hooks);
+    if (!(replay.document->mesh() == doc.mesh())) throw std::runtime_error("journal.run_10k: replay differs");
+  });
+  return std::vector<Result>{print, parse, run};
 });
 
 // From a 20×20×20 grid: two branches of `depth` real extrusions each (different

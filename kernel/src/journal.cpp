@@ -1,6 +1,7 @@
 #include "hexforge/kernel/journal.hpp"
 
 #include <charconv>
+#include <map>
 
 #include "hexforge/kernel/operator_arguments.hpp"
 #include "hexforge/kernel/registry.hpp"
@@ -217,9 +218,10 @@ std::string formatJournal(const History& history, const Registry& registry, cons
   if (history.empty()) return out;
   out += "# root: " + history.event(0).label + "\n";
   if (!options.rootLine.empty()) out += options.rootLine + "\n";
+  std::multimap<EventId, const std::string*> names;  // a GUI project may have many
+  for (const auto& [event, name] : options.bookmarks) names.emplace(event, &name);
   auto bookmarksOf = [&](EventId e) {
-    for (const auto& [event, name] : options.bookmarks)
-      if (event == e) out += "bookmark " + quoteJournalWord(name) + "\n";
+    for (auto [it, end] = names.equal_range(e); it != end; ++it) out += "bookmark " + quoteJournalWord(*it->second) + "\n";
   };
   bookmarksOf(0);
   auto emit = [&](EventId e) {
