@@ -37,3 +37,15 @@ target_link_options(delta_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
 target_link_libraries(delta_fuzzer PRIVATE hexforge_storage)
 add_test(NAME delta_fuzzer_corpus
          COMMAND delta_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/delta)
+
+# The journal parser, with the core operators' declarations, e.g.
+#   journal_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/journal
+add_executable(journal_fuzzer journal_fuzzer.cpp)
+target_compile_options(journal_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+target_link_options(journal_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+target_link_libraries(journal_fuzzer PRIVATE hexforge_kernel hexforge_ops_refine hexforge_ops_topology)
+if(HEXFORGE_SANITIZE)
+  target_compile_options(hexforge_kernel PRIVATE -fsanitize=fuzzer-no-link)  # coverage, see above
+endif()
+add_test(NAME journal_fuzzer_corpus
+         COMMAND journal_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/journal)
