@@ -71,7 +71,8 @@ int runJournalFile(const RunArgs& args) {
   // Every output is checked before the run: a long run never ends in "exists".
   auto checkOutput = [&](const fs::path& out) {
     for (const auto& in : inputs)
-      if (sameFile(in, out)) throw storage::FileError(out.string(), 0, "is an input of this run; refusing to overwrite it");
+      if (sameFile(in, out))
+        throw storage::FileError(out.string(), 0, "is an input of this run; refusing to overwrite it");
     if (!args.force && fs::exists(out)) throw storage::FileError(out.string(), 0, "exists; use --force to replace it");
   };
   if (!args.project.empty() && args.project.extension() != storage::kProjectExtension)

@@ -85,7 +85,8 @@ std::string quoteJournalWord(const std::string& word) {
 }
 
 std::optional<JournalCommand> parseJournalLine(std::string_view line, std::size_t lineNumber, const Registry& registry) {
-  if (line.find('\n') != std::string_view::npos) throw JournalError(lineNumber, line.find('\n') + 1, "a line break inside a line");
+  if (const auto nl = line.find('\n'); nl != std::string_view::npos)
+    throw JournalError(lineNumber, nl + 1, "a line break inside a line");
   const std::vector<Word> words = splitWords(line, lineNumber);
   if (words.empty()) return std::nullopt;
   JournalCommand c;
