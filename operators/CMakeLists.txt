@@ -39,6 +39,8 @@ hexforge_add_plugin(topology topology/plugin.cpp)
 target_link_libraries(hexforge_plugin_topology PRIVATE hexforge_ops_topology)
 
 hexforge_operator_library(hexforge_ops_conform
+  conform/conformity_check.cpp
+  conform/descendant_points.cpp
   conform/make_conforming.cpp
   conform/refined_region.cpp
   conform/register.cpp

@@ -11,12 +11,12 @@
 #include "common/labels.hpp"
 #include "common/refine_hexes.hpp"
 #include "conform/conform_operators.hpp"
-#include "conform/grid_touching.hpp"
+#include "conform/conformity_check.hpp"
+#include "conform/descendant_points.hpp"
 #include "conform/transition_plan.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
-#include "hexforge/kernel/statistics.hpp"
 
 namespace hexforge::operators {
 
@@ -46,53 +46,6 @@ void makeDistinct(HexList& hexes) {
   hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
 }
 
-// The vertices of every live descendant of parent p lying on its local face or edge
-// `local` (recursing through children refined again), so refining a hex across from it
-// reuses points several levels deep. Each (parent, face|edge) once.
-class DescendantPoints {
- public:
-  DescendantPoints(const Mesh& mesh, const RefinedRegion& region) : mesh_(mesh), region_(region) {}
-  const PointIndex& index() const { return points_; }
-
-  void addRelations(HexId h) {
-    for (int f = 0; f < hex::kFaces; ++f)
-      if (const conform::Relation* r = region_.faceRelation(h, f)) add(r->parent, r->local, false);
-    for (int e = 0; e < hex::kEdges; ++e) {
-      relations_.clear();
-      region_.edgeRelations(h, e, relations_);
-      for (const conform::Relation& r : relations_) add(r.parent, r.local, true);
-    }
-  }
-
- private:
-  void add(std::uint32_t parent, int local, bool edge) {
-    const conform::RefinedParent& p = region_.parents()[parent];
-    if (p.kind != conform::ParentKind::Grid3) return;
-    const std::uint64_t key = (std::uint64_t(parent) << 5) | (std::uint64_t(edge) << 4) | std::uint64_t(local);
-    if (done_.find(key)) return;
-    done_.insert(key, true);
-    const auto visit = [&](int k) {
-      const HexId c = p.children[k];
-      if (mesh_.isLive(c)) {
-        for (VertexId v : mesh_.vertices(c)) points_.add(mesh_.position(v), v);
-      } else if (const std::uint32_t q = region_.parentIndexOf(c); q != kNone) {
-        add(q, local, edge);  // the child's own face/edge `local` lies on the parent's
-      }
-    };
-    if (edge) for (int k : conform::kGridTouching.edge[local]) visit(k);
-    else for (int k : conform::kGridTouching.face[local]) visit(k);
-  }
-
-  struct KeyHash {
-    std::size_t operator()(std::uint64_t k) const { return std::size_t((k * 0x9E3779B97F4A7C15ull) >> 11); }
-  };
-  const Mesh& mesh_;
-  const RefinedRegion& region_;
-  PointIndex points_;
-  FlatHashMap<std::uint64_t, bool, KeyHash> done_{~0ull};
-  std::vector<conform::Relation> relations_;
-};
-
 }  // namespace
 
 const OperatorDeclaration& MakeConforming::declaration() const {
@@ -119,7 +72,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   };
   if (region.parents().empty()) throw nothingToDo();
 
-  DescendantPoints points(mesh, region);
+  conform::DescendantPoints points(mesh, region);
   HexList affected = region.initialSharers();
 
   std::map<HexId, HexPlan> plans;
@@ -207,46 +160,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
       minQuality = std::min(minQuality, q);
     }
 
-  // Nothing may be left hanging while the pass reports success: no vertex on an open face
-  // of a hex this pass made (the faces toward the refined region are all paired when the
-  // plan was right; open ones are boundary — or a configuration no template conforms, such
-  // as a refinement across an earlier face refinement)...
-  // Also the open faces of the hexes around them: a new point of such a face hangs on them.
-  struct FaceHash {
-    std::size_t operator()(std::uint32_t k) const { return std::size_t(k * 0x9E3779B97F4A7C15ull >> 13); }
-  };
-  FlatHashMap<std::uint32_t, bool, FaceHash> checked{kNone};
-  const auto check = [&](FaceRef face) {
-    const std::uint32_t packed = kernel::packFace(face.hex, face.face);
-    if (checked.find(packed)) return;
-    checked.insert(packed, true);
-    const auto hanging = verticesHangingOn(mesh, face);
-    if (!hanging.empty())
-      throw KernelError("core.make-conforming: the transitions would leave vertex " + std::to_string(hanging[0]) +
-                        " hanging on face " + faceName(face) +
-                        " (a refinement meets a face-refined or otherwise irregular interface there); no template "
-                        "conforms it — undo the face refinement or the refinement next to it. The mesh is unchanged");
-  };
-  for (HexId c : born) {
-    if (!mesh.isLive(c)) continue;
-    for (int f = 0; f < hex::kFaces; ++f) {
-      const FaceRef face{c, std::uint8_t(f)};
-      if (mesh.neighbor(face).valid()) continue;
-      check(face);
-      for (VertexId u : mesh.faceVertices(face))
-        mesh.forEachCorner(u, [&](HexId g, int corner) {
-          for (int gf : hex::kCornerFaces[corner])
-            if (!mesh.neighbor({g, std::uint8_t(gf)}).valid()) check({g, std::uint8_t(gf)});
-        });
-    }
-  }
-  // ...and no hex around the refined region with anything left to do.
-  HexList around;
-  for (const auto& p : region.parents()) region.sharersOf(p.hex, around);
-  makeDistinct(around);
-  for (HexId h : around)
-    if (conform::planHex(mesh, region, h).action != Action::None)
-      throw std::logic_error("make-conforming: hex " + std::to_string(h) + " still next to a refinement after the pass");
+  conform::checkNothingHangs(mesh, region, born);
 
   std::string label = "Make conforming: " + count(edgeCount, "edge", "edge") + ", " + count(faceCount, "face", "face") +
                       (faceRefineCount ? ", " + count(faceRefineCount, "face-refine", "face-refine") : std::string()) +
