@@ -28,3 +28,10 @@ set_target_properties(hexforge PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
   BUILD_RPATH "$ORIGIN/../lib;${CMAKE_BINARY_DIR}/lib"
   INSTALL_RPATH "$ORIGIN/../lib")
+
+# The GUI and `hexforge render` (gui/), when configured with HEXFORGE_BUILD_GUI.
+if(TARGET hexforge_gui)
+  target_sources(hexforge PRIVATE commands/gui.cpp)
+  target_link_libraries(hexforge PRIVATE hexforge_gui)
+  target_compile_definitions(hexforge PRIVATE HEXFORGE_WITH_GUI=1)
+endif()

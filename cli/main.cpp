@@ -102,6 +102,21 @@ int main(int argc, char** argv) {
   auto* helpCmd = app.add_subcommand("help", "Show an operator's help, generated from its declaration.");
   helpCmd->add_option("OPERATOR", helpOp, "Operator id")->required();
 
+#ifdef HEXFORGE_WITH_GUI
+  RenderArgs renderArgs;
+  auto* renderCmd = app.add_subcommand("render", "Draw a mesh (.mesh) or a project's head state (.hexf) to a PNG, "
+                                                 "with no display needed.");
+  renderCmd->add_option("FILE", renderArgs.input, "Mesh or project file")->required();
+  renderCmd->add_option("-o,--output", renderArgs.output, "Output image (.png)")->required();
+  renderCmd->add_option("--view", renderArgs.view, "iso, front, back, left, right, top or bottom")->capture_default_str();
+  renderCmd->add_option("--size", renderArgs.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  renderCmd->add_option("--color", renderArgs.color, "sj: colour by scaled Jacobian")->check(CLI::IsMember({"sj"}));
+  renderCmd->add_option("--bench-frames", renderArgs.benchmarkFrames, "Also time N frames (JSON line on stdout)");
+  std::string guiFile;
+  auto* guiCmd = app.add_subcommand("gui", "Open the window (what hexforge without arguments does on a display).");
+  guiCmd->add_option("FILE", guiFile, "Project (.hexf) to open or mesh (.mesh) to import");
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -123,6 +138,11 @@ int main(int argc, char** argv) {
     if (*pluginsCmd) return runPlugins(pluginsJson);
     if (*opsCmd) return runOps(opsJson);
     if (*helpCmd) return runHelpOperator(helpOp);
+#ifdef HEXFORGE_WITH_GUI
+    if (*renderCmd) return runRender(renderArgs);
+    if (*guiCmd) return runGui(argc, argv, guiFile);
+    if (guiDisplayAvailable()) return runGui(argc, argv, "");
+#endif
     std::cout << app.help();
     return 0;
   } catch (const std::exception& e) {

@@ -76,4 +76,17 @@ int runPlugins(bool json);
 int runOps(bool json);
 int runHelpOperator(const std::string& op);
 
+// ---- GUI (only with HEXFORGE_WITH_GUI) ----
+struct RenderArgs {
+  std::filesystem::path input;
+  std::filesystem::path output;
+  std::string view = "iso";
+  std::string size = "800x600";
+  std::string color;  // "" or "sj"
+  int benchmarkFrames = 0;
+};
+int runRender(const RenderArgs& args);
+bool guiDisplayAvailable();
+int runGui(int argc, char** argv, const std::string& file);
+
 }  // namespace hexforge::cli

@@ -1,0 +1,34 @@
+# gui/: the Qt6 window (hexforge_gui) on top of a Qt-free view model (hexforge_gui_core:
+# camera, surface vertex data, scene) that the benchmarks use without Qt or a display.
+find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGL OpenGLWidgets Test)
+if(NOT Qt6_FOUND)
+  message(FATAL_ERROR "HEXFORGE_BUILD_GUI is ON but Qt 6 (Widgets, OpenGL, OpenGLWidgets) was not found: "
+                      "install the Debian packages 'qt6-base-dev libqt6opengl6-dev' (or run tools/setup), "
+                      "or configure with -DHEXFORGE_BUILD_GUI=OFF.")
+endif()
+
+add_library(hexforge_gui_core STATIC
+  src/camera.cpp
+  src/scene.cpp
+  src/surface_geometry.cpp
+)
+target_include_directories(hexforge_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hexforge_gui_core PUBLIC hexforge_kernel hexforge_spatial)
+
+add_library(hexforge_gui STATIC
+  include/hexforge/gui/main_window.hpp
+  include/hexforge/gui/operator_panel.hpp
+  include/hexforge/gui/session.hpp
+  include/hexforge/gui/viewport.hpp
+  src/main_window.cpp
+  src/mesh_renderer.cpp
+  src/offscreen_render.cpp
+  src/operator_panel.cpp
+  src/private_x_server.cpp
+  src/run_gui.cpp
+  src/session.cpp
+  src/viewport.cpp
+)
+set_target_properties(hexforge_gui PROPERTIES AUTOMOC ON)
+target_link_libraries(hexforge_gui PUBLIC hexforge_gui_core hexforge_storage hexforge_plugins
+                                          Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)

@@ -1,0 +1,49 @@
+#pragma once
+// The operator panel, generated from an OperatorDeclaration alone: one typed widget
+// per parameter (check box, spin boxes with the declared range, a combo box for
+// choices, a line edit otherwise) initialised to its default, the selection the
+// operator needs, and Apply. A plugin's operator gets its controls with no GUI code.
+
+#include <QWidget>
+
+#include "hexforge/kernel/operator.hpp"
+
+class QFormLayout;
+class QLabel;
+class QPushButton;
+
+namespace hexforge::gui {
+
+class Session;
+
+class OperatorPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit OperatorPanel(Session& session, QWidget* parent = nullptr);
+
+  // Shows the controls of `op` (nullptr: none).
+  void setOperator(const kernel::Operator* op);
+  const kernel::Operator* currentOperator() const { return op_; }
+  // The values in the widgets, as the operator's parameters.
+  kernel::Parameters parameters() const;
+  // The widget of one parameter (its objectName is "param:<name>"), for tests.
+  QWidget* parameterWidget(const std::string& name) const;
+  QPushButton* applyButton() const { return apply_; }
+
+ private:
+  void rebuild();
+  void applyClicked();
+  void refreshNeeds();
+
+  Session& session_;
+  const kernel::Operator* op_ = nullptr;
+  QLabel* title_;
+  QLabel* description_;
+  QLabel* needs_;
+  QWidget* form_;
+  QFormLayout* formLayout_;
+  QPushButton* apply_;
+};
+
+}  // namespace hexforge::gui

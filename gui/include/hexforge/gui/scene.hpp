@@ -1,0 +1,50 @@
+#pragma once
+// What the viewport shows of one mesh, without Qt or GL: the surface slots, the BVH
+// over them for picking, and the vertex data for the GPU, all three kept in step from
+// each change's deltas. The offscreen renderer, the window and the benchmarks share it.
+
+#include <vector>
+
+#include "hexforge/gui/surface_geometry.hpp"
+#include "hexforge/kernel/document.hpp"
+#include "hexforge/spatial/boundary_surface.hpp"
+#include "hexforge/spatial/surface_bvh.hpp"
+
+namespace hexforge::gui {
+
+using Vec3 = kernel::Vec3;
+
+class Scene {
+ public:
+  explicit Scene(const kernel::Mesh& mesh);
+
+  const kernel::Mesh& mesh() const { return surface_.mesh(); }
+  const spatial::BoundarySurface& surface() const { return surface_; }
+  const spatial::SurfaceBvh& bvh() const { return bvh_; }
+  SurfaceGeometry& geometry() { return geometry_; }
+
+  // After the mesh applied or reverted these deltas (one document change).
+  void update(const std::vector<const kernel::Delta*>& deltas);
+  // The events' deltas of one change, in order.
+  void update(const kernel::Change& change);
+
+  void setClip(spatial::Clip clip);
+
+  // Marks the slots showing these faces, or faces of these hexes, as selected.
+  void setSelectedFaces(const std::vector<kernel::FaceRef>& faces, const std::vector<kernel::HexId>& hexes);
+
+  // Bounding box of the live vertices.
+  void bounds(Vec3& lo, Vec3& hi) const;
+
+ private:
+  void reapplySelection();
+
+  spatial::BoundarySurface surface_;
+  spatial::SurfaceBvh bvh_;
+  SurfaceGeometry geometry_;
+  std::vector<kernel::FaceRef> selectedFaces_;
+  std::vector<kernel::HexId> selectedHexes_;
+  std::vector<std::uint32_t> flaggedSlots_;
+};
+
+}  // namespace hexforge::gui

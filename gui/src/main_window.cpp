@@ -1,0 +1,500 @@
+#include "hexforge/gui/main_window.hpp"
+
+#include <algorithm>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPalette>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QStyleFactory>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "hexforge/gui/operator_panel.hpp"
+#include "hexforge/gui/session.hpp"
+#include "hexforge/gui/viewport.hpp"
+#include "hexforge/kernel/quality.hpp"
+#include "hexforge/kernel/statistics.hpp"
+
+namespace hexforge::gui {
+
+using namespace hexforge::kernel;
+
+const std::map<std::string, QString>& operatorShortcuts() {
+  static const std::map<std::string, QString> keys = {
+      {"core.extrude", "E"},         {"core.refine3", "H"},      {"core.face-refine", "F"},
+      {"core.make-conforming", "Q"}, {"core.subdivide2", "Ctrl+0"}, {"core.remove", "Del"},
+  };
+  return keys;
+}
+
+namespace {
+// Above this size the summary skips the O(hexes) quality scan on every edit; the
+// Statistics dock computes it on request.
+constexpr std::size_t kLiveSummaryLimit = 300000;
+}  // namespace
+
+MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent), session_(session) {
+  setWindowTitle("Hexforge");
+  resize(1200, 800);
+  viewport_ = new Viewport(session_, this);
+  setCentralWidget(viewport_);
+  summaryTimer_ = new QTimer(this);
+  summaryTimer_->setSingleShot(true);
+  summaryTimer_->setInterval(120);
+  connect(summaryTimer_, &QTimer::timeout, this, &MainWindow::refreshSummary);
+
+  buildActions();
+  buildDocks();
+  buildMenus();
+
+  counts_ = new QLabel(this);
+  hint_ = new QLabel(this);
+  statusBar()->addWidget(hint_, 1);
+  statusBar()->addPermanentWidget(counts_);
+  connect(viewport_, &Viewport::hintChanged, hint_, &QLabel::setText);
+
+  auto onMesh = [this] {
+    refreshHistory();
+    refreshActions();
+    summaryTimer_->start();
+  };
+  connect(&session_, &Session::meshChanged, this, onMesh);
+  connect(&session_, &Session::documentReplaced, this, [this, onMesh] {
+    onMesh();
+    const auto* p = session_.project();
+    setWindowTitle(QString("Hexforge — %1").arg(session_.unnamed() ? tr("unnamed project")
+                                                                   : QString::fromStdString(p->path().string())));
+  });
+  connect(&session_, &Session::selectionChanged, this, &MainWindow::refreshInspector);
+  connect(&session_, &Session::hoverChanged, this, &MainWindow::refreshInspector);
+  connect(&session_, &Session::busyChanged, this, &MainWindow::onBusy);
+  connect(&session_, &Session::message, this, [this](const QString& text, bool error) {
+    // Non-modal: an operator's refusal is a status message, the document is unchanged.
+    statusBar()->showMessage((error ? tr("Refused: ") : QString()) + text, error ? 8000 : 4000);
+  });
+  setWindowTitle(tr("Hexforge — unnamed project"));
+  refreshHistory();
+  refreshActions();
+  refreshSummary();
+  refreshInspector();
+}
+
+MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::operatorAction(const std::string& id) const {
+  auto it = operatorActions_.find(id);
+  return it == operatorActions_.end() ? nullptr : it->second;
+}
+
+QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
+
+void MainWindow::buildActions() {
+  std::vector<std::string> ids;
+  for (const Operator* op : session_.registry().operators()) ids.push_back(op->declaration().id);
+  for (const auto& [id, key] : operatorShortcuts())
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  for (const std::string& id : ids) {
+    const Operator* op = session_.registry().find(id);
+    auto* a = new QAction(op ? QString::fromStdString(op->declaration().label) : QString::fromStdString(id), this);
+    a->setObjectName(QString::fromStdString("op:" + id));
+    if (auto it = operatorShortcuts().find(id); it != operatorShortcuts().end()) a->setShortcut(QKeySequence(it->second));
+    a->setToolTip(op ? QString::fromStdString(op->declaration().description) : tr("No plugin provides %1").arg(QString::fromStdString(id)));
+    a->setEnabled(op != nullptr);
+    connect(a, &QAction::triggered, this, [this, id] { runOperator(id); });
+    addAction(a);  // shortcuts work wherever the focus is in the window
+    operatorActions_[id] = a;
+  }
+}
+
+void MainWindow::runOperator(const std::string& id) {
+  const Operator* op = session_.registry().find(id);
+  if (!op) {
+    showError(tr("Operator %1 is not available").arg(QString::fromStdString(id)));
+    return;
+  }
+  const bool panelShowsIt = panel_->currentOperator() == op;
+  if (session_.activeOperator() != op) session_.setActiveOperator(op);
+  const Parameters params = panelShowsIt ? panel_->parameters() : Parameters{};
+  if (!panelShowsIt) panel_->setOperator(op);
+  session_.apply(*op, params);
+}
+
+void MainWindow::buildDocks() {
+  // Tools: the operators, and the panel of the chosen one.
+  auto* toolsBox = new QWidget(this);
+  auto* toolsLayout = new QVBoxLayout(toolsBox);
+  tools_ = new QListWidget(toolsBox);
+  tools_->setObjectName("tools");
+  for (const Operator* op : session_.registry().operators()) {
+    const auto& d = op->declaration();
+    QString text = QString::fromStdString(d.label);
+    if (auto it = operatorShortcuts().find(d.id); it != operatorShortcuts().end()) text += "   [" + it->second + "]";
+    auto* item = new QListWidgetItem(text, tools_);
+    item->setData(Qt::UserRole, QString::fromStdString(d.id));
+    item->setToolTip(QString::fromStdString(d.id + ": " + d.description));
+  }
+  panel_ = new OperatorPanel(session_, toolsBox);
+  toolsLayout->addWidget(tools_, 1);
+  toolsLayout->addWidget(panel_, 2);
+  connect(tools_, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
+    if (!item) return;
+    const Operator* op = session_.registry().find(item->data(Qt::UserRole).toString().toStdString());
+    session_.setActiveOperator(op);
+    panel_->setOperator(op);
+  });
+  auto* toolsDock = new QDockWidget(tr("Tools"), this);
+  toolsDock->setObjectName("dock:tools");
+  toolsDock->setWidget(toolsBox);
+  addDockWidget(Qt::LeftDockWidgetArea, toolsDock);
+
+  inspector_ = new QLabel(this);
+  inspector_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  inspector_->setWordWrap(true);
+  inspector_->setMargin(6);
+  auto* inspectorDock = new QDockWidget(tr("Selection / Inspector"), this);
+  inspectorDock->setObjectName("dock:inspector");
+  inspectorDock->setWidget(inspector_);
+  addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
+
+  auto* statsBox = new QWidget(this);
+  auto* statsLayout = new QVBoxLayout(statsBox);
+  statistics_ = new QLabel(statsBox);
+  statistics_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  statistics_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* compute = new QAction(tr("Compute statistics"), this);
+  auto* computeButton = new QToolBar(statsBox);
+  computeButton->addAction(compute);
+  connect(compute, &QAction::triggered, this, &MainWindow::refreshStatistics);
+  statsLayout->addWidget(computeButton);
+  statsLayout->addWidget(statistics_, 1);
+  auto* statsDock = new QDockWidget(tr("Statistics"), this);
+  statsDock->setObjectName("dock:statistics");
+  statsDock->setWidget(statsBox);
+  addDockWidget(Qt::RightDockWidgetArea, statsDock);
+
+  history_ = new QListWidget(this);
+  history_->setObjectName("history");
+  connect(history_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    try {
+      session_.checkout(EventId(item->data(Qt::UserRole).toUInt()));
+    } catch (const std::exception& e) {
+      showError(e.what());
+    }
+  });
+  auto* historyDock = new QDockWidget(tr("History"), this);
+  historyDock->setObjectName("dock:history");
+  historyDock->setWidget(history_);
+  addDockWidget(Qt::RightDockWidgetArea, historyDock);
+}
+
+void MainWindow::buildMenus() {
+  auto* file = menuBar()->addMenu(tr("&File"));
+  auto add = [this](QMenu* menu, const QString& name, const QString& text, const QKeySequence& key, auto fn) {
+    auto* a = menu->addAction(text);
+    a->setObjectName(name);
+    if (!key.isEmpty()) a->setShortcut(key);
+    connect(a, &QAction::triggered, this, fn);
+    return a;
+  };
+  auto guarded = [this](auto fn) {
+    return [this, fn] {
+      try {
+        fn();
+      } catch (const std::exception& e) {
+        showError(e.what());
+      }
+    };
+  };
+  add(file, "file:new", tr("&New (unit cube)"), QKeySequence::New, guarded([this] { session_.newUnitCube(); }));
+  add(file, "file:open", tr("&Open project…"), QKeySequence::Open, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open project"), {}, tr("Hexforge projects (*.hexf);;Meshes (*.mesh)"));
+    if (!p.isEmpty()) openFile(p);
+  });
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  add(file, "file:saveas", tr("Save project &as…"), QKeySequence::SaveAs, guarded([this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), {}, tr("Hexforge projects (*.hexf)"));
+        if (p.isEmpty()) return;
+        QString path = p.endsWith(".hexf") ? p : p + ".hexf";
+        if (QFileInfo::exists(path)) QFile::remove(path);  // the dialog asked already
+        session_.saveProjectAs(path.toStdString());
+        addRecent(path);
+      }));
+  // Every action is already on disk: Ctrl+S only says so (or names an unnamed project).
+  add(file, "file:save", tr("&Save"), QKeySequence::Save, [this] {
+    if (session_.unnamed()) action("file:saveas")->trigger();
+    else statusBar()->showMessage(tr("Saved: every action is written to the project as it happens"), 3000);
+  });
+  file->addSeparator();
+  add(file, "file:import", tr("&Import mesh…"), QKeySequence(), [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Import mesh as root"), {}, tr("MEDIT meshes (*.mesh)"));
+    if (!p.isEmpty()) openFile(p);
+  });
+  add(file, "file:export", tr("&Export mesh…"), QKeySequence(), guarded([this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export mesh"), {}, tr("MEDIT (*.mesh);;VTK legacy (*.vtk);;VTK XML (*.vtu)"));
+        if (!p.isEmpty()) session_.exportMesh(p.toStdString());
+      }));
+  add(file, "file:recover", tr("Recover unnamed project…"), QKeySequence(), [this] {
+    const QString dir = QString::fromStdString(Session::unnamedFolder().string());
+    const QString p = QFileDialog::getOpenFileName(this, tr("Recover unnamed project"), dir, tr("Hexforge projects (*.hexf)"));
+    if (!p.isEmpty()) openFile(p);
+  });
+  file->addSeparator();
+  add(file, "file:quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+  refreshRecentMenu();
+
+  auto* edit = menuBar()->addMenu(tr("&Edit"));
+  undo_ = add(edit, "edit:undo", tr("&Undo"), QKeySequence::Undo, guarded([this] { session_.undo(); }));
+  redo_ = add(edit, "edit:redo", tr("&Redo"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), guarded([this] { session_.redo(); }));
+  redoAlt_ = add(edit, "edit:redo-alt", tr("Redo (Ctrl+Y)"), QKeySequence(Qt::CTRL | Qt::Key_Y), guarded([this] { session_.redo(); }));
+
+  auto* select = menuBar()->addMenu(tr("&Select"));
+  add(select, "select:clear", tr("&Clear selection"), QKeySequence(Qt::Key_Escape), [this] { session_.clearSelection(); });
+  auto* through = add(select, "select:through", tr("Rectangle selects &through"), QKeySequence(Qt::Key_T),
+                      [this](bool on) { viewport_->setSelectThrough(on); });
+  through->setCheckable(true);
+
+  auto* mesh = menuBar()->addMenu(tr("&Mesh"));
+  for (const auto& [id, a] : operatorActions_) mesh->addAction(a);
+
+  auto* view = menuBar()->addMenu(tr("&View"));
+  add(view, "view:fit", tr("&Fit all"), QKeySequence(Qt::Key_Home), [this] { viewport_->fitAll(); });
+  int n = 1;
+  for (const char* name : {"iso", "front", "back", "left", "right", "top", "bottom"}) {
+    add(view, QString("view:") + name, tr("View %1").arg(name), QKeySequence(QString("Alt+%1").arg(n++)),
+        [this, name] { viewport_->setStandardView(name); });
+  }
+  auto* ortho = add(view, "view:ortho", tr("&Orthographic"), QKeySequence(Qt::Key_O), [this](bool on) {
+    viewport_->camera().setOrthographic(on);
+    viewport_->update();
+  });
+  ortho->setCheckable(true);
+  auto* sj = add(view, "view:sj", tr("Colour by scaled &Jacobian"), QKeySequence(Qt::Key_J),
+                 [this](bool on) { viewport_->setColorBySj(on); });
+  sj->setCheckable(true);
+  auto* dark = add(view, "view:dark", tr("&Dark theme"), QKeySequence(), [this](bool on) { setDarkTheme(on); });
+  dark->setCheckable(true);
+
+  // The clipping plane: an axis and a slider that drags the plane through the mesh.
+  auto* bar = addToolBar(tr("Main"));
+  bar->setObjectName("toolbar");
+  bar->addAction(action("file:new"));
+  bar->addAction(action("file:open"));
+  bar->addAction(undo_);
+  bar->addAction(redo_);
+  bar->addAction(action("view:fit"));
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr(" Clip "), bar));
+  auto* axis = new QComboBox(bar);
+  axis->setObjectName("clip:axis");
+  axis->addItems({tr("off"), "x", "y", "z"});
+  clipSlider_ = new QSlider(Qt::Horizontal, bar);
+  clipSlider_->setObjectName("clip:slider");
+  clipSlider_->setRange(0, 1000);
+  clipSlider_->setValue(500);
+  clipSlider_->setMaximumWidth(220);
+  auto applyClip = [this, axis] { viewport_->setClip(axis->currentIndex() - 1, clipSlider_->value() / 1000.0); };
+  connect(axis, &QComboBox::currentIndexChanged, this, applyClip);
+  connect(clipSlider_, &QSlider::valueChanged, this, applyClip);
+  bar->addWidget(axis);
+  bar->addWidget(clipSlider_);
+
+  auto* help = menuBar()->addMenu(tr("&Help"));
+  add(help, "help:shortcuts", tr("&Shortcuts"), QKeySequence(Qt::Key_F1), [this] { showShortcuts(); });
+  add(help, "help:about", tr("&About"), QKeySequence(), [this] {
+    QMessageBox::about(this, tr("About Hexforge"), tr("Hexforge: all-hexahedral box modeling (HexBox method)."));
+  });
+}
+
+void MainWindow::showShortcuts() {
+  QString html = "<table>";
+  auto row = [&](const QString& key, const QString& what) { html += "<tr><td><b>" + key + "</b>&nbsp;&nbsp;</td><td>" + what + "</td></tr>"; };
+  for (const auto& [id, a] : operatorActions_)
+    if (!a->shortcut().isEmpty())
+      row(a->shortcut().toString(QKeySequence::NativeText), a->text() + " (" + QString::fromStdString(id) + ")" + (a->isEnabled() ? "" : tr(" — not available")));
+  for (const char* name : {"edit:undo", "edit:redo", "edit:redo-alt", "file:new", "file:open", "file:save", "file:saveas",
+                           "select:clear", "select:through", "view:fit", "view:ortho", "view:sj", "help:shortcuts"})
+    if (QAction* a = action(name)) row(a->shortcut().toString(QKeySequence::NativeText), a->text().remove('&'));
+  row(tr("Left drag"), tr("orbit"));
+  row(tr("Right / middle drag"), tr("pan"));
+  row(tr("Wheel"), tr("zoom to cursor"));
+  row(tr("Click / Ctrl+click"), tr("select / add or remove what the active operator works on"));
+  row(tr("Shift+drag"), tr("select vertices in a rectangle (Ctrl: add, Alt: subtract)"));
+  html += "</table>";
+  auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Shortcuts"), html, QMessageBox::Close, this);
+  box->setObjectName("shortcuts");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
+}
+
+void MainWindow::openFile(const QString& path) {
+  try {
+    if (path.endsWith(".hexf")) session_.openProject(path.toStdString());
+    else session_.importMesh(path.toStdString());
+    addRecent(path);
+  } catch (const std::exception& e) {
+    showError(e.what());
+  }
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings("hexforge", "hexforge");
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(path);
+  recent.prepend(QFileInfo(path).absoluteFilePath());
+  while (recent.size() > 10) recent.removeLast();
+  settings.setValue("recent", recent);
+  refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+  recentMenu_->clear();
+  QSettings settings("hexforge", "hexforge");
+  for (const QString& p : settings.value("recent").toStringList())
+    connect(recentMenu_->addAction(p), &QAction::triggered, this, [this, p] { openFile(p); });
+  recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::refreshHistory() {
+  history_->clear();
+  if (session_.busy()) return;
+  const History& h = session_.document().history();
+  for (EventId e : h.pathFromRoot(session_.document().head())) {
+    auto* item = new QListWidgetItem(QString("%1  %2").arg(e).arg(QString::fromStdString(h.event(e).label)), history_);
+    item->setData(Qt::UserRole, e);
+  }
+  if (history_->count()) history_->setCurrentRow(history_->count() - 1);
+}
+
+void MainWindow::refreshActions() {
+  undo_->setEnabled(session_.canUndo());
+  redo_->setEnabled(session_.canRedo());
+  redoAlt_->setEnabled(session_.canRedo());
+  for (const auto& [id, a] : operatorActions_) a->setEnabled(!session_.busy() && session_.registry().find(id));
+}
+
+void MainWindow::refreshInspector() {
+  if (session_.busy()) return;
+  const Selection& s = session_.selection();
+  const Mesh& mesh = session_.document().mesh();
+  QString text = tr("<b>Selection</b><br>");
+  auto list = [](const auto& v, auto fmt) {
+    QStringList parts;
+    for (std::size_t i = 0; i < v.size() && i < 12; ++i) parts << fmt(v[i]);
+    if (v.size() > 12) parts << QString("… (%1)").arg(v.size());
+    return parts.join(", ");
+  };
+  if (s.empty()) text += tr("nothing<br>");
+  if (!s.hexes.empty()) text += tr("hexes: ") + list(s.hexes, [](HexId h) { return QString::number(h); }) + "<br>";
+  if (!s.faces.empty()) text += tr("faces: ") + list(s.faces, [](FaceRef f) { return QString("%1:%2").arg(f.hex).arg(f.face); }) + "<br>";
+  if (!s.edges.empty()) text += tr("edges: ") + list(s.edges, [](auto e) { return QString("%1-%2").arg(e.first).arg(e.second); }) + "<br>";
+  if (!s.vertices.empty()) text += tr("vertices: ") + list(s.vertices, [](VertexId v) { return QString::number(v); }) + "<br>";
+  if (const auto& h = session_.hover()) {
+    const Vec3& p = mesh.position(h->vertex);
+    text += tr("<br><b>Under the cursor</b><br>face %1:%2 (%3)<br>hex %1, scaled Jacobian %4<br>edge %5-%6<br>vertex %7 at (%8, %9, %10)")
+                .arg(h->face.hex).arg(h->face.face)
+                .arg(mesh.isBoundaryFace(h->face) ? tr("boundary") : tr("interior"))
+                .arg(scaledJacobian(mesh, h->face.hex), 0, 'f', 3)
+                .arg(h->edge.first).arg(h->edge.second).arg(h->vertex)
+                .arg(p.x(), 0, 'g', 4).arg(p.y(), 0, 'g', 4).arg(p.z(), 0, 'g', 4);
+  }
+  inspector_->setText(text);
+}
+
+void MainWindow::refreshSummary() {
+  if (session_.busy()) return;
+  const Mesh& mesh = session_.document().mesh();
+  std::size_t boundary = 0;
+  double minSj = 1;
+  const bool scan = mesh.liveHexCount() <= kLiveSummaryLimit;
+  for (HexId h = 0; h < mesh.hexCount(); ++h) {
+    if (!mesh.isLive(h)) continue;
+    for (int f = 0; f < 6; ++f) boundary += mesh.isBoundaryFace({h, std::uint8_t(f)});
+    if (scan) minSj = std::min(minSj, scaledJacobian(mesh, h));
+  }
+  std::vector<VertexId> hanging = scan ? findHangingVertices(mesh) : std::vector<VertexId>{};
+  counts_->setText(tr("%1 hexes · %2 boundary faces · %3 hanging vertices · min SJ %4")
+                       .arg(mesh.liveHexCount())
+                       .arg(boundary)
+                       .arg(scan ? QString::number(hanging.size()) : QString("—"))
+                       .arg(scan ? QString::number(minSj, 'f', 3) : QString("—")));
+  viewport_->setHangingVertices(std::move(hanging));
+}
+
+QString MainWindow::statusText() const { return counts_->text(); }
+
+void MainWindow::refreshStatistics() {
+  if (session_.busy()) return;
+  const MeshStatistics s = computeStatistics(session_.document().mesh());
+  QString valences;
+  for (int v : s.edgeValences) valences += QString::number(v) + " ";
+  statistics_->setText(tr("vertices %1\nhexes %2\nboundary faces %3\ngenus %4\nblocks %5\nsingular vertices %6\n"
+                          "singular edges %7\nedge valences %8\nSJ min %9 avg %10\nhanging vertices %11\ninverted %12")
+                           .arg(s.vertices).arg(s.hexes).arg(s.boundaryFaces).arg(s.genus).arg(s.blocks)
+                           .arg(s.singularVertices).arg(s.singularEdges).arg(valences)
+                           .arg(s.sjMin, 0, 'f', 3).arg(s.sjAvg, 0, 'f', 3).arg(s.hangingVertices).arg(s.invertedHexes));
+}
+
+void MainWindow::onBusy(bool busy) {
+  refreshActions();
+  if (busy) {
+    progress_ = new QProgressDialog(tr("Running operator…"), tr("Cancel"), 0, 1000, this);
+    progress_->setObjectName("progress");
+    progress_->setWindowModality(Qt::WindowModal);
+    progress_->setMinimumDuration(300);
+    connect(progress_, &QProgressDialog::canceled, &session_, &Session::cancel);
+    connect(&session_, &Session::progress, progress_, [this](double f) { progress_->setValue(int(f * 1000)); });
+  } else if (progress_) {
+    progress_->disconnect();
+    progress_->deleteLater();
+    progress_ = nullptr;
+    refreshHistory();
+    summaryTimer_->start();
+  }
+}
+
+void MainWindow::showError(const QString& text) { statusBar()->showMessage(tr("Error: ") + text, 8000); }
+
+void MainWindow::setDarkTheme(bool dark) {
+  QApplication::setStyle(QStyleFactory::create("Fusion"));
+  QPalette p;
+  if (dark) {
+    p.setColor(QPalette::Window, QColor(45, 47, 52));
+    p.setColor(QPalette::WindowText, QColor(220, 222, 226));
+    p.setColor(QPalette::Base, QColor(32, 34, 38));
+    p.setColor(QPalette::AlternateBase, QColor(45, 47, 52));
+    p.setColor(QPalette::Text, QColor(220, 222, 226));
+    p.setColor(QPalette::Button, QColor(55, 58, 64));
+    p.setColor(QPalette::ButtonText, QColor(220, 222, 226));
+    p.setColor(QPalette::Highlight, QColor(60, 120, 220));
+    p.setColor(QPalette::HighlightedText, Qt::white);
+    p.setColor(QPalette::ToolTipBase, QColor(45, 47, 52));
+    p.setColor(QPalette::ToolTipText, QColor(220, 222, 226));
+    viewport_->style().background = QColor(38, 40, 45);
+    viewport_->style().edge = QColor(15, 16, 18);
+  } else {
+    p = QApplication::style()->standardPalette();
+    viewport_->style() = RenderStyle{.colorBySj = viewport_->style().colorBySj};
+  }
+  QApplication::setPalette(p);
+  viewport_->update();
+}
+
+}  // namespace hexforge::gui

@@ -1,0 +1,227 @@
+#include "hexforge/gui/mesh_renderer.hpp"
+
+#include <stdexcept>
+
+#include <QOpenGLShaderProgram>
+
+namespace hexforge::gui {
+namespace {
+
+const char* kSurfaceVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in float sj;
+layout(location = 3) in float flags;
+uniform mat4 mvp;
+uniform mat3 normalMatrix;
+uniform int hoverSlot;
+out vec3 viewNormal;
+out float quality;
+flat out int state;
+void main() {
+  gl_Position = mvp * vec4(position, 1.0);
+  viewNormal = normalMatrix * normal;
+  quality = sj;
+  // Indexed draws: gl_VertexID is the index, 4 per slot.
+  state = int(flags + 0.5) | ((gl_VertexID / 4) == hoverSlot ? 2 : 0);
+}
+)";
+
+const char* kSurfaceFragment = R"(#version 330 core
+in vec3 viewNormal;
+in float quality;
+flat in int state;
+uniform int colorBySj;
+uniform vec3 baseColor;
+out vec4 fragColor;
+vec3 sjColor(float s) {
+  s = clamp(s, 0.0, 1.0);
+  vec3 bad = vec3(0.85, 0.12, 0.10), mid = vec3(0.96, 0.82, 0.22), good = vec3(0.22, 0.68, 0.32);
+  return s < 0.5 ? mix(bad, mid, s * 2.0) : mix(mid, good, (s - 0.5) * 2.0);
+}
+void main() {
+  vec3 c = colorBySj != 0 ? sjColor(quality) : baseColor;
+  if ((state & 1) != 0) c = vec3(1.0, 0.55, 0.10);
+  if ((state & 2) != 0) c = mix(c, vec3(0.25, 0.55, 1.0), 0.65);
+  vec3 n = normalize(viewNormal);
+  float light = 0.30 + 0.70 * abs(n.z);  // headlight, two-sided
+  fragColor = vec4(c * light, 1.0);
+}
+)";
+
+const char* kFlatVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+uniform float pointSize;
+void main() {
+  gl_Position = mvp * vec4(position, 1.0);
+  gl_PointSize = pointSize;
+}
+)";
+
+const char* kFlatFragment = R"(#version 330 core
+uniform vec4 color;
+out vec4 fragColor;
+void main() { fragColor = color; }
+)";
+
+std::unique_ptr<QOpenGLShaderProgram> makeProgram(const char* vertex, const char* fragment) {
+  auto p = std::make_unique<QOpenGLShaderProgram>();
+  if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) ||
+      !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) || !p->link())
+    throw std::runtime_error("OpenGL shader: " + p->log().toStdString());
+  return p;
+}
+
+QMatrix4x4 toQt(const Mat4& m) {
+  QMatrix4x4 q;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) q(r, c) = float(m(r, c));
+  return q;
+}
+
+}  // namespace
+
+MeshRenderer::MeshRenderer() = default;
+MeshRenderer::~MeshRenderer() = default;
+
+void MeshRenderer::initialize() {
+  initializeOpenGLFunctions();
+  surfaceProgram_ = makeProgram(kSurfaceVertex, kSurfaceFragment);
+  flatProgram_ = makeProgram(kFlatVertex, kFlatFragment);
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glGenBuffers(1, &triangles_);
+  glGenBuffers(1, &lines_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  const GLsizei stride = kFloatsPerVertex * sizeof(float);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(7 * sizeof(float)));
+  glBindVertexArray(0);
+
+  glGenVertexArrays(1, &overlayVao_);
+  glGenBuffers(1, &overlayVbo_);
+  glBindVertexArray(overlayVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+  initialized_ = true;
+}
+
+void MeshRenderer::release() {
+  if (!initialized_) return;
+  glDeleteBuffers(1, &vbo_);
+  glDeleteBuffers(1, &triangles_);
+  glDeleteBuffers(1, &lines_);
+  glDeleteBuffers(1, &overlayVbo_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteVertexArrays(1, &overlayVao_);
+  surfaceProgram_.reset();
+  flatProgram_.reset();
+  initialized_ = false;
+}
+
+// The index buffers depend only on the slot count: two triangles and four edges per slot.
+void MeshRenderer::ensureIndices(std::size_t count) {
+  if (count <= indexedSlots_) return;
+  std::vector<std::uint32_t> tri(count * 6), lin(count * 8);
+  for (std::uint32_t s = 0; s < count; ++s) {
+    const std::uint32_t b = s * 4;
+    const std::uint32_t t[6] = {b, b + 1, b + 2, b, b + 2, b + 3};
+    const std::uint32_t l[8] = {b, b + 1, b + 1, b + 2, b + 2, b + 3, b + 3, b};
+    std::copy(t, t + 6, tri.begin() + s * 6);
+    std::copy(l, l + 8, lin.begin() + s * 8);
+  }
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(tri.size() * 4), tri.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lines_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lin.size() * 4), lin.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  indexedSlots_ = count;
+}
+
+void MeshRenderer::sync(SurfaceGeometry& geometry) {
+  bool resized = false;
+  const auto runs = geometry.takeDirtyRuns(&resized);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  const auto& data = geometry.data();
+  if (resized || geometry.slotCount() != slots_) {
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+    slots_ = geometry.slotCount();
+  } else {
+    for (const auto& [first, last] : runs)
+      glBufferSubData(GL_ARRAY_BUFFER, GLintptr(std::size_t(first) * kFloatsPerSlot * sizeof(float)),
+                      GLsizeiptr(std::size_t(last - first) * kFloatsPerSlot * sizeof(float)),
+                      data.data() + std::size_t(first) * kFloatsPerSlot);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  ensureIndices(slots_);
+}
+
+void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int hoverSlot,
+                          const std::vector<Overlay>& overlays) {
+  glViewport(0, 0, camera.width(), camera.height());
+  glClearColor(style.background.redF(), style.background.greenF(), style.background.blueF(), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  if (slots_ == 0) return;
+  const QMatrix4x4 view = toQt(camera.view());
+  const QMatrix4x4 mvp = toQt(camera.projection()) * view;
+
+  // Faces pushed back a little so their edges win the depth test.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f);
+  surfaceProgram_->bind();
+  surfaceProgram_->setUniformValue("mvp", mvp);
+  surfaceProgram_->setUniformValue("normalMatrix", view.normalMatrix());
+  surfaceProgram_->setUniformValue("hoverSlot", hoverSlot);
+  surfaceProgram_->setUniformValue("colorBySj", style.colorBySj ? 1 : 0);
+  surfaceProgram_->setUniformValue("baseColor", QVector3D(style.surface.redF(), style.surface.greenF(), style.surface.blueF()));
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles_);
+  glDrawElements(GL_TRIANGLES, GLsizei(slots_ * 6), GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+
+  flatProgram_->bind();
+  flatProgram_->setUniformValue("mvp", mvp);
+  if (style.edges) {
+    flatProgram_->setUniformValue("color", style.edge);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lines_);
+    glDrawElements(GL_LINES, GLsizei(slots_ * 8), GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+
+  // Overlays are drawn over everything: a hovered edge behind a silhouette still shows.
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glBindVertexArray(overlayVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
+  for (const Overlay& o : overlays) {
+    flatProgram_->setUniformValue("color", o.color);
+    flatProgram_->setUniformValue("pointSize", o.pointSize);
+    if (!o.segments.empty()) {
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(o.segments.size() * sizeof(float)), o.segments.data(), GL_STREAM_DRAW);
+      glDrawArrays(GL_LINES, 0, GLsizei(o.segments.size() / 3));
+    }
+    if (!o.points.empty()) {
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(o.points.size() * sizeof(float)), o.points.data(), GL_STREAM_DRAW);
+      glDrawArrays(GL_POINTS, 0, GLsizei(o.points.size() / 3));
+    }
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glEnable(GL_DEPTH_TEST);
+}
+
+}  // namespace hexforge::gui

@@ -1,0 +1,150 @@
+#include "hexforge/gui/operator_panel.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "hexforge/gui/session.hpp"
+
+namespace hexforge::gui {
+
+using namespace hexforge::kernel;
+
+OperatorPanel::OperatorPanel(Session& session, QWidget* parent) : QWidget(parent), session_(session) {
+  auto* layout = new QVBoxLayout(this);
+  title_ = new QLabel(this);
+  QFont bold = title_->font();
+  bold.setBold(true);
+  title_->setFont(bold);
+  description_ = new QLabel(this);
+  description_->setWordWrap(true);
+  needs_ = new QLabel(this);
+  needs_->setWordWrap(true);
+  form_ = new QWidget(this);
+  formLayout_ = new QFormLayout(form_);
+  formLayout_->setContentsMargins(0, 0, 0, 0);
+  apply_ = new QPushButton(tr("Apply"), this);
+  apply_->setObjectName("apply");
+  layout->addWidget(title_);
+  layout->addWidget(description_);
+  layout->addWidget(form_);
+  layout->addWidget(needs_);
+  layout->addWidget(apply_);
+  layout->addStretch(1);
+  connect(apply_, &QPushButton::clicked, this, &OperatorPanel::applyClicked);
+  connect(&session_, &Session::selectionChanged, this, &OperatorPanel::refreshNeeds);
+  connect(&session_, &Session::hoverChanged, this, &OperatorPanel::refreshNeeds);
+  connect(&session_, &Session::busyChanged, this, &OperatorPanel::refreshNeeds);
+  setOperator(nullptr);
+}
+
+void OperatorPanel::setOperator(const Operator* op) {
+  op_ = op;
+  rebuild();
+}
+
+void OperatorPanel::rebuild() {
+  while (formLayout_->rowCount() > 0) formLayout_->removeRow(0);
+  if (!op_) {
+    title_->setText(tr("No operator"));
+    description_->setText(tr("Choose an operator in Tools or press its shortcut."));
+    needs_->clear();
+    apply_->setEnabled(false);
+    return;
+  }
+  const OperatorDeclaration& d = op_->declaration();
+  title_->setText(QString::fromStdString(d.label + "  (" + d.id + ")"));
+  description_->setText(QString::fromStdString(d.description));
+  for (const ParamDeclaration& p : d.parameters) {
+    QWidget* w = nullptr;
+    const double lo = p.min.value_or(-1e9), hi = p.max.value_or(1e9);
+    switch (p.type) {
+      case ParamType::Bool: {
+        auto* c = new QCheckBox(form_);
+        c->setChecked(std::get<bool>(p.defaultValue));
+        w = c;
+        break;
+      }
+      case ParamType::Int: {
+        auto* s = new QSpinBox(form_);
+        s->setRange(int(std::max(lo, double(std::numeric_limits<int>::min()))),
+                    int(std::min(hi, double(std::numeric_limits<int>::max()))));
+        s->setValue(int(std::get<std::int64_t>(p.defaultValue)));
+        w = s;
+        break;
+      }
+      case ParamType::Real: {
+        auto* s = new QDoubleSpinBox(form_);
+        s->setDecimals(4);
+        s->setRange(lo, hi);
+        s->setValue(std::get<double>(p.defaultValue));
+        w = s;
+        break;
+      }
+      case ParamType::String: {
+        if (!p.choices.empty()) {
+          auto* c = new QComboBox(form_);
+          for (const auto& choice : p.choices) c->addItem(QString::fromStdString(choice));
+          c->setCurrentText(QString::fromStdString(std::get<std::string>(p.defaultValue)));
+          w = c;
+        } else {
+          w = new QLineEdit(QString::fromStdString(std::get<std::string>(p.defaultValue)), form_);
+        }
+        break;
+      }
+    }
+    w->setObjectName(QString::fromStdString("param:" + p.name));
+    w->setToolTip(QString::fromStdString(p.help));
+    formLayout_->addRow(QString::fromStdString(p.name), w);
+  }
+  refreshNeeds();
+}
+
+QWidget* OperatorPanel::parameterWidget(const std::string& name) const {
+  return form_->findChild<QWidget*>(QString::fromStdString("param:" + name));
+}
+
+Parameters OperatorPanel::parameters() const {
+  Parameters out;
+  if (!op_) return out;
+  for (const ParamDeclaration& p : op_->declaration().parameters) {
+    QWidget* w = parameterWidget(p.name);
+    if (auto* c = qobject_cast<QCheckBox*>(w)) out[p.name] = c->isChecked();
+    else if (auto* s = qobject_cast<QSpinBox*>(w)) out[p.name] = std::int64_t(s->value());
+    else if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) out[p.name] = d->value();
+    else if (auto* b = qobject_cast<QComboBox*>(w)) out[p.name] = b->currentText().toStdString();
+    else if (auto* l = qobject_cast<QLineEdit*>(w)) out[p.name] = l->text().toStdString();
+  }
+  return out;
+}
+
+void OperatorPanel::refreshNeeds() {
+  if (!op_) return;
+  const OperatorDeclaration& d = op_->declaration();
+  const Selection s = session_.selectionFor(d);
+  const std::size_t n = s.hexes.size() + s.faces.size() + s.edges.size() + s.vertices.size();
+  QString text;
+  if (d.accepts == kSelectNothing) text = tr("Works on the whole mesh.");
+  else
+    text = tr("Needs: %1%2 — %3 selected")
+               .arg(QString::fromStdString(describeSelectionKinds(d.accepts)))
+               .arg(d.selectionRequired ? "" : tr(" (optional)"))
+               .arg(n);
+  needs_->setText(text);
+  apply_->setEnabled(!session_.busy() && (!d.selectionRequired || n > 0));
+}
+
+void OperatorPanel::applyClicked() {
+  if (op_) session_.apply(*op_, parameters());
+}
+
+}  // namespace hexforge::gui

@@ -1,0 +1,35 @@
+#include "hexforge/gui/run_gui.hpp"
+
+#include <cstdlib>
+
+#include <QApplication>
+#include <QSurfaceFormat>
+
+#include "hexforge/gui/main_window.hpp"
+#include "hexforge/gui/session.hpp"
+
+namespace hexforge::gui {
+
+bool displayAvailable() {
+  for (const char* var : {"DISPLAY", "WAYLAND_DISPLAY"})
+    if (const char* v = std::getenv(var); v && *v) return true;
+  return false;
+}
+
+int runGui(int argc, char** argv, const std::string& file) {
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setSamples(4);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("hexforge");
+  Session session;
+  MainWindow window(session);
+  window.show();
+  if (!file.empty()) window.openFile(QString::fromStdString(file));
+  return app.exec();
+}
+
+}  // namespace hexforge::gui

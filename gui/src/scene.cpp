@@ -1,0 +1,64 @@
+#include "hexforge/gui/scene.hpp"
+
+#include <limits>
+
+namespace hexforge::gui {
+
+Scene::Scene(const kernel::Mesh& mesh) : surface_(mesh), bvh_(surface_) { geometry_.reset(surface_); }
+
+void Scene::update(const std::vector<const kernel::Delta*>& deltas) {
+  const std::vector<std::uint32_t> changed = surface_.update(deltas);
+  bvh_.update(changed);
+  geometry_.update(surface_, changed);
+  reapplySelection();
+}
+
+void Scene::update(const kernel::Change& change) {
+  std::vector<const kernel::Delta*> deltas;
+  for (const auto& step : change.steps) deltas.push_back(&step.event->delta);
+  update(deltas);
+}
+
+void Scene::setClip(spatial::Clip clip) {
+  if (clip == surface_.clip()) return;
+  surface_.setClip(clip);
+  bvh_.reset();
+  geometry_.reset(surface_);
+  flaggedSlots_.clear();
+  reapplySelection();
+}
+
+void Scene::setSelectedFaces(const std::vector<kernel::FaceRef>& faces, const std::vector<kernel::HexId>& hexes) {
+  selectedFaces_ = faces;
+  selectedHexes_ = hexes;
+  reapplySelection();
+}
+
+void Scene::reapplySelection() {
+  for (std::uint32_t s : flaggedSlots_)
+    if (s < geometry_.slotCount()) geometry_.setFlags(s, 0);
+  flaggedSlots_.clear();
+  auto flag = [&](kernel::FaceRef f) {
+    const std::uint32_t s = surface_.slotOf(f);
+    if (s == kernel::kNone) return;
+    geometry_.setFlags(s, kFlagSelected);
+    flaggedSlots_.push_back(s);
+  };
+  for (const auto& f : selectedFaces_) flag(f);
+  for (kernel::HexId h : selectedHexes_)
+    for (int f = 0; f < 6; ++f) flag({h, std::uint8_t(f)});
+}
+
+void Scene::bounds(Vec3& lo, Vec3& hi) const {
+  const kernel::Mesh& m = mesh();
+  lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (kernel::VertexId v = 0; v < m.vertexCount(); ++v) {
+    if (!m.isVertexLive(v)) continue;
+    lo = lo.cwiseMin(m.position(v));
+    hi = hi.cwiseMax(m.position(v));
+  }
+  if (lo.x() > hi.x()) lo = Vec3::Zero(), hi = Vec3::Ones();
+}
+
+}  // namespace hexforge::gui

@@ -1,0 +1,278 @@
+#include "hexforge/gui/viewport.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QLinearGradient>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+namespace hexforge::gui {
+
+using namespace hexforge::kernel;
+
+Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), session_(session) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(200, 150);
+  camera_.setStandardView("iso");
+  connect(&session_, &Session::documentReplaced, this, &Viewport::onDocumentReplaced);
+  connect(&session_, &Session::meshChanged, this, qOverload<>(&QWidget::update));
+  connect(&session_, &Session::selectionChanged, this, qOverload<>(&QWidget::update));
+  connect(&session_, &Session::hoverChanged, this, qOverload<>(&QWidget::update));
+  fitAll();
+}
+
+Viewport::~Viewport() {
+  makeCurrent();
+  renderer_.release();
+  doneCurrent();
+}
+
+void Viewport::onDocumentReplaced() {
+  hanging_.clear();
+  if (clipAxis_ >= 0) setClip(clipAxis_, clipFraction_);
+  fitAll();
+  update();
+}
+
+void Viewport::setStandardView(const char* name) {
+  camera_.setStandardView(name);
+  fitAll();
+}
+
+void Viewport::fitAll() {
+  Vec3 lo, hi;
+  session_.scene().bounds(lo, hi);
+  camera_.setViewport(std::max(width(), 1), std::max(height(), 1));
+  camera_.fit(lo, hi);
+  update();
+}
+
+void Viewport::setColorBySj(bool on) {
+  style_.colorBySj = on;
+  update();
+}
+
+void Viewport::setHangingVertices(std::vector<VertexId> vertices) {
+  hanging_ = std::move(vertices);
+  update();
+}
+
+void Viewport::setClip(int axis, double fraction) {
+  clipAxis_ = axis;
+  clipFraction_ = fraction;
+  spatial::Clip clip;
+  if (axis >= 0) {
+    Vec3 lo, hi;
+    session_.scene().bounds(lo, hi);
+    clip.axis = axis;
+    clip.offset = lo[axis] + fraction * (hi[axis] - lo[axis]);
+  }
+  session_.scene().setClip(clip);
+  session_.setHover(std::nullopt);
+  update();
+}
+
+void Viewport::initializeGL() { renderer_.initialize(); }
+
+void Viewport::resizeGL(int w, int h) { camera_.setViewport(w, h); }
+
+std::vector<Overlay> Viewport::overlays() const {
+  std::vector<Overlay> out;
+  const Mesh& mesh = session_.document().mesh();
+  auto push = [](std::vector<float>& v, const Vec3& p) {
+    v.push_back(float(p.x()));
+    v.push_back(float(p.y()));
+    v.push_back(float(p.z()));
+  };
+  const Selection& sel = session_.selection();
+  Overlay selected{.color = QColor(255, 140, 25), .pointSize = 9};
+  for (VertexId v : sel.vertices)
+    if (mesh.isVertexLive(v)) push(selected.points, mesh.position(v));
+  for (const auto& [a, b] : sel.edges)
+    if (mesh.isVertexLive(a) && mesh.isVertexLive(b)) push(selected.segments, mesh.position(a)), push(selected.segments, mesh.position(b));
+  out.push_back(std::move(selected));
+  Overlay hanging{.color = QColor(200, 30, 200), .pointSize = 6};
+  for (VertexId v : hanging_)
+    if (mesh.isVertexLive(v)) push(hanging.points, mesh.position(v));
+  out.push_back(std::move(hanging));
+  if (const auto& h = session_.hover(); h && !session_.busy()) {
+    const PickKind kind = session_.activeOperator() ? pickKindFor(session_.activeOperator()->declaration()) : PickKind::Face;
+    Overlay hover{.color = QColor(255, 220, 0), .pointSize = 10};
+    push(hover.segments, mesh.position(h->edge.first));
+    push(hover.segments, mesh.position(h->edge.second));
+    if (kind == PickKind::Vertex || kind == PickKind::Edge) push(hover.points, mesh.position(h->vertex));
+    out.push_back(std::move(hover));
+  }
+  return out;
+}
+
+void Viewport::paintGL() {
+  camera_.setViewport(width(), height());
+  // The widget renders at device pixels; the camera works in logical ones.
+  Camera deviceCamera = camera_;
+  const qreal dpr = devicePixelRatio();
+  deviceCamera.setViewport(int(width() * dpr), int(height() * dpr));
+  renderer_.sync(session_.scene().geometry());
+  const auto& hover = session_.hover();
+  renderer_.render(deviceCamera, style_, hover && !session_.busy() ? int(hover->slot) : -1, overlays());
+  if (style_.colorBySj || rubberBand_) {
+    QPainter painter(this);
+    if (style_.colorBySj) drawLegend(painter);
+    if (rubberBand_) {
+      painter.setPen(QPen(QColor(30, 120, 255), 1, Qt::DashLine));
+      painter.setBrush(QColor(30, 120, 255, 40));
+      painter.drawRect(*rubberBand_);
+    }
+  }
+}
+
+void Viewport::drawLegend(QPainter& p) {
+  const QRect bar(width() - 40, 20, 16, std::min(200, height() - 60));
+  QLinearGradient g(bar.bottomLeft(), bar.topLeft());
+  g.setColorAt(0.0, QColor::fromRgbF(0.85, 0.12, 0.10));
+  g.setColorAt(0.5, QColor::fromRgbF(0.96, 0.82, 0.22));
+  g.setColorAt(1.0, QColor::fromRgbF(0.22, 0.68, 0.32));
+  p.fillRect(bar, g);
+  p.setPen(palette().color(QPalette::WindowText));
+  p.drawRect(bar);
+  p.drawText(bar.left() - 28, bar.top() + 10, "1.0");
+  p.drawText(bar.left() - 28, bar.bottom(), "0.0");
+  p.drawText(bar.left() - 10, bar.bottom() + 16, "SJ");
+}
+
+std::optional<spatial::SurfaceHit> Viewport::pickAt(QPointF pixel) const {
+  if (session_.busy()) return std::nullopt;
+  Camera c = camera_;
+  c.setViewport(width(), height());
+  const Ray r = c.ray(pixel.x(), pixel.y());
+  return session_.scene().bvh().intersect(r.origin, r.direction);
+}
+
+void Viewport::hoverAt(QPointF pixel) {
+  const auto hit = pickAt(pixel);
+  session_.setHover(hit);
+  if (hit) {
+    const auto& f = hit->face;
+    emit hintChanged(QString("hex %1, face %2 · edge %3-%4 · vertex %5")
+                         .arg(f.hex).arg(f.face).arg(hit->edge.first).arg(hit->edge.second).arg(hit->vertex));
+  } else {
+    emit hintChanged(QString());
+  }
+}
+
+void Viewport::clickAt(QPointF pixel, bool toggle) {
+  const auto hit = pickAt(pixel);
+  if (!hit) {
+    if (!toggle) session_.clearSelection();
+    return;
+  }
+  const PickKind kind = session_.activeOperator() ? pickKindFor(session_.activeOperator()->declaration()) : PickKind::Face;
+  if (toggle) session_.toggle(*hit, kind);
+  else session_.select(*hit, kind);
+}
+
+std::vector<VertexId> Viewport::verticesInRectangle(const QRect& rect, bool through) const {
+  std::vector<VertexId> out;
+  if (session_.busy()) return out;
+  const Mesh& mesh = session_.document().mesh();
+  Camera c = camera_;
+  c.setViewport(width(), height());
+  const QRectF area = QRectF(rect.normalized());
+  auto inside = [&](VertexId v) {
+    const Vec3 p = c.project(mesh.position(v));
+    return p.z() >= -1 && p.z() <= 1 && area.contains(QPointF(p.x(), p.y()));
+  };
+  if (through) {
+    for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+      if (mesh.isVertexLive(v) && inside(v)) out.push_back(v);
+    return out;
+  }
+  // Visible: a corner of a shown quad with nothing between it and the eye.
+  const auto& surface = session_.scene().surface();
+  std::vector<std::uint8_t> seen(mesh.vertexCount(), 0);
+  const double far = 4 * (c.eye() - c.target()).norm();
+  for (std::uint32_t s = 0; s < surface.slotCount(); ++s) {
+    const FaceRef f = surface.face(s);
+    if (!f.valid()) continue;
+    for (VertexId v : mesh.faceVertices(f)) {
+      if (seen[v]) continue;
+      seen[v] = 1;
+      if (!inside(v)) continue;
+      const Vec3& p = mesh.position(v);
+      const Vec3 toward = c.orthographic() ? Vec3(p - far * c.viewDirection()) : c.eye();
+      if (!session_.scene().bvh().occluded(p, toward)) out.push_back(v);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void Viewport::rectangleSelect(const QRect& rect, RectangleMode mode) {
+  const auto found = verticesInRectangle(rect, through_);
+  Selection s = mode == RectangleMode::Replace ? Selection{} : session_.selection();
+  for (VertexId v : found) {
+    auto it = std::find(s.vertices.begin(), s.vertices.end(), v);
+    if (mode == RectangleMode::Subtract) {
+      if (it != s.vertices.end()) s.vertices.erase(it);
+    } else if (it == s.vertices.end()) {
+      s.vertices.push_back(v);
+    }
+  }
+  session_.setSelection(std::move(s));
+}
+
+void Viewport::mousePressEvent(QMouseEvent* e) {
+  pressPos_ = lastPos_ = e->position().toPoint();
+  pressButton_ = e->button();
+  pressModifiers_ = e->modifiers();
+  dragged_ = false;
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* e) {
+  const QPoint pos = e->position().toPoint();
+  if (e->buttons() == Qt::NoButton) {
+    hoverAt(e->position());
+    return;
+  }
+  if ((pos - pressPos_).manhattanLength() > 3) dragged_ = true;
+  const QPoint d = pos - lastPos_;
+  lastPos_ = pos;
+  if (!dragged_) return;
+  if (pressButton_ == Qt::LeftButton && (pressModifiers_ & Qt::ShiftModifier)) {
+    rubberBand_ = QRect(pressPos_, pos).normalized();
+  } else if (pressButton_ == Qt::LeftButton) {
+    camera_.orbit(d.x(), d.y());
+  } else {
+    camera_.pan(d.x(), d.y());
+  }
+  update();
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* e) {
+  if (e->button() != pressButton_) return;
+  if (rubberBand_) {
+    const RectangleMode mode = (pressModifiers_ & Qt::ControlModifier) ? RectangleMode::Add
+                               : (pressModifiers_ & Qt::AltModifier) ? RectangleMode::Subtract
+                                                                     : RectangleMode::Replace;
+    rectangleSelect(*rubberBand_, mode);
+    rubberBand_.reset();
+  } else if (!dragged_ && pressButton_ == Qt::LeftButton) {
+    clickAt(e->position(), pressModifiers_ & Qt::ControlModifier);
+  }
+  pressButton_ = Qt::NoButton;
+  update();
+}
+
+void Viewport::wheelEvent(QWheelEvent* e) {
+  const double steps = e->angleDelta().y() / 120.0;
+  camera_.setViewport(width(), height());
+  camera_.zoomAt(e->position().x(), e->position().y(), std::pow(0.85, steps));
+  update();
+}
+
+void Viewport::leaveEvent(QEvent*) { session_.setHover(std::nullopt); }
+
+}  // namespace hexforge::gui

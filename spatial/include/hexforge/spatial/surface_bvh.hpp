@@ -1,0 +1,59 @@
+#pragma once
+// An Embree BVH over the quads of a BoundarySurface: ray picking (which face, and its
+// closest edge and vertex) and visibility tests. Kept in step with the surface by
+// passing it the slots each update changed; the BVH itself is rebuilt lazily, on the
+// first query after a change (tens of milliseconds for a 1M-hex mesh's boundary).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "hexforge/spatial/boundary_surface.hpp"
+
+namespace hexforge::spatial {
+
+struct SurfaceHit {
+  std::uint32_t slot = kernel::kNone;
+  FaceRef face;
+  double distance = 0;  // along the ray (in units of the direction's length)
+  kernel::Vec3 point;
+  std::pair<VertexId, VertexId> edge;  // the face edge closest to the hit point
+  VertexId vertex = kernel::kNone;     // the face corner closest to the hit point
+};
+
+class SurfaceBvh {
+ public:
+  explicit SurfaceBvh(const BoundarySurface& surface);
+  ~SurfaceBvh();
+  SurfaceBvh(const SurfaceBvh&) = delete;
+  SurfaceBvh& operator=(const SurfaceBvh&) = delete;
+
+  // All slots from the surface (after BoundarySurface::rebuild).
+  void reset();
+  // These slots changed (BoundarySurface::update's result).
+  void update(const std::vector<std::uint32_t>& changed);
+
+  // Nearest quad along origin + t * direction, t > 0.
+  std::optional<SurfaceHit> intersect(const kernel::Vec3& origin, const kernel::Vec3& direction) const;
+  // Is some quad strictly between `from` and `to` (ends excluded by a small margin)?
+  bool occluded(const kernel::Vec3& from, const kernel::Vec3& to) const;
+
+  // Brings the BVH up to date now (queries do it on demand); for benchmarks.
+  void commit() const;
+
+ private:
+  void writeSlot(std::uint32_t slot);
+  void share();
+
+  struct Embree;
+  const BoundarySurface& surface_;
+  std::unique_ptr<Embree> embree_;
+  std::vector<float> vertices_;        // 4 corners per slot, xyz (+1 spare float for Embree)
+  std::vector<std::uint32_t> indices_;  // 4 per slot: 4s .. 4s+3
+  std::size_t sharedSlots_ = 0;         // slot capacity the Embree buffers were shared with
+  mutable bool dirty_ = true;
+};
+
+}  // namespace hexforge::spatial

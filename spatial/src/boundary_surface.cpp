@@ -1,0 +1,143 @@
+#include "hexforge/spatial/boundary_surface.hpp"
+
+#include <algorithm>
+
+#include "hexforge/kernel/hex_tables.hpp"
+
+namespace hexforge::spatial {
+
+using kernel::kNone;
+
+BoundarySurface::BoundarySurface(const kernel::Mesh& mesh, Clip clip) : mesh_(mesh), clip_(clip) { rebuild(); }
+
+bool BoundarySurface::kept(HexId h) const {
+  if (!mesh_.isLive(h)) return false;
+  if (clip_.axis < 0) return true;
+  double c = 0;
+  for (VertexId v : mesh_.vertices(h)) c += mesh_.position(v)[clip_.axis];
+  return c / 8.0 <= clip_.offset;
+}
+
+bool BoundarySurface::shown(FaceRef f) const {
+  if (!kept(f.hex)) return false;
+  const FaceRef other = mesh_.neighbor(f);
+  return !other.valid() || !kept(other.hex);
+}
+
+std::uint32_t BoundarySurface::slotOf(FaceRef f) const {
+  const std::size_t key = kernel::packFace(f.hex, f.face);
+  return key < faceSlot_.size() ? faceSlot_[key] : kNone;
+}
+
+std::size_t BoundarySurface::rebuild() {
+  slotFace_.clear();
+  freeSlots_.clear();
+  faceSlot_.assign(mesh_.hexCount() * 6, kNone);
+  for (HexId h = 0; h < mesh_.hexCount(); ++h) {
+    if (!kept(h)) continue;
+    for (int f = 0; f < 6; ++f) {
+      const FaceRef face{h, std::uint8_t(f)};
+      if (!shown(face)) continue;
+      faceSlot_[kernel::packFace(h, f)] = std::uint32_t(slotFace_.size());
+      slotFace_.push_back(face);
+    }
+  }
+  mark_.assign(slotFace_.size(), 0);
+  return slotFace_.size();
+}
+
+void BoundarySurface::setClip(Clip clip) {
+  if (clip == clip_) return;
+  clip_ = clip;
+  rebuild();
+}
+
+void BoundarySurface::addSlot(FaceRef f, std::vector<std::uint32_t>& changed) {
+  const std::size_t key = kernel::packFace(f.hex, f.face);
+  if (faceSlot_.size() <= key) faceSlot_.resize(std::max(faceSlot_.size() * 2, key + 6), kNone);
+  std::uint32_t slot;
+  if (!freeSlots_.empty()) {
+    slot = freeSlots_.back();
+    freeSlots_.pop_back();
+    slotFace_[slot] = f;
+  } else {
+    slot = std::uint32_t(slotFace_.size());
+    slotFace_.push_back(f);
+    mark_.push_back(0);
+  }
+  faceSlot_[kernel::packFace(f.hex, f.face)] = slot;
+  if (mark_[slot] != stamp_) {
+    mark_[slot] = stamp_;
+    changed.push_back(slot);
+  }
+}
+
+void BoundarySurface::freeSlot(std::uint32_t slot, std::vector<std::uint32_t>& changed) {
+  const FaceRef f = slotFace_[slot];
+  faceSlot_[kernel::packFace(f.hex, f.face)] = kNone;
+  slotFace_[slot] = FaceRef{};
+  freeSlots_.push_back(slot);
+  if (mark_[slot] != stamp_) {
+    mark_[slot] = stamp_;
+    changed.push_back(slot);
+  }
+}
+
+void BoundarySurface::refreshFace(FaceRef face, std::vector<std::uint32_t>& changed) {
+  const std::uint32_t slot = slotOf(face);
+  const bool want = mesh_.hasHex(face.hex) && shown(face);
+  if (want && slot == kNone) addSlot(face, changed);
+  else if (!want && slot != kNone) freeSlot(slot, changed);
+  else if (want && mark_[slot] != stamp_) {  // stays shown: its corners may have moved
+    mark_[slot] = stamp_;
+    changed.push_back(slot);
+  }
+}
+
+// The six faces of h and, for a live hex, the faces across them (a hex entering or
+// leaving the clip changes what its neighbours show).
+void BoundarySurface::refreshHex(HexId h, std::vector<std::uint32_t>& changed) {
+  const bool live = mesh_.isLive(h);
+  for (int f = 0; f < 6; ++f) {
+    const FaceRef face{h, std::uint8_t(f)};
+    refreshFace(face, changed);
+    if (live) {
+      const FaceRef other = mesh_.neighbor(face);
+      if (other.valid()) refreshFace(other, changed);
+    }
+  }
+}
+
+void BoundarySurface::touchVertex(VertexId v, std::vector<std::uint32_t>& changed) {
+  if (!mesh_.hasVertex(v) || !mesh_.isVertexLive(v)) return;
+  mesh_.forEachCorner(v, [&](HexId h, int) { refreshHex(h, changed); });
+}
+
+std::vector<std::uint32_t> BoundarySurface::update(const std::vector<const kernel::Delta*>& deltas) {
+  std::vector<std::uint32_t> changed;
+  if (++stamp_ == 0) {  // wrapped: clear the marks once every 4G updates
+    std::fill(mark_.begin(), mark_.end(), 0);
+    stamp_ = 1;
+  }
+  // The hexes born or killed, and every live hex sharing a vertex with them (their
+  // faces may have become or stopped being boundary, or moved in or out of the clip).
+  auto touchHexVertices = [&](const kernel::HexVertices& vs) {
+    for (VertexId v : vs) touchVertex(v, changed);
+  };
+  for (const kernel::Delta* d : deltas) {
+    for (HexId h : d->killedHexes) {
+      refreshHex(h, changed);
+      touchHexVertices(mesh_.vertices(h));
+    }
+    for (std::size_t i = 0; i < d->bornHexes.size(); ++i) {
+      refreshHex(HexId(d->firstHex + i), changed);
+      touchHexVertices(d->bornHexes[i]);
+    }
+    for (const auto& m : d->moves) touchVertex(m.vertex, changed);
+  }
+  // A moved vertex can move hexes across the clip plane: their neighbours were touched
+  // through the shared vertices above.
+  return changed;
+}
+
+}  // namespace hexforge::spatial

@@ -1,0 +1,50 @@
+# spatial/ (no display needed) and the GUI: the window tests need an X server for
+# OpenGL, so ctest wraps them in `xvfb-run -a` (24-bit screen: xvfb-run's default 8-bit
+# one has no usable GL visual); `hexforge render` is tested with no display at all.
+add_executable(spatial_tests spatial_test.cpp)
+target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
+gtest_discover_tests(spatial_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
+
+# The example third-party plugin, built in-tree for the operator panel test only.
+set(gui_fixture_plugins "${CMAKE_CURRENT_BINARY_DIR}/plugins")
+hexforge_add_plugin(gui-test-acme ${CMAKE_SOURCE_DIR}/plugins/examples/twist/twist.cpp
+                    OUTPUT_DIRECTORY "${gui_fixture_plugins}" NO_INSTALL)
+target_compile_definitions(hexforge_plugin_gui-test-acme PRIVATE ACME_TWIST_VERSION="1.0.0")
+
+find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
+add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp)
+target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
+add_dependencies(gui_tests hexforge_plugin_gui-test-acme hexforge_plugin_refine hexforge_plugin_topology)
+
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  foreach(suite_test
+      StartsOnTheUnitCubeInAnUnnamedProjectWithTheCoreOperators
+      PickFrontFaceAtTheCentrePixelThenExtrudeUndoRedoByKeys
+      RefineThePickedHexByH
+      OperatorErrorsLeaveTheDocumentUnchanged
+      RectangleSelectionCountsVisibleOrAllVertices
+      ClippingPlaneRevealsAndPicksTheInteriorHex
+      OperatorPanelOfTheThirdPartyTwistPluginShowsItsParameters
+      LongOperatorRunsOnAWorkerAndTheSceneCatchesUp
+      ProjectSaveAsReopensAndExportWrites
+      ScreenshotAfterAScriptedSessionShowsTheMesh)
+    add_test(NAME gui.window.${suite_test}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24 -nolisten tcp"
+                     $<TARGET_FILE:gui_tests> --gtest_filter=GuiTest.${suite_test})
+    set_tests_properties(gui.window.${suite_test} PROPERTIES
+      TIMEOUT 120 LABELS "gui"
+      ENVIRONMENT "HEXFORGE_PLUGIN_PATH=${CMAKE_BINARY_DIR}/lib/hexforge/plugins:${gui_fixture_plugins}")
+  endforeach()
+else()
+  message(WARNING "xvfb-run not found (Debian package 'xvfb'): the GUI window tests are not registered")
+endif()
+
+add_executable(render_command_test render_command_test.cpp)
+target_link_libraries(render_command_test PRIVATE Qt6::Gui GTest::gtest_main)
+target_compile_definitions(render_command_test PRIVATE HEXFORGE_EXE="$<TARGET_FILE:hexforge>"
+                                                       HEXFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(render_command_test hexforge)
+add_test(NAME gui.render_command COMMAND render_command_test)
+set_tests_properties(gui.render_command PROPERTIES TIMEOUT 120 LABELS "gui"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:;QT_QPA_PLATFORM=unset:")

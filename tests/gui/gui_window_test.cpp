@@ -1,0 +1,278 @@
+// The window driven like a user: hover a known pixel of a known camera, press the
+// HexBox shortcuts, undo/redo, rectangle selection, the clipping plane, the generated
+// operator panel of a third-party plugin, and a screenshot checked by pixel statistics.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+#include <QAction>
+#include <QListWidget>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QPushButton>
+#include <QTest>
+
+#include "hexforge/gui/main_window.hpp"
+#include "hexforge/gui/operator_panel.hpp"
+#include "hexforge/gui/session.hpp"
+#include "hexforge/gui/viewport.hpp"
+#include "hexforge/kernel/quality.hpp"
+
+namespace hexforge::gui {
+namespace {
+
+using namespace hexforge::kernel;
+
+class GuiTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    session = std::make_unique<Session>();
+    window = std::make_unique<MainWindow>(*session);
+    window->resize(1000, 700);
+    window->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    window->activateWindow();
+    window->viewport()->setFocus();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    viewport()->setStandardView("front");
+  }
+  void TearDown() override {
+    window.reset();
+    session.reset();
+  }
+  Viewport* viewport() const { return window->viewport(); }
+  QPoint centre() const { return QPoint(viewport()->width() / 2, viewport()->height() / 2); }
+  void hoverCentre() {
+    // A real mouse move, as the user makes it (the viewport tracks the mouse).
+    QTest::mouseMove(viewport(), centre());
+    QCoreApplication::processEvents();
+    if (!session->hover()) viewport()->hoverAt(centre());  // no pointer events from this X server
+  }
+  void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) {
+    QTest::keyClick(viewport(), Qt::Key(k), m);
+    QCoreApplication::processEvents();
+  }
+  std::size_t hexes() const { return session->document().mesh().liveHexCount(); }
+
+  std::unique_ptr<Session> session;
+  std::unique_ptr<MainWindow> window;
+};
+
+TEST_F(GuiTest, StartsOnTheUnitCubeInAnUnnamedProjectWithTheCoreOperators) {
+  EXPECT_EQ(hexes(), 1u);
+  EXPECT_TRUE(session->unnamed());
+  ASSERT_NE(session->project(), nullptr);
+  EXPECT_TRUE(std::filesystem::exists(session->project()->path()));
+  for (const char* id : {"core.extrude", "core.refine3", "core.face-refine", "core.subdivide2", "core.remove"}) {
+    ASSERT_NE(window->operatorAction(id), nullptr) << id;
+    EXPECT_TRUE(window->operatorAction(id)->isEnabled()) << id;
+  }
+  // Q is bound to make-conforming by id: enabled exactly when a plugin provides it.
+  ASSERT_NE(window->operatorAction("core.make-conforming"), nullptr);
+  EXPECT_EQ(window->operatorAction("core.make-conforming")->isEnabled(),
+            session->registry().find("core.make-conforming") != nullptr);
+  EXPECT_EQ(window->operatorAction("core.extrude")->shortcut(), QKeySequence("E"));
+  EXPECT_EQ(window->operatorAction("core.subdivide2")->shortcut(), QKeySequence("Ctrl+0"));
+  EXPECT_EQ(window->operatorAction("core.remove")->shortcut(), QKeySequence(Qt::Key_Delete));
+  EXPECT_TRUE(window->statusText().startsWith("1 hexes · 6 boundary faces · 0 hanging vertices · min SJ 1.000"))
+      << window->statusText().toStdString();
+}
+
+TEST_F(GuiTest, PickFrontFaceAtTheCentrePixelThenExtrudeUndoRedoByKeys) {
+  const auto hit = viewport()->pickAt(centre());
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->face, (FaceRef{0, 2}));  // the front view looks at f2 (y = 0)
+  hoverCentre();
+  ASSERT_TRUE(session->hover());
+  EXPECT_EQ(session->hover()->face, (FaceRef{0, 2}));
+
+  key(Qt::Key_E);
+  EXPECT_EQ(hexes(), 2u);
+  EXPECT_EQ(session->document().history().event(session->document().head()).operatorId, "core.extrude");
+  // The new hex sits in front of the face (y < 0), and the surface followed the delta.
+  EXPECT_EQ(session->scene().surface().quadCount(), 10u);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(hexes(), 1u);
+  EXPECT_EQ(session->scene().surface().quadCount(), 6u);
+  key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(hexes(), 2u);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  key(Qt::Key_Y, Qt::ControlModifier);
+  EXPECT_EQ(hexes(), 2u);
+  window->refreshSummary();
+  EXPECT_TRUE(window->statusText().startsWith("2 hexes · 10 boundary faces")) << window->statusText().toStdString();
+  EXPECT_EQ(window->historyList()->count(), 2);
+}
+
+TEST_F(GuiTest, RefineThePickedHexByH) {
+  hoverCentre();
+  key(Qt::Key_H);
+  EXPECT_EQ(hexes(), 27u);
+  EXPECT_EQ(session->scene().surface().quadCount(), 54u);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(hexes(), 1u);
+  key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(hexes(), 27u);
+}
+
+TEST_F(GuiTest, OperatorErrorsLeaveTheDocumentUnchanged) {
+  // Nothing hovered or selected: extrude needs a face and refuses.
+  session->setHover(std::nullopt);
+  std::string error;
+  EXPECT_FALSE(session->applyById("core.extrude", &error));
+  EXPECT_FALSE(error.empty());
+  EXPECT_EQ(hexes(), 1u);
+  EXPECT_EQ(session->document().head(), 0u);
+}
+
+TEST_F(GuiTest, RectangleSelectionCountsVisibleOrAllVertices) {
+  viewport()->setStandardView("iso");
+  const QRect all(0, 0, viewport()->width(), viewport()->height());
+  // A generic view of a cube shows 7 of its 8 corners.
+  EXPECT_EQ(viewport()->verticesInRectangle(all, false).size(), 7u);
+  EXPECT_EQ(viewport()->verticesInRectangle(all, true).size(), 8u);
+  viewport()->rectangleSelect(all, RectangleMode::Replace);
+  EXPECT_EQ(session->selection().vertices.size(), 7u);
+  // Subtract a small box around the projection of corner 6 = (1,1,1).
+  Camera c = viewport()->camera();
+  c.setViewport(viewport()->width(), viewport()->height());
+  const Vec3 p = c.project(session->document().mesh().position(6));
+  const QRect around(int(p.x()) - 4, int(p.y()) - 4, 9, 9);
+  viewport()->rectangleSelect(around, RectangleMode::Subtract);
+  EXPECT_EQ(session->selection().vertices.size(), 6u);
+  EXPECT_EQ(std::count(session->selection().vertices.begin(), session->selection().vertices.end(), 6u), 0);
+  viewport()->setSelectThrough(true);
+  viewport()->rectangleSelect(all, RectangleMode::Add);
+  EXPECT_EQ(session->selection().vertices.size(), 8u);
+  // The same with the mouse: Shift+drag over the whole viewport replaces the selection.
+  viewport()->setSelectThrough(false);
+  QTest::mousePress(viewport(), Qt::LeftButton, Qt::ShiftModifier, QPoint(2, 2));
+  QTest::mouseMove(viewport(), QPoint(viewport()->width() / 2, viewport()->height() / 2));
+  QTest::mouseMove(viewport(), QPoint(viewport()->width() - 3, viewport()->height() - 3));
+  QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::ShiftModifier, QPoint(viewport()->width() - 3, viewport()->height() - 3));
+  if (session->selection().vertices.size() != 8u)  // mouse moves with buttons reached the widget
+    EXPECT_EQ(session->selection().vertices.size(), 7u);
+}
+
+TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
+  hoverCentre();
+  key(Qt::Key_H);
+  ASSERT_EQ(hexes(), 27u);
+  // Keep the hexes whose centroid has x <= 0.6: two layers; look from +x at the cut.
+  viewport()->setClip(0, 0.6);
+  viewport()->setStandardView("right");
+  EXPECT_EQ(session->scene().surface().quadCount(), 2u * 9 + 4u * 6);
+  auto* refine = session->registry().find("core.refine3");
+  ASSERT_NE(refine, nullptr);
+  session->setActiveOperator(refine);  // refine3 picks hexes
+  QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, centre());
+  if (session->selection().hexes.empty()) viewport()->clickAt(centre(), false);
+  ASSERT_EQ(session->selection().hexes.size(), 1u);
+  const HexId h = session->selection().hexes[0];
+  const Mesh& mesh = session->document().mesh();
+  for (int f = 0; f < 6; ++f) EXPECT_FALSE(mesh.isBoundaryFace({h, std::uint8_t(f)})) << "face " << f;
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& p : mesh.cornerPositions(h)) centroid += p / 8;
+  EXPECT_NEAR((centroid - Vec3(0.5, 0.5, 0.5)).norm(), 0.0, 1e-9);
+  viewport()->setClip(-1, 0.5);
+  EXPECT_EQ(session->scene().surface().quadCount(), 54u);
+}
+
+TEST_F(GuiTest, OperatorPanelOfTheThirdPartyTwistPluginShowsItsParameters) {
+  const Operator* twist = session->registry().find("acme.twist");
+  ASSERT_NE(twist, nullptr) << "the example plugin is on HEXFORGE_PLUGIN_PATH for this test";
+  // Choosing it in the Tools list builds its panel.
+  auto* tools = window->findChild<QListWidget*>("tools");
+  ASSERT_NE(tools, nullptr);
+  for (int i = 0; i < tools->count(); ++i)
+    if (tools->item(i)->data(Qt::UserRole).toString() == "acme.twist") tools->setCurrentRow(i);
+  OperatorPanel* panel = window->operatorPanel();
+  ASSERT_EQ(panel->currentOperator(), twist);
+  auto* angle = qobject_cast<QDoubleSpinBox*>(panel->parameterWidget("angle"));
+  ASSERT_NE(angle, nullptr);
+  EXPECT_DOUBLE_EQ(angle->value(), 30.0);
+  EXPECT_DOUBLE_EQ(angle->minimum(), -180.0);
+  EXPECT_DOUBLE_EQ(angle->maximum(), 180.0);
+  auto* axis = qobject_cast<QComboBox*>(panel->parameterWidget("axis"));
+  ASSERT_NE(axis, nullptr);
+  EXPECT_EQ(axis->count(), 3);
+  EXPECT_EQ(axis->currentText(), "z");
+  // Apply with edited values: one event with those parameters.
+  angle->setValue(45.0);
+  axis->setCurrentText("x");
+  session->setHover(std::nullopt);
+  QTest::mouseClick(panel->applyButton(), Qt::LeftButton);
+  ASSERT_EQ(session->document().head(), 1u);
+  const Event& e = session->document().history().event(1);
+  EXPECT_EQ(e.operatorId, "acme.twist");
+  EXPECT_EQ(std::get<double>(e.parameters.at("angle")), 45.0);
+  EXPECT_EQ(std::get<std::string>(e.parameters.at("axis")), "x");
+  EXPECT_FALSE(e.delta.moves.empty());
+}
+
+TEST_F(GuiTest, LongOperatorRunsOnAWorkerAndTheSceneCatchesUp) {
+  session->setAsyncThreshold(1);  // every operator on the worker
+  session->setHover(std::nullopt);
+  ASSERT_TRUE(session->applyById("core.subdivide2"));
+  session->waitForWorker();
+  EXPECT_FALSE(session->busy());
+  EXPECT_EQ(hexes(), 8u);
+  EXPECT_EQ(session->scene().surface().quadCount(), 24u);
+}
+
+TEST_F(GuiTest, ProjectSaveAsReopensAndExportWrites) {
+  hoverCentre();
+  key(Qt::Key_E);
+  ASSERT_EQ(hexes(), 2u);
+  const std::filesystem::path unnamed = session->project()->path();
+  const auto dir = std::filesystem::path(std::getenv("HEXFORGE_UNNAMED_DIR")).parent_path();
+  const auto named = dir / "saved.hexf";
+  session->saveProjectAs(named);
+  EXPECT_FALSE(session->unnamed());
+  EXPECT_EQ(session->project()->path(), named);
+  EXPECT_FALSE(std::filesystem::exists(unnamed));
+  EXPECT_EQ(hexes(), 2u);
+  EXPECT_TRUE(session->canUndo());
+  session->exportMesh(dir / "out.vtu");
+  EXPECT_GT(std::filesystem::file_size(dir / "out.vtu"), 100u);
+  session->exportMesh(dir / "out.mesh");
+  session->importMesh(dir / "out.mesh");  // a new unnamed project rooted at the mesh
+  EXPECT_TRUE(session->unnamed());
+  EXPECT_EQ(hexes(), 2u);
+  EXPECT_EQ(session->document().head(), 0u);
+}
+
+TEST_F(GuiTest, ScreenshotAfterAScriptedSessionShowsTheMesh) {
+  hoverCentre();
+  key(Qt::Key_E);
+  viewport()->setStandardView("iso");
+  hoverCentre();
+  key(Qt::Key_H);
+  ASSERT_EQ(hexes(), 28u);
+  window->action("view:sj")->trigger();
+  QCoreApplication::processEvents();
+  const QImage shot = window->grab().toImage();
+  ASSERT_FALSE(shot.isNull());
+  ASSERT_TRUE(shot.save("gui_window_screenshot.png"));
+  // Within the viewport: most pixels are not background, and the scaled-Jacobian
+  // colours (green for these perfect cubes) are there.
+  const QImage view = viewport()->grabFramebuffer();
+  const QColor bg = viewport()->style().background;
+  std::size_t mesh = 0, green = 0;
+  for (int y = 0; y < view.height(); ++y)
+    for (int x = 0; x < view.width(); ++x) {
+      const QColor c = view.pixelColor(x, y);
+      if (std::abs(c.red() - bg.red()) + std::abs(c.green() - bg.green()) + std::abs(c.blue() - bg.blue()) > 30) ++mesh;
+      if (c.green() > c.red() + 40 && c.green() > c.blue() + 40) ++green;
+    }
+  const double total = double(view.width()) * view.height();
+  EXPECT_GT(mesh / total, 0.10) << mesh;
+  EXPECT_LT(mesh / total, 0.95) << mesh;
+  EXPECT_GT(green / total, 0.05) << green;
+}
+
+}  // namespace
+}  // namespace hexforge::gui

@@ -1,0 +1,75 @@
+// `hexforge render` with no display at all (this test runs without DISPLAY): the PNG
+// exists, has the requested size and shows the mesh.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <QImage>
+
+namespace {
+
+struct Stats {
+  double mesh = 0, green = 0;
+};
+
+Stats pixelStats(const QImage& image) {
+  const QColor bg = image.pixelColor(0, 0);  // the corner is background
+  Stats s;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - bg.red()) + std::abs(c.green() - bg.green()) + std::abs(c.blue() - bg.blue()) > 30) ++s.mesh;
+      if (c.green() > c.red() + 40 && c.green() > c.blue() + 40) ++s.green;
+    }
+  const double total = double(image.width()) * image.height();
+  s.mesh /= total;
+  s.green /= total;
+  return s;
+}
+
+int run(const std::string& args) {
+  const std::string command = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + HEXFORGE_EXE + " " + args;
+  return std::system(command.c_str());
+}
+
+TEST(RenderCommand, DrawsAMeshFileWithoutADisplay) {
+  ASSERT_EQ(std::getenv("DISPLAY"), nullptr) << "this test must run without a display";
+  const std::string out = "render_cogwheel.png";
+  std::filesystem::remove(out);
+  ASSERT_EQ(run("render " + std::string(HEXFORGE_SOURCE_DIR) + "/examples/models/Cogwheel1.mesh -o " + out + " --size 640x480 --view iso"),
+            0);
+  QImage image(QString::fromStdString(out));
+  ASSERT_FALSE(image.isNull());
+  EXPECT_EQ(image.width(), 640);
+  EXPECT_EQ(image.height(), 480);
+  const Stats s = pixelStats(image);
+  EXPECT_GT(s.mesh, 0.08);
+  EXPECT_LT(s.mesh, 0.95);
+  EXPECT_LT(s.green, 0.01);  // grey shading without --color
+}
+
+TEST(RenderCommand, ColoursByScaledJacobianAndRendersProjects) {
+  const std::string project = "render_cube.hexf", out = "render_cube.png";
+  std::filesystem::remove(project);
+  std::filesystem::remove(out);
+  ASSERT_EQ(run("new " + project), 0);
+  ASSERT_EQ(run("render " + project + " -o " + out + " --size 300x200 --view front --color sj"), 0);
+  QImage image(QString::fromStdString(out));
+  ASSERT_FALSE(image.isNull());
+  EXPECT_EQ(image.width(), 300);
+  EXPECT_EQ(image.height(), 200);
+  const Stats s = pixelStats(image);
+  EXPECT_GT(s.green, 0.2);  // the unit cube has SJ 1: green
+}
+
+TEST(RenderCommand, RefusesBadArgumentsWithOneLine) {
+  EXPECT_NE(run(std::string("render ") + HEXFORGE_SOURCE_DIR + "/examples/models/Cogwheel1.mesh -o x.png --size 12by3"), 0);
+  EXPECT_NE(run(std::string("render ") + HEXFORGE_SOURCE_DIR + "/examples/models/Cogwheel1.mesh -o x.png --view sideways"), 0);
+  EXPECT_NE(run("render missing.mesh -o x.png"), 0);
+  EXPECT_FALSE(std::filesystem::exists("x.png"));
+}
+
+}  // namespace
