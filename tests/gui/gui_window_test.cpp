@@ -153,8 +153,9 @@ TEST_F(GuiTest, RectangleSelectionCountsVisibleOrAllVertices) {
   QTest::mouseMove(viewport(), QPoint(viewport()->width() / 2, viewport()->height() / 2));
   QTest::mouseMove(viewport(), QPoint(viewport()->width() - 3, viewport()->height() - 3));
   QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::ShiftModifier, QPoint(viewport()->width() - 3, viewport()->height() - 3));
-  if (session->selection().vertices.size() != 8u)  // mouse moves with buttons reached the widget
+  if (session->selection().vertices.size() != 8u) {  // mouse moves with buttons reached the widget
     EXPECT_EQ(session->selection().vertices.size(), 7u);
+  }
 }
 
 TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
