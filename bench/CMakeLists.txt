@@ -13,3 +13,8 @@ add_executable(hexforge-bench
 target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_refine hexforge_ops_topology)
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The viewport's CPU side (gui/'s Qt-free view model), when the GUI is configured.
+if(TARGET hexforge_gui_core)
+  target_sources(hexforge-bench PRIVATE gui_benchmarks.cpp)
+  target_link_libraries(hexforge-bench PRIVATE hexforge_gui_core)
+endif()

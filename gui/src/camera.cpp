@@ -40,10 +40,18 @@ double Camera::halfHeight() const { return distance_ * std::tan(fovY_ / 2); }
 void Camera::fit(const Vec3& lo, const Vec3& hi) {
   target_ = (lo + hi) / 2;
   radius_ = std::max((hi - lo).norm() / 2, 1e-9);
-  // The bounding sphere fits the smaller of the two view extents, with a margin.
+  // The box's corners in view space decide the distance: a flat part seen from above
+  // fills the view instead of its bounding sphere.
   const double aspect = double(width_) / height_;
-  const double halfAngle = std::atan(std::tan(fovY_ / 2) * std::min(aspect, 1.0));
-  distance_ = radius_ * 1.1 / std::sin(halfAngle);
+  const double t = std::tan(fovY_ / 2);
+  double need = 0;
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    const Vec3 v = rotation_ * (corner - target_);
+    // Perspective: the corner at depth z (towards the eye) must fit at distance d - z.
+    need = std::max(need, std::max(std::abs(v.x()) / (t * aspect), std::abs(v.y()) / t) + v.z());
+  }
+  distance_ = std::max(need * 1.08, radius_ * 0.1);
 }
 
 void Camera::orbit(double dx, double dy) {

@@ -153,6 +153,7 @@ void MainWindow::buildDocks() {
   panel_ = new OperatorPanel(session_, toolsBox);
   toolsLayout->addWidget(tools_, 1);
   toolsLayout->addWidget(panel_, 2);
+  toolsBox->setMinimumWidth(220);
   connect(tools_, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
     if (!item) return;
     const Operator* op = session_.registry().find(item->data(Qt::UserRole).toString().toStdString());
@@ -202,6 +203,9 @@ void MainWindow::buildDocks() {
   historyDock->setObjectName("dock:history");
   historyDock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
+  // The viewport gets most of the width.
+  resizeDocks({toolsDock, inspectorDock}, {270, 250}, Qt::Horizontal);
+  resizeDocks({inspectorDock, statsDock, historyDock}, {200, 180, 300}, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {

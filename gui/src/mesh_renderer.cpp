@@ -44,7 +44,9 @@ void main() {
   if ((state & 1) != 0) c = vec3(1.0, 0.55, 0.10);
   if ((state & 2) != 0) c = mix(c, vec3(0.25, 0.55, 1.0), 0.65);
   vec3 n = normalize(viewNormal);
-  float light = 0.30 + 0.70 * abs(n.z);  // headlight, two-sided
+  // A light slightly above and right of the eye, two-sided: faces seen edge-on and
+  // faces facing the viewer stay distinguishable.
+  float light = 0.28 + 0.72 * abs(dot(n, normalize(vec3(0.35, 0.45, 1.0))));
   fragColor = vec4(c * light, 1.0);
 }
 )";

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -70,6 +71,22 @@ TEST(RenderCommand, RefusesBadArgumentsWithOneLine) {
   EXPECT_NE(run(std::string("render ") + HEXFORGE_SOURCE_DIR + "/examples/models/Cogwheel1.mesh -o x.png --view sideways"), 0);
   EXPECT_NE(run("render missing.mesh -o x.png"), 0);
   EXPECT_FALSE(std::filesystem::exists("x.png"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(RenderCommand, NoArgumentsWithoutADisplayPrintsHelpInsteadOfTheWindow) {
+  const std::string command = std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + HEXFORGE_EXE;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  EXPECT_EQ(::pclose(pipe), 0);
+  EXPECT_NE(out.find("render"), std::string::npos) << out;
+  EXPECT_NE(out.find("gui"), std::string::npos) << out;
 }
 
 }  // namespace
