@@ -89,7 +89,8 @@ Register pick("gui.pick", [](const Context& ctx) {
     const gui::Ray ray = camera.ray(x(rng), y(rng));
     hits += scene.bvh().intersect(ray.origin, ray.direction).has_value();
   });
-  if (hits == 0) r.samples.clear();  // a broken setup must not report a figure
+  // Mostly hits (a miss is cheaper); a broken setup must not report a figure.
+  if (hits * 2 < r.samples.size()) r.samples.clear();
   return std::vector<Result>{r};
 });
 
