@@ -14,10 +14,10 @@ using kernel::Vec3;
 struct SurfaceBvh::Embree {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  RTCGeometry geometry = nullptr;
+  std::vector<RTCGeometry> chunks;  // geometry id = chunk index
   ~Embree() {
     if (scene) rtcReleaseScene(scene);
-    if (geometry) rtcReleaseGeometry(geometry);
+    for (RTCGeometry g : chunks) rtcReleaseGeometry(g);
     if (device) rtcReleaseDevice(device);
   }
 };
@@ -26,8 +26,11 @@ SurfaceBvh::SurfaceBvh(const BoundarySurface& surface) : surface_(surface), embr
   embree_->device = rtcNewDevice(nullptr);
   if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
   embree_->scene = rtcNewScene(embree_->device);
-  embree_->geometry = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_QUAD);
-  rtcAttachGeometry(embree_->scene, embree_->geometry);
+  // Dynamic: a two-level hierarchy, so recommitting rebuilds only the changed chunks.
+  rtcSetSceneFlags(embree_->scene, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(embree_->scene, RTC_BUILD_QUALITY_LOW);
+  indices_.resize(kChunkSlots * 4);
+  for (std::size_t i = 0; i < indices_.size(); ++i) indices_[i] = std::uint32_t(i);
   reset();
 }
 
@@ -49,22 +52,29 @@ void SurfaceBvh::writeSlot(std::uint32_t slot) {
   }
 }
 
-// (Re)attaches the arrays to the geometry when their capacity changed.
+// Grows the vertex array to whole chunks and (re)attaches every chunk to its part of it
+// when the array moved.
 void SurfaceBvh::share() {
   const std::size_t want = std::max<std::size_t>(surface_.slotCount(), 1);
   if (want <= sharedSlots_) return;
-  std::size_t capacity = std::max<std::size_t>(sharedSlots_ * 2, want);
+  const std::size_t chunks = std::max((want + kChunkSlots - 1) / kChunkSlots, 2 * (sharedSlots_ / kChunkSlots));
+  const std::size_t capacity = chunks * kChunkSlots;
   const std::size_t old = sharedSlots_;
   vertices_.resize(capacity * 12 + 1);  // Embree reads 16 bytes at the last vertex
-  indices_.resize(capacity * 4);
-  for (std::size_t s = old; s < capacity; ++s) {
-    for (int k = 0; k < 4; ++k) indices_[s * 4 + k] = std::uint32_t(s * 4 + k);
-    writeSlot(std::uint32_t(s));
+  for (std::size_t s = old; s < capacity; ++s) writeSlot(std::uint32_t(s));
+  while (embree_->chunks.size() < chunks) {
+    RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_QUAD);
+    rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_MEDIUM);
+    rtcAttachGeometryByID(embree_->scene, g, unsigned(embree_->chunks.size()));
+    embree_->chunks.push_back(g);
   }
-  rtcSetSharedGeometryBuffer(embree_->geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(), 0,
-                             3 * sizeof(float), capacity * 4);
-  rtcSetSharedGeometryBuffer(embree_->geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, indices_.data(), 0,
-                             4 * sizeof(std::uint32_t), capacity);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    rtcSetSharedGeometryBuffer(embree_->chunks[c], RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, vertices_.data(),
+                               c * kChunkSlots * 12 * sizeof(float), 3 * sizeof(float), kChunkSlots * 4);
+    rtcSetSharedGeometryBuffer(embree_->chunks[c], RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, indices_.data(), 0,
+                               4 * sizeof(std::uint32_t), kChunkSlots);
+  }
+  dirtyChunks_.assign(chunks, 1);
   sharedSlots_ = capacity;
   dirty_ = true;
 }
@@ -72,21 +82,28 @@ void SurfaceBvh::share() {
 void SurfaceBvh::reset() {
   share();
   for (std::size_t s = 0; s < sharedSlots_; ++s) writeSlot(std::uint32_t(s));
+  std::fill(dirtyChunks_.begin(), dirtyChunks_.end(), 1);
   dirty_ = true;
 }
 
 void SurfaceBvh::update(const std::vector<std::uint32_t>& changed) {
   if (changed.empty()) return;
   share();
-  for (std::uint32_t s : changed) writeSlot(s);
+  for (std::uint32_t s : changed) {
+    writeSlot(s);
+    dirtyChunks_[s / kChunkSlots] = 1;
+  }
   dirty_ = true;
 }
 
 void SurfaceBvh::commit() const {
   if (!dirty_) return;
-  rtcUpdateGeometryBuffer(embree_->geometry, RTC_BUFFER_TYPE_VERTEX, 0);
-  rtcUpdateGeometryBuffer(embree_->geometry, RTC_BUFFER_TYPE_INDEX, 0);
-  rtcCommitGeometry(embree_->geometry);
+  for (std::size_t c = 0; c < dirtyChunks_.size(); ++c) {
+    if (!dirtyChunks_[c]) continue;
+    rtcUpdateGeometryBuffer(embree_->chunks[c], RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(embree_->chunks[c]);
+    dirtyChunks_[c] = 0;
+  }
   rtcCommitScene(embree_->scene);
   dirty_ = false;
 }
@@ -118,12 +135,14 @@ std::optional<SurfaceHit> SurfaceBvh::intersect(const Vec3& origin, const Vec3& 
   rh.ray.mask = 0xFFFFFFFFu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(embree_->scene, &context, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.primID >= surface_.slotCount()) return std::nullopt;
-  const FaceRef f = surface_.face(rh.hit.primID);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  const std::size_t slot = std::size_t(rh.hit.geomID) * kChunkSlots + rh.hit.primID;
+  if (slot >= surface_.slotCount()) return std::nullopt;
+  const FaceRef f = surface_.face(std::uint32_t(slot));
   if (!f.valid()) return std::nullopt;
 
   SurfaceHit hit;
-  hit.slot = rh.hit.primID;
+  hit.slot = std::uint32_t(slot);
   hit.face = f;
   hit.distance = rh.ray.tfar;
   hit.point = origin + double(rh.ray.tfar) * direction;

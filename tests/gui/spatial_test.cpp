@@ -127,5 +127,32 @@ TEST(SpatialBvh, RemovedFacesAreNeverHitAndNewOnesAre) {
   doc.unsubscribe(&follower);
 }
 
+TEST(SpatialBvh, HitsNameTheRightFaceAcrossManyChunks) {
+  // 30³ grid: 5,400 boundary quads, several BVH chunks.
+  const int n = 30;
+  Document doc(makeGrid(n, n, n), "grid", 0);
+  BoundarySurface surface(doc.mesh());
+  ASSERT_EQ(surface.quadCount(), 6u * n * n);
+  SurfaceBvh bvh(surface);
+  Follower follower(surface, bvh);
+  doc.subscribe(&follower);
+  for (int i : {0, 10, 29})
+    for (int j : {0, 17, 29}) {
+      const auto hit = bvh.intersect({i + 0.5, j + 0.5, 100.0}, {0, 0, -1});
+      ASSERT_TRUE(hit);
+      EXPECT_EQ(hit->face, (FaceRef{HexId(i + n * (j + n * (n - 1))), 1})) << i << "," << j;
+      EXPECT_NEAR(hit->distance, 100.0 - n, 1e-4);
+    }
+  // An edit in the last chunk: the new hex on top is hit, one unit higher.
+  const operators::Extrude extrude;
+  const HexId top = HexId(29 + n * (29 + n * (n - 1)));
+  doc.apply(extrude, {}, {.faces = {FaceRef{top, 1}}});
+  const auto hit = bvh.intersect({29.5, 29.5, 100.0}, {0, 0, -1});
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->face.hex, HexId(n * n * n));
+  EXPECT_NEAR(hit->distance, 100.0 - n - 1, 1e-4);
+  doc.unsubscribe(&follower);
+}
+
 }  // namespace
 }  // namespace hexforge::spatial

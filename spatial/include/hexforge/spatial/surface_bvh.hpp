@@ -1,8 +1,10 @@
 #pragma once
 // An Embree BVH over the quads of a BoundarySurface: ray picking (which face, and its
 // closest edge and vertex) and visibility tests. Kept in step with the surface by
-// passing it the slots each update changed; the BVH itself is rebuilt lazily, on the
-// first query after a change (tens of milliseconds for a 1M-hex mesh's boundary).
+// passing it the slots each update changed; the BVH is recommitted lazily, on the first
+// query after a change. Slots are grouped in chunks of kChunkSlots, one Embree geometry
+// each, in a dynamic (two-level) scene: a local edit rebuilds the BVHs of the chunks it
+// touched and the small top level, not the whole surface.
 
 #include <cstdint>
 #include <memory>
@@ -44,6 +46,7 @@ class SurfaceBvh {
   void commit() const;
 
  private:
+  static constexpr std::size_t kChunkSlots = 2048;
   void writeSlot(std::uint32_t slot);
   void share();
 
@@ -51,8 +54,9 @@ class SurfaceBvh {
   const BoundarySurface& surface_;
   std::unique_ptr<Embree> embree_;
   std::vector<float> vertices_;        // 4 corners per slot, xyz (+1 spare float for Embree)
-  std::vector<std::uint32_t> indices_;  // 4 per slot: 4s .. 4s+3
+  std::vector<std::uint32_t> indices_;  // one chunk's quads: 0 1 2 3, 4 5 6 7, ... (shared by all)
   std::size_t sharedSlots_ = 0;         // slot capacity the Embree buffers were shared with
+  mutable std::vector<std::uint8_t> dirtyChunks_;
   mutable bool dirty_ = true;
 };
 
