@@ -42,7 +42,7 @@ vec3 sjColor(float s) {
 void main() {
   vec3 c = colorBySj != 0 ? sjColor(quality) : baseColor;
   if ((state & 1) != 0) c = vec3(1.0, 0.55, 0.10);
-  if ((state & 2) != 0) c = mix(c, vec3(0.25, 0.55, 1.0), 0.65);
+  if ((state & 2) != 0) c = mix(c, vec3(0.25, 0.55, 1.0), 0.45);
   vec3 n = normalize(viewNormal);
   // A light slightly above and right of the eye, two-sided: faces seen edge-on and
   // faces facing the viewer stay distinguishable.

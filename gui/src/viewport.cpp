@@ -81,6 +81,7 @@ void Viewport::resizeGL(int w, int h) { camera_.setViewport(w, h); }
 
 std::vector<Overlay> Viewport::overlays() const {
   std::vector<Overlay> out;
+  if (session_.busy()) return out;  // the worker owns the mesh; the GPU buffers still draw
   const Mesh& mesh = session_.document().mesh();
   auto push = [](std::vector<float>& v, const Vec3& p) {
     v.push_back(float(p.x()));

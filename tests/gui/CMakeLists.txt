@@ -27,6 +27,7 @@ if(XVFB_RUN)
       ClippingPlaneRevealsAndPicksTheInteriorHex
       OperatorPanelOfTheThirdPartyTwistPluginShowsItsParameters
       LongOperatorRunsOnAWorkerAndTheSceneCatchesUp
+      CancellingALongOperatorRollsItBack
       ProjectSaveAsReopensAndExportWrites
       ScreenshotAfterAScriptedSessionShowsTheMesh)
     add_test(NAME gui.window.${suite_test}

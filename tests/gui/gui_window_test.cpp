@@ -178,6 +178,11 @@ TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
   Vec3 centroid = Vec3::Zero();
   for (const Vec3& p : mesh.cornerPositions(h)) centroid += p / 8;
   EXPECT_NEAR((centroid - Vec3(0.5, 0.5, 0.5)).norm(), 0.0, 1e-9);
+  // Hovered under the clip: the picture shows the cut (kept for people to look at).
+  viewport()->hoverAt(centre());
+  ASSERT_TRUE(session->hover());
+  EXPECT_EQ(session->hover()->face.hex, h);
+  EXPECT_TRUE(viewport()->grabFramebuffer().save("gui_clip_screenshot.png"));
   viewport()->setClip(-1, 0.5);
   EXPECT_EQ(session->scene().surface().quadCount(), 54u);
 }
@@ -222,6 +227,26 @@ TEST_F(GuiTest, LongOperatorRunsOnAWorkerAndTheSceneCatchesUp) {
   EXPECT_FALSE(session->busy());
   EXPECT_EQ(hexes(), 8u);
   EXPECT_EQ(session->scene().surface().quadCount(), 24u);
+}
+
+TEST_F(GuiTest, CancellingALongOperatorRollsItBack) {
+  session->setHover(std::nullopt);
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(session->applyById("core.subdivide2"));  // 8^5 = 32768 hexes
+  ASSERT_EQ(hexes(), 32768u);
+  const EventId head = session->document().head();
+  session->setAsyncThreshold(1);
+  ASSERT_TRUE(session->applyById("core.subdivide2"));  // → 262144 on the worker
+  ASSERT_TRUE(session->busy());
+  EXPECT_FALSE(window->operatorAction("core.extrude")->isEnabled());  // nothing else may run
+  // Cancelled before its first checkpoint (the worker first reserves room for 262K
+  // hexes, far longer than this call takes to arrive).
+  session->cancel();
+  session->waitForWorker();
+  EXPECT_FALSE(session->busy());
+  EXPECT_EQ(hexes(), 32768u);
+  EXPECT_EQ(session->document().head(), head);
+  EXPECT_EQ(session->scene().surface().quadCount(), 6u * 32 * 32);
+  EXPECT_TRUE(window->operatorAction("core.extrude")->isEnabled());
 }
 
 TEST_F(GuiTest, ProjectSaveAsReopensAndExportWrites) {
