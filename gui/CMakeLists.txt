@@ -24,7 +24,7 @@ add_library(hexforge_gui STATIC
   src/mesh_renderer.cpp
   src/offscreen_render.cpp
   src/operator_panel.cpp
-  src/private_x_server.cpp
+  src/display_support.cpp
   src/run_gui.cpp
   src/session.cpp
   src/viewport.cpp

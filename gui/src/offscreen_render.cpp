@@ -9,9 +9,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <QGuiApplication>
 #include <QImage>
 #include <QOffscreenSurface>
@@ -24,7 +21,7 @@
 #include "hexforge/gui/scene.hpp"
 #include "hexforge/storage/mesh_files.hpp"
 #include "hexforge/storage/project.hpp"
-#include "private_x_server.hpp"
+#include "display_support.hpp"
 
 namespace hexforge::gui {
 
@@ -45,17 +42,6 @@ void parseSize(const std::string& text, int& width, int& height) {
 }
 
 namespace {
-
-// Qt wants a private XDG_RUNTIME_DIR and warns on stderr without one; a render run from
-// a script or CI often has none.
-void ensureRuntimeDir() {
-  if (const char* d = std::getenv("XDG_RUNTIME_DIR"); d && *d) return;
-  const std::string dir = "/tmp/hexforge-runtime-" + std::to_string(::getuid());
-  ::mkdir(dir.c_str(), 0700);
-  struct stat st{};
-  if (::stat(dir.c_str(), &st) == 0 && st.st_uid == ::getuid() && (st.st_mode & 0777) == 0700)
-    ::setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
-}
 
 struct GlTarget {
   QOffscreenSurface surface;

@@ -7,6 +7,7 @@
 
 #include "hexforge/gui/main_window.hpp"
 #include "hexforge/gui/session.hpp"
+#include "display_support.hpp"
 
 namespace hexforge::gui {
 
@@ -17,6 +18,7 @@ bool displayAvailable() {
 }
 
 int runGui(int argc, char** argv, const std::string& file) {
+  ensureRuntimeDir();
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);

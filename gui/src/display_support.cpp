@@ -1,14 +1,25 @@
-#include "private_x_server.hpp"
+#include "display_support.hpp"
 
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <fcntl.h>
 #include <stdexcept>
+#include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 namespace hexforge::gui {
+
+void ensureRuntimeDir() {
+  if (const char* d = std::getenv("XDG_RUNTIME_DIR"); d && *d) return;
+  const std::string dir = "/tmp/hexforge-runtime-" + std::to_string(::getuid());
+  ::mkdir(dir.c_str(), 0700);
+  struct stat st{};
+  if (::stat(dir.c_str(), &st) == 0 && st.st_uid == ::getuid() && (st.st_mode & 0777) == 0700)
+    ::setenv("XDG_RUNTIME_DIR", dir.c_str(), 1);
+}
 
 void PrivateXServer::start() {
   int fds[2];
