@@ -17,6 +17,7 @@
 #include <QPalette>
 #include <QProgressDialog>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
@@ -318,6 +319,10 @@ void MainWindow::buildMenus() {
   connect(clipSlider_, &QSlider::valueChanged, this, applyClip);
   bar->addWidget(axis);
   bar->addWidget(clipSlider_);
+  connect(viewport_, &Viewport::clipMoved, this, [this](double f) {
+    const QSignalBlocker quiet(clipSlider_);
+    clipSlider_->setValue(int(f * 1000 + 0.5));
+  });
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   add(help, "help:shortcuts", tr("&Shortcuts"), QKeySequence(Qt::Key_F1), [this] { showShortcuts(); });

@@ -244,6 +244,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
   if (!dragged_) return;
   if (pressButton_ == Qt::LeftButton && (pressModifiers_ & Qt::ShiftModifier)) {
     rubberBand_ = QRect(pressPos_, pos).normalized();
+  } else if (pressButton_ == Qt::LeftButton && (pressModifiers_ & Qt::AltModifier) && clipAxis_ >= 0) {
+    // Dragging the plane: the full height of the view sweeps it through the mesh.
+    setClip(clipAxis_, std::clamp(clipFraction_ - double(d.y()) / std::max(height(), 1), 0.0, 1.0));
+    emit clipMoved(clipFraction_);
   } else if (pressButton_ == Qt::LeftButton) {
     camera_.orbit(d.x(), d.y());
   } else {

@@ -13,6 +13,7 @@
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QPushButton>
+#include <QSlider>
 #include <QTest>
 
 #include "hexforge/gui/main_window.hpp"
@@ -46,10 +47,11 @@ class GuiTest : public ::testing::Test {
   Viewport* viewport() const { return window->viewport(); }
   QPoint centre() const { return QPoint(viewport()->width() / 2, viewport()->height() / 2); }
   void hoverCentre() {
-    // A real mouse move, as the user makes it (the viewport tracks the mouse).
+    // A real mouse move, as the user makes it (the viewport tracks the mouse); first
+    // elsewhere, since Qt drops a move to where the pointer already is.
+    QTest::mouseMove(viewport(), centre() + QPoint(7, 5));
     QTest::mouseMove(viewport(), centre());
     QCoreApplication::processEvents();
-    if (!session->hover()) viewport()->hoverAt(centre());  // no pointer events from this X server
   }
   void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) {
     QTest::keyClick(viewport(), Qt::Key(k), m);
@@ -153,9 +155,7 @@ TEST_F(GuiTest, RectangleSelectionCountsVisibleOrAllVertices) {
   QTest::mouseMove(viewport(), QPoint(viewport()->width() / 2, viewport()->height() / 2));
   QTest::mouseMove(viewport(), QPoint(viewport()->width() - 3, viewport()->height() - 3));
   QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::ShiftModifier, QPoint(viewport()->width() - 3, viewport()->height() - 3));
-  if (session->selection().vertices.size() != 8u) {  // mouse moves with buttons reached the widget
-    EXPECT_EQ(session->selection().vertices.size(), 7u);
-  }
+  EXPECT_EQ(session->selection().vertices.size(), 7u);
 }
 
 TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
@@ -170,7 +170,6 @@ TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
   ASSERT_NE(refine, nullptr);
   session->setActiveOperator(refine);  // refine3 picks hexes
   QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, centre());
-  if (session->selection().hexes.empty()) viewport()->clickAt(centre(), false);
   ASSERT_EQ(session->selection().hexes.size(), 1u);
   const HexId h = session->selection().hexes[0];
   const Mesh& mesh = session->document().mesh();
@@ -183,6 +182,15 @@ TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
   ASSERT_TRUE(session->hover());
   EXPECT_EQ(session->hover()->face.hex, h);
   EXPECT_TRUE(viewport()->grabFramebuffer().save("gui_clip_screenshot.png"));
+  // Alt+drag down moves the plane: one layer (x-centroid 1/6) is left.
+  QTest::mousePress(viewport(), Qt::LeftButton, Qt::AltModifier, centre());
+  const QPoint below = centre() + QPoint(0, int(0.3 * viewport()->height()));
+  QTest::mouseMove(viewport(), centre() + QPoint(0, 10));
+  QTest::mouseMove(viewport(), below);
+  QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::AltModifier, below);
+  EXPECT_NEAR(viewport()->clipFraction(), 0.3, 0.02);
+  EXPECT_EQ(session->scene().surface().quadCount(), 2u * 9 + 4u * 3);
+  EXPECT_NEAR(window->findChild<QSlider*>("clip:slider")->value(), 300, 20);
   viewport()->setClip(-1, 0.5);
   EXPECT_EQ(session->scene().surface().quadCount(), 54u);
 }

@@ -5,7 +5,8 @@
 // clipping plane that reveals interior hexes.
 //
 // Mouse: left drag orbit, right or middle drag pan, wheel zoom to cursor, click select
-// (Ctrl+click add/remove), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract).
+// (Ctrl+click add/remove), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract),
+// Alt+drag up/down moves the clipping plane.
 
 #include <optional>
 #include <vector>
@@ -52,9 +53,11 @@ class Viewport : public QOpenGLWidget {
   // Clip: axis -1 off, else keep hexes whose centroid is below `fraction` of the bounds.
   void setClip(int axis, double fraction);
   int clipAxis() const { return clipAxis_; }
+  double clipFraction() const { return clipFraction_; }
 
  signals:
   void hintChanged(const QString& hint);
+  void clipMoved(double fraction);  // by dragging in the viewport
 
  protected:
   void initializeGL() override;
