@@ -264,6 +264,7 @@ TEST_F(GuiTest, ProjectSaveAsReopensAndExportWrites) {
   const std::filesystem::path unnamed = session->project()->path();
   const auto dir = std::filesystem::path(std::getenv("HEXFORGE_UNNAMED_DIR")).parent_path();
   const auto named = dir / "saved.hexf";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(named.string() + suffix);
   session->saveProjectAs(named);
   EXPECT_FALSE(session->unnamed());
   EXPECT_EQ(session->project()->path(), named);
