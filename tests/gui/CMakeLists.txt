@@ -21,6 +21,8 @@ if(XVFB_RUN)
   foreach(suite_test
       StartsOnTheUnitCubeInAnUnnamedProjectWithTheCoreOperators
       PickFrontFaceAtTheCentrePixelThenExtrudeUndoRedoByKeys
+      HoverAndSelectionAreHighlightedInTheImage
+      HelpShortcutsListsTheOperatorKeys
       RefineThePickedHexByH
       OperatorErrorsLeaveTheDocumentUnchanged
       RectangleSelectionCountsVisibleOrAllVertices

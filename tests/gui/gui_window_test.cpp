@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QImage>
@@ -107,6 +108,38 @@ TEST_F(GuiTest, PickFrontFaceAtTheCentrePixelThenExtrudeUndoRedoByKeys) {
   window->refreshSummary();
   EXPECT_TRUE(window->statusText().startsWith("2 hexes · 10 boundary faces")) << window->statusText().toStdString();
   EXPECT_EQ(window->historyList()->count(), 2);
+}
+
+TEST_F(GuiTest, HoverAndSelectionAreHighlightedInTheImage) {
+  auto centrePixel = [&] {
+    const QImage img = viewport()->grabFramebuffer();
+    return img.pixelColor(img.width() / 2, img.height() / 2);
+  };
+  session->setHover(std::nullopt);
+  const QColor plain = centrePixel();
+  EXPECT_LT(std::abs(plain.red() - plain.blue()), 40);  // grey-blue shading
+  hoverCentre();
+  const QColor hovered = centrePixel();
+  EXPECT_GT(hovered.blue() - hovered.red(), 40);  // tinted blue
+  QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, centre());  // no active operator: a face
+  ASSERT_EQ(session->selection().faces.size(), 1u);
+  EXPECT_EQ(session->selection().faces[0], (FaceRef{0, 2}));
+  session->setHover(std::nullopt);
+  const QColor selected = centrePixel();
+  EXPECT_GT(selected.red() - selected.blue(), 80);  // orange
+  // Ctrl+click removes it again.
+  QTest::mouseClick(viewport(), Qt::LeftButton, Qt::ControlModifier, centre());
+  EXPECT_TRUE(session->selection().empty());
+}
+
+TEST_F(GuiTest, HelpShortcutsListsTheOperatorKeys) {
+  window->action("help:shortcuts")->trigger();
+  auto* box = window->findChild<QMessageBox*>("shortcuts");
+  ASSERT_NE(box, nullptr);
+  const QString text = box->text();
+  for (const char* needle : {"core.extrude", "core.refine3", "core.face-refine", "core.make-conforming", "core.subdivide2",
+                             "core.remove", "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "Ctrl+O", "Ctrl+S"})
+    EXPECT_TRUE(text.contains(needle)) << needle;
 }
 
 TEST_F(GuiTest, RefineThePickedHexByH) {
