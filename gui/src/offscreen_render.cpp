@@ -61,7 +61,9 @@ struct GlTarget {
     if (!context.makeCurrent(&surface)) throw std::runtime_error("cannot make the OpenGL context current");
     QOpenGLFramebufferObjectFormat f;
     f.setAttachment(QOpenGLFramebufferObject::Depth);
-    f.setSamples(4);
+    // 4× multisampling unless HEXFORGE_RENDER_SAMPLES says otherwise (0: none).
+    const char* samples = std::getenv("HEXFORGE_RENDER_SAMPLES");
+    f.setSamples(samples && *samples ? std::atoi(samples) : 4);
     fbo = std::make_unique<QOpenGLFramebufferObject>(w, h, f);
     renderer.initialize();
   }

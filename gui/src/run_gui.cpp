@@ -23,7 +23,10 @@ int runGui(int argc, char** argv, const std::string& file) {
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
-  format.setSamples(4);
+  // No multisampling by default: under Mesa's software renderer it costs 2-5× per frame
+  // (docs/gui.md); HEXFORGE_RENDER_SAMPLES=4 turns it on.
+  const char* samples = std::getenv("HEXFORGE_RENDER_SAMPLES");
+  format.setSamples(samples && *samples ? std::atoi(samples) : 0);
   QSurfaceFormat::setDefaultFormat(format);
   QApplication app(argc, argv);
   QApplication::setApplicationName("hexforge");
