@@ -1,8 +1,8 @@
 # spatial/ (no display needed) and the GUI: the window tests need an X server for
 # OpenGL, so ctest wraps them in `xvfb-run -a` (24-bit screen: xvfb-run's default 8-bit
 # one has no usable GL visual); `hexforge render` is tested with no display at all.
-add_executable(spatial_tests spatial_test.cpp)
-target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
+add_executable(spatial_tests spatial_test.cpp camera_test.cpp)
+target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_gui_core hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
 gtest_discover_tests(spatial_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
 
 # The example third-party plugin, built in-tree for the operator panel test only.
@@ -35,8 +35,9 @@ if(XVFB_RUN)
     add_test(NAME gui.window.${suite_test}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24 -nolisten tcp"
                      $<TARGET_FILE:gui_tests> --gtest_filter=GuiTest.${suite_test})
+    # xvfb-run -a picks its display number racily: one window test at a time.
     set_tests_properties(gui.window.${suite_test} PROPERTIES
-      TIMEOUT 120 LABELS "gui"
+      TIMEOUT 120 LABELS "gui" RESOURCE_LOCK xvfb_run
       ENVIRONMENT "HEXFORGE_PLUGIN_PATH=${CMAKE_BINARY_DIR}/lib/hexforge/plugins:${gui_fixture_plugins}")
   endforeach()
 else()
