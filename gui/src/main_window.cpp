@@ -1,12 +1,14 @@
 #include "hexforge/gui/main_window.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -237,7 +239,10 @@ void MainWindow::buildMenus() {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), {}, tr("Hexforge projects (*.hexf)"));
         if (p.isEmpty()) return;
         QString path = p.endsWith(".hexf") ? p : p + ".hexf";
-        if (QFileInfo::exists(path)) QFile::remove(path);  // the dialog asked already
+        if (session_.project() && QFileInfo(path) == QFileInfo(QString::fromStdString(session_.project()->path().string())))
+          throw std::invalid_argument("that is the open project itself; every action is already in it");
+        // The dialog asked before replacing; the project is copied, never written in place.
+        for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(path + suffix);
         session_.saveProjectAs(path.toStdString());
         addRecent(path);
       }));
