@@ -235,6 +235,7 @@ void MainWindow::buildMenus() {
     if (!p.isEmpty()) openFile(p);
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
+  recentMenu_->setObjectName("menu:recent");
   add(file, "file:saveas", tr("Save project &as…"), QKeySequence::SaveAs, guarded([this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), {}, tr("Hexforge projects (*.hexf)"));
         if (p.isEmpty()) return;

@@ -23,6 +23,7 @@ if(XVFB_RUN)
       PickFrontFaceAtTheCentrePixelThenExtrudeUndoRedoByKeys
       HoverAndSelectionAreHighlightedInTheImage
       HelpShortcutsListsTheOperatorKeys
+      ViewKeysThemeAndRecentFiles
       RefineThePickedHexByH
       OperatorErrorsLeaveTheDocumentUnchanged
       RectangleSelectionCountsVisibleOrAllVertices

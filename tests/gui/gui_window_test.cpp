@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QListWidget>
+#include <QMenu>
 #include <QMessageBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -140,6 +141,31 @@ TEST_F(GuiTest, HelpShortcutsListsTheOperatorKeys) {
   for (const char* needle : {"core.extrude", "core.refine3", "core.face-refine", "core.make-conforming", "core.subdivide2",
                              "core.remove", "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "Ctrl+O", "Ctrl+S"})
     EXPECT_TRUE(text.contains(needle)) << needle;
+}
+
+TEST_F(GuiTest, ViewKeysThemeAndRecentFiles) {
+  key(Qt::Key_O);  // orthographic: the centre pixel still sees the front face
+  EXPECT_TRUE(viewport()->camera().orthographic());
+  ASSERT_TRUE(viewport()->pickAt(centre()));
+  EXPECT_EQ(viewport()->pickAt(centre())->face, (FaceRef{0, 2}));
+  key(Qt::Key_6, Qt::AltModifier);  // top view: the top face
+  EXPECT_EQ(viewport()->pickAt(centre())->face, (FaceRef{0, 1}));
+  const QColor lightCorner = viewport()->grabFramebuffer().pixelColor(2, 2);
+  window->action("view:dark")->trigger();
+  const QColor darkCorner = viewport()->grabFramebuffer().pixelColor(2, 2);
+  EXPECT_GT(lightCorner.lightness(), 180);
+  EXPECT_LT(darkCorner.lightness(), 80);
+  window->action("view:dark")->trigger();
+  // Opening a project puts it first in File → Open recent.
+  const auto dir = std::filesystem::path(std::getenv("HEXFORGE_UNNAMED_DIR")).parent_path();
+  const auto path = dir / "recent.hexf";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  session->saveProjectAs(path);
+  window->openFile(QString::fromStdString(path.string()));
+  auto* recent = window->findChild<QMenu*>("menu:recent");
+  ASSERT_NE(recent, nullptr);
+  ASSERT_FALSE(recent->actions().isEmpty());
+  EXPECT_EQ(recent->actions().front()->text(), QString::fromStdString(path.string()));
 }
 
 TEST_F(GuiTest, RefineThePickedHexByH) {
