@@ -55,8 +55,12 @@ const char* kFlatVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 mvp;
 uniform float pointSize;
+uniform float depthBias;
 void main() {
   gl_Position = mvp * vec4(position, 1.0);
+  // Markers on the surface pulled slightly towards the eye: a point sprite is flat at
+  // its vertex's depth and would otherwise sink into the faces meeting there.
+  gl_Position.z -= depthBias * gl_Position.w;
   gl_PointSize = pointSize;
 }
 )";
@@ -197,6 +201,7 @@ void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int ho
 
   flatProgram_->bind();
   flatProgram_->setUniformValue("mvp", mvp);
+  flatProgram_->setUniformValue("depthBias", 0.0f);
   if (style.edges) {
     flatProgram_->setUniformValue("color", style.edge);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lines_);
@@ -204,12 +209,14 @@ void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int ho
   }
   glBindVertexArray(0);
 
-  // Overlays are drawn over everything: a hovered edge behind a silhouette still shows.
-  glDisable(GL_DEPTH_TEST);
+  // Overlays on the surface pass the depth test against the faces (pushed back by the
+  // polygon offset); the hovered element is drawn over everything so it always shows.
   glEnable(GL_PROGRAM_POINT_SIZE);
   glBindVertexArray(overlayVao_);
   glBindBuffer(GL_ARRAY_BUFFER, overlayVbo_);
   for (const Overlay& o : overlays) {
+    if (o.throughSurface) glDisable(GL_DEPTH_TEST);
+    else glEnable(GL_DEPTH_TEST);
     flatProgram_->setUniformValue("color", o.color);
     flatProgram_->setUniformValue("pointSize", o.pointSize);
     if (!o.segments.empty()) {
@@ -217,8 +224,10 @@ void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int ho
       glDrawArrays(GL_LINES, 0, GLsizei(o.segments.size() / 3));
     }
     if (!o.points.empty()) {
+      flatProgram_->setUniformValue("depthBias", 0.002f);
       glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(o.points.size() * sizeof(float)), o.points.data(), GL_STREAM_DRAW);
       glDrawArrays(GL_POINTS, 0, GLsizei(o.points.size() / 3));
+      flatProgram_->setUniformValue("depthBias", 0.0f);
     }
   }
   glBindVertexArray(0);

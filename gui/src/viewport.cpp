@@ -101,7 +101,7 @@ std::vector<Overlay> Viewport::overlays() const {
   out.push_back(std::move(hanging));
   if (const auto& h = session_.hover(); h && !session_.busy()) {
     const PickKind kind = session_.activeOperator() ? pickKindFor(session_.activeOperator()->declaration()) : PickKind::Face;
-    Overlay hover{.color = QColor(255, 220, 0), .pointSize = 10};
+    Overlay hover{.color = QColor(255, 220, 0), .pointSize = 10, .throughSurface = true};
     push(hover.segments, mesh.position(h->edge.first));
     push(hover.segments, mesh.position(h->edge.second));
     if (kind == PickKind::Vertex || kind == PickKind::Edge) push(hover.points, mesh.position(h->vertex));

@@ -347,13 +347,16 @@ TEST_F(GuiTest, ScreenshotAfterAScriptedSessionShowsTheMesh) {
   key(Qt::Key_H);
   ASSERT_EQ(hexes(), 28u);
   window->action("view:sj")->trigger();
+  window->refreshSummary();
   QCoreApplication::processEvents();
+  EXPECT_TRUE(window->statusText().startsWith("28 hexes")) << window->statusText().toStdString();
   const QImage shot = window->grab().toImage();
   ASSERT_FALSE(shot.isNull());
   ASSERT_TRUE(shot.save("gui_window_screenshot.png"));
   // Within the viewport: most pixels are not background, and the scaled-Jacobian
   // colours (green for these perfect cubes) are there.
   const QImage view = viewport()->grabFramebuffer();
+  view.save("gui_viewport_screenshot.png");
   const QColor bg = viewport()->style().background;
   std::size_t mesh = 0, green = 0;
   for (int y = 0; y < view.height(); ++y)

@@ -32,6 +32,7 @@ struct Overlay {
   std::vector<float> segments;  // xyz xyz per segment
   QColor color;
   float pointSize = 7;
+  bool throughSurface = false;  // drawn over everything (the hovered element), else depth-tested
 };
 
 class MeshRenderer : protected QOpenGLExtraFunctions {
