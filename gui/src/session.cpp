@@ -205,23 +205,11 @@ bool Session::apply(const Operator& op, const Parameters& parameters, std::strin
   const ApplyOptions base{.plugin = registry_.pluginOf(op)};
   if (document_->mesh().liveHexCount() >= asyncThreshold_) {
     workerProgress_ = std::make_unique<Progress>([this](double f, std::string_view) { workerFraction_ = f; });
-    workerError_.clear();
-    workerLabel_.clear();
-    workerFraction_ = 0;
-    workerDone_ = false;
-    workerRunning_ = true;
     ApplyOptions options = base;
     options.progress = workerProgress_.get();
-    worker_ = std::thread([this, &op, parameters, selection, options] {
-      try {
-        workerLabel_ = document_->apply(op, parameters, selection, options).label;
-      } catch (const std::exception& e) {
-        workerError_ = e.what();
-      }
-      workerDone_ = true;
+    startWorker([this, &op, parameters, selection, options] {
+      return document_->apply(op, parameters, selection, options).label;
     });
-    emit busyChanged(true);
-    poll_->start();
     return true;
   }
   try {
@@ -234,6 +222,24 @@ bool Session::apply(const Operator& op, const Parameters& parameters, std::strin
     return false;
   }
   return true;
+}
+
+void Session::startWorker(std::function<std::string()> job) {
+  workerError_.clear();
+  workerLabel_.clear();
+  workerFraction_ = 0;
+  workerDone_ = false;
+  workerRunning_ = true;
+  worker_ = std::thread([this, job = std::move(job)] {
+    try {
+      workerLabel_ = job();
+    } catch (const std::exception& e) {
+      workerError_ = e.what();
+    }
+    workerDone_ = true;
+  });
+  emit busyChanged(true);
+  poll_->start();
 }
 
 void Session::pollWorker() {
@@ -258,19 +264,33 @@ void Session::cancel() {
   if (busy() && workerProgress_) workerProgress_->cancel();
 }
 
+// Head moves on a big mesh go to the worker too: undoing a global refinement of a
+// million hexes takes about as long as doing it. They cannot be cancelled.
+void Session::moveHead(std::function<void()> move, const char* what) {
+  if (document_->mesh().liveHexCount() < asyncThreshold_) {
+    move();
+    return;
+  }
+  workerProgress_.reset();
+  startWorker([move = std::move(move), what] {
+    move();
+    return std::string(what);
+  });
+}
+
 void Session::undo() {
   if (!canUndo()) return;
-  document_->undo();
+  moveHead([this] { document_->undo(); }, "Undone");
 }
 
 void Session::redo() {
   if (!canRedo()) return;
-  document_->redo();
+  moveHead([this] { document_->redo(); }, "Redone");
 }
 
 void Session::checkout(EventId event) {
   if (busy() || event == document_->head()) return;
-  document_->checkout(event);
+  moveHead([this, event] { document_->checkout(event); }, "Checked out");
 }
 
 void Session::didChange(const Change& change) {

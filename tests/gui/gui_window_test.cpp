@@ -294,6 +294,17 @@ TEST_F(GuiTest, LongOperatorRunsOnAWorkerAndTheSceneCatchesUp) {
   EXPECT_FALSE(session->busy());
   EXPECT_EQ(hexes(), 8u);
   EXPECT_EQ(session->scene().surface().quadCount(), 24u);
+  // Undo and redo on the worker as well, the scene following each.
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(session->busy() || hexes() == 1u);
+  session->waitForWorker();
+  EXPECT_EQ(hexes(), 1u);
+  EXPECT_EQ(session->scene().surface().quadCount(), 6u);
+  EXPECT_TRUE(window->action("edit:redo")->isEnabled());
+  key(Qt::Key_Y, Qt::ControlModifier);
+  session->waitForWorker();
+  EXPECT_EQ(hexes(), 8u);
+  EXPECT_EQ(session->scene().surface().quadCount(), 24u);
 }
 
 TEST_F(GuiTest, CancellingALongOperatorRollsItBack) {

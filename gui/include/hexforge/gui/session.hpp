@@ -4,12 +4,14 @@
 // its docks and the viewport talk to the kernel only through this object, which in
 // turn uses only the document API and its change notifications (DESIGN.md, gui/).
 //
-// Long operators run on a worker thread (see apply()): while one runs the document
+// Long operators (and head moves on big meshes) run on a worker thread (see apply()):
+// while one runs the document
 // belongs to it, so busy() is true and nothing may read the mesh; its change
 // notification is recorded and the Scene catches up on the GUI thread afterwards.
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,6 +112,9 @@ class Session : public QObject, public kernel::DocumentObserver {
   std::unique_ptr<storage::Project> createUnnamed(kernel::Document& document);
   void catchUp();
   void pollWorker();
+  // Runs `job` (returning the label to show) on the worker thread.
+  void startWorker(std::function<std::string()> job);
+  void moveHead(std::function<void()> move, const char* what);
 
   kernel::Registry registry_;
   std::unique_ptr<plugins::PluginHost> host_;
