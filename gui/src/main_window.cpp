@@ -50,6 +50,7 @@ namespace {
 // Above this size the summary skips the O(hexes) quality scan on every edit; the
 // Statistics dock computes it on request.
 constexpr std::size_t kLiveSummaryLimit = 300000;
+constexpr std::size_t kLiveStatisticsLimit = 50000;
 }  // namespace
 
 MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent), session_(session) {
@@ -451,6 +452,8 @@ void MainWindow::refreshSummary() {
                        .arg(scan ? QString::number(hanging.size()) : QString("—"))
                        .arg(scan ? QString::number(minSj, 'f', 3) : QString("—")));
   viewport_->setHangingVertices(std::move(hanging));
+  // Small meshes keep the Statistics dock current; big ones compute it on request.
+  if (mesh.liveHexCount() <= kLiveStatisticsLimit) refreshStatistics();
 }
 
 QString MainWindow::statusText() const { return counts_->text(); }

@@ -12,6 +12,8 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QPushButton>
@@ -361,6 +363,11 @@ TEST_F(GuiTest, ScreenshotAfterAScriptedSessionShowsTheMesh) {
   window->refreshSummary();
   QCoreApplication::processEvents();
   EXPECT_TRUE(window->statusText().startsWith("28 hexes")) << window->statusText().toStdString();
+  const auto* stats = window->findChild<QDockWidget*>("dock:statistics");
+  ASSERT_NE(stats, nullptr);
+  const QString statsText = stats->findChild<QLabel*>()->text();
+  EXPECT_TRUE(statsText.contains("hexes 28")) << statsText.toStdString();
+  EXPECT_TRUE(statsText.contains("hanging vertices 12")) << statsText.toStdString();
   const QImage shot = window->grab().toImage();
   ASSERT_FALSE(shot.isNull());
   ASSERT_TRUE(shot.save("gui_window_screenshot.png"));
