@@ -100,11 +100,14 @@ std::vector<Overlay> Viewport::overlays() const {
     if (mesh.isVertexLive(v)) push(hanging.points, mesh.position(v));
   out.push_back(std::move(hanging));
   if (const auto& h = session_.hover(); h && !session_.busy()) {
+    // Face (tinted in the shader), closest edge and closest vertex, always all three
+    // (paper §4); the one the active operator would take is drawn larger.
     const PickKind kind = session_.activeOperator() ? pickKindFor(session_.activeOperator()->declaration()) : PickKind::Face;
-    Overlay hover{.color = QColor(255, 220, 0), .pointSize = 10, .throughSurface = true};
+    const bool vertexMatters = kind == PickKind::Vertex;
+    Overlay hover{.color = QColor(255, 220, 0), .pointSize = vertexMatters ? 11.0f : 7.0f, .throughSurface = true};
     push(hover.segments, mesh.position(h->edge.first));
     push(hover.segments, mesh.position(h->edge.second));
-    if (kind == PickKind::Vertex || kind == PickKind::Edge) push(hover.points, mesh.position(h->vertex));
+    push(hover.points, mesh.position(h->vertex));
     out.push_back(std::move(hover));
   }
   return out;
