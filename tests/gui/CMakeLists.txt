@@ -14,6 +14,7 @@ target_compile_definitions(hexforge_plugin_gui-test-acme PRIVATE ACME_TWIST_VERS
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
 add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
+target_compile_definitions(gui_tests PRIVATE HEXFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(gui_tests hexforge_plugin_gui-test-acme hexforge_plugin_refine hexforge_plugin_topology)
 
 find_program(XVFB_RUN xvfb-run)
@@ -24,6 +25,7 @@ if(XVFB_RUN)
       HoverAndSelectionAreHighlightedInTheImage
       HelpShortcutsListsTheOperatorKeys
       ViewKeysThemeAndRecentFiles
+      PickingAgreesWithWhatIsDrawnOnAnImportedModel
       RefineThePickedHexByH
       OperatorErrorsLeaveTheDocumentUnchanged
       RectangleSelectionCountsVisibleOrAllVertices

@@ -170,6 +170,28 @@ TEST_F(GuiTest, ViewKeysThemeAndRecentFiles) {
   EXPECT_EQ(recent->actions().front()->text(), QString::fromStdString(path.string()));
 }
 
+TEST_F(GuiTest, PickingAgreesWithWhatIsDrawnOnAnImportedModel) {
+  session->importMesh(std::filesystem::path(HEXFORGE_SOURCE_DIR) / "examples/models/Cogwheel1.mesh");
+  ASSERT_EQ(hexes(), 688u);
+  viewport()->setStandardView("iso");
+  session->setHover(std::nullopt);
+  const QImage img = viewport()->grabFramebuffer();
+  ASSERT_EQ(img.width(), viewport()->width() * int(viewport()->devicePixelRatio()));
+  const QColor bg = viewport()->style().background;
+  int agree = 0, total = 0, hits = 0;
+  for (int y = 5; y < viewport()->height() - 5; y += 7)
+    for (int x = 5; x < viewport()->width() - 5; x += 7) {
+      const bool hit = viewport()->pickAt(QPointF(x + 0.5, y + 0.5)).has_value();
+      const QColor c = img.pixelColor(x, y);
+      const bool drawn = std::abs(c.red() - bg.red()) + std::abs(c.green() - bg.green()) + std::abs(c.blue() - bg.blue()) > 12;
+      agree += hit == drawn;
+      hits += hit;
+      ++total;
+    }
+  EXPECT_GT(hits, total / 20);          // the model covers a good part of the view
+  EXPECT_GT(agree, total * 98 / 100) << agree << " of " << total << ", hits " << hits;  // only silhouette pixels differ
+}
+
 TEST_F(GuiTest, RefineThePickedHexByH) {
   hoverCentre();
   key(Qt::Key_H);
