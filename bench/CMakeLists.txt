@@ -16,3 +16,8 @@ target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${
 target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform)
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_compile_definitions(hexforge-bench PRIVATE HEXFORGE_EXAMPLE_JOURNALS_DIR="${CMAKE_SOURCE_DIR}/examples/journals")
+# The viewport's CPU side (gui/'s Qt-free view model), when the GUI is configured.
+if(TARGET hexforge_gui_core)
+  target_sources(hexforge-bench PRIVATE gui_benchmarks.cpp)
+  target_link_libraries(hexforge-bench PRIVATE hexforge_gui_core)
+endif()
