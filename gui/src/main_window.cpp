@@ -133,6 +133,16 @@ void MainWindow::runOperator(const std::string& id) {
     showError(tr("Operator %1 is not available").arg(QString::fromStdString(id)));
     return;
   }
+  // A key press over empty space must not turn into "every hex" (refine3's empty
+  // selection): shortcuts act on the selection or what is under the cursor; running an
+  // operator on everything is its panel's Apply.
+  const auto& d = op->declaration();
+  if (d.accepts != kernel::kSelectNothing && session_.selectionFor(d).empty()) {
+    showError(tr("%1: nothing selected and nothing under the cursor — hover or select what it works on (its "
+                 "panel's Apply runs it with an empty selection)")
+                  .arg(QString::fromStdString(d.label)));
+    return;
+  }
   const bool panelShowsIt = panel_->currentOperator() == op;
   if (session_.activeOperator() != op) session_.setActiveOperator(op);
   const Parameters params = panelShowsIt ? panel_->parameters() : Parameters{};

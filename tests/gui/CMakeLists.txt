@@ -27,6 +27,7 @@ if(XVFB_RUN)
       ViewKeysThemeAndRecentFiles
       PickingAgreesWithWhatIsDrawnOnAnImportedModel
       RefineThePickedHexByH
+      RefineTwiceByHThenMakeConformingByQ
       OperatorErrorsLeaveTheDocumentUnchanged
       RectangleSelectionCountsVisibleOrAllVertices
       ClippingPlaneRevealsAndPicksTheInteriorHex

@@ -25,6 +25,7 @@
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "hexforge/kernel/quality.hpp"
+#include "hexforge/kernel/statistics.hpp"
 
 namespace hexforge::gui {
 namespace {
@@ -54,6 +55,7 @@ class GuiTest : public ::testing::Test {
     // A real mouse move, as the user makes it (the viewport tracks the mouse); first
     // elsewhere, since Qt drops a move to where the pointer already is.
     QTest::mouseMove(viewport(), centre() + QPoint(7, 5));
+    QCoreApplication::processEvents();
     QTest::mouseMove(viewport(), centre());
     QCoreApplication::processEvents();
   }
@@ -201,6 +203,30 @@ TEST_F(GuiTest, RefineThePickedHexByH) {
   EXPECT_EQ(hexes(), 1u);
   key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   EXPECT_EQ(hexes(), 27u);
+}
+
+TEST_F(GuiTest, RefineTwiceByHThenMakeConformingByQ) {
+  hoverCentre();
+  key(Qt::Key_H);
+  ASSERT_EQ(hexes(), 27u);
+  hoverCentre();  // now over the front face's centre child
+  ASSERT_TRUE(session->hover());
+  key(Qt::Key_H);
+  ASSERT_EQ(hexes(), 26u + 27);
+  ASSERT_GT(computeStatistics(session->document().mesh()).hangingVertices, 0u);
+  key(Qt::Key_Q);
+  // Around the front-centre child: 5 face neighbours (13 hexes each), 8 edge neighbours
+  // (5 each), 13 hexes untouched.
+  EXPECT_EQ(hexes(), 27u + 5 * 13 + 8 * 5 + 13);
+  EXPECT_EQ(computeStatistics(session->document().mesh()).hangingVertices, 0u);
+  EXPECT_EQ(session->scene().surface().quadCount(), computeStatistics(session->document().mesh()).boundaryFaces);
+  key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(hexes(), 26u + 27);
+  // H with nothing under the cursor and nothing selected refuses (it is not "refine all").
+  session->setHover(std::nullopt);
+  session->clearSelection();
+  key(Qt::Key_H);
+  EXPECT_EQ(hexes(), 26u + 27);
 }
 
 TEST_F(GuiTest, OperatorErrorsLeaveTheDocumentUnchanged) {
