@@ -9,6 +9,7 @@ endif()
 
 add_library(hexforge_gui_core STATIC
   src/camera.cpp
+  src/history_layout.cpp
   src/scene.cpp
   src/surface_geometry.cpp
 )
@@ -16,6 +17,7 @@ target_include_directories(hexforge_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(hexforge_gui_core PUBLIC hexforge_kernel hexforge_spatial)
 
 add_library(hexforge_gui STATIC
+  include/hexforge/gui/history_panel.hpp
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
   include/hexforge/gui/session.hpp
@@ -25,6 +27,7 @@ add_library(hexforge_gui STATIC
   src/offscreen_render.cpp
   src/operator_panel.cpp
   src/display_support.cpp
+  src/history_panel.cpp
   src/run_gui.cpp
   src/session.cpp
   src/viewport.cpp

@@ -28,6 +28,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "hexforge/gui/history_panel.hpp"
 #include "hexforge/gui/operator_panel.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/viewport.hpp"
@@ -193,15 +194,8 @@ void MainWindow::buildDocks() {
   statsDock->setWidget(statsBox);
   addDockWidget(Qt::RightDockWidgetArea, statsDock);
 
-  history_ = new QListWidget(this);
-  history_->setObjectName("history");
-  connect(history_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
-    try {
-      session_.checkout(EventId(item->data(Qt::UserRole).toUInt()));
-    } catch (const std::exception& e) {
-      showError(e.what());
-    }
-  });
+  history_ = new HistoryPanel(session_, this);
+  connect(history_, &HistoryPanel::error, this, &MainWindow::showError);
   auto* historyDock = new QDockWidget(tr("History"), this);
   historyDock->setObjectName("dock:history");
   historyDock->setWidget(history_);
@@ -387,16 +381,7 @@ void MainWindow::refreshRecentMenu() {
   recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
-void MainWindow::refreshHistory() {
-  history_->clear();
-  if (session_.busy()) return;
-  const History& h = session_.document().history();
-  for (EventId e : h.pathFromRoot(session_.document().head())) {
-    auto* item = new QListWidgetItem(QString("%1  %2").arg(e).arg(QString::fromStdString(h.event(e).label)), history_);
-    item->setData(Qt::UserRole, e);
-  }
-  if (history_->count()) history_->setCurrentRow(history_->count() - 1);
-}
+void MainWindow::refreshHistory() { history_->refresh(); }  // the panel follows the Session itself
 
 void MainWindow::refreshActions() {
   undo_->setEnabled(session_.canUndo());
@@ -450,6 +435,7 @@ void MainWindow::refreshSummary() {
                        .arg(boundary)
                        .arg(scan ? QString::number(hanging.size()) : QString("—"))
                        .arg(scan ? QString::number(minSj, 'f', 3) : QString("—")));
+  if (scan) history_->rememberQuality(session_.document().head(), hanging.size(), minSj);
   viewport_->setHangingVertices(std::move(hanging));
 }
 

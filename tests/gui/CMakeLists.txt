@@ -5,6 +5,12 @@ add_executable(spatial_tests spatial_test.cpp camera_test.cpp)
 target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_gui_core hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
 gtest_discover_tests(spatial_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
 
+# The history panel's Qt-free layout model, driven by the tests' tiny operators.
+add_executable(history_layout_tests history_layout_test.cpp)
+target_include_directories(history_layout_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(history_layout_tests PRIVATE hexforge_gui_core GTest::gtest_main)
+gtest_discover_tests(history_layout_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
+
 # The example third-party plugin, built in-tree for the operator panel test only.
 set(gui_fixture_plugins "${CMAKE_CURRENT_BINARY_DIR}/plugins")
 hexforge_add_plugin(gui-test-acme ${CMAKE_SOURCE_DIR}/plugins/examples/twist/twist.cpp

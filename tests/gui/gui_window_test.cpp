@@ -18,6 +18,7 @@
 #include <QSlider>
 #include <QTest>
 
+#include "hexforge/gui/history_panel.hpp"
 #include "hexforge/gui/main_window.hpp"
 #include "hexforge/gui/operator_panel.hpp"
 #include "hexforge/gui/session.hpp"
@@ -108,7 +109,7 @@ TEST_F(GuiTest, PickFrontFaceAtTheCentrePixelThenExtrudeUndoRedoByKeys) {
   EXPECT_EQ(hexes(), 2u);
   window->refreshSummary();
   EXPECT_TRUE(window->statusText().startsWith("2 hexes · 10 boundary faces")) << window->statusText().toStdString();
-  EXPECT_EQ(window->historyList()->count(), 2);
+  EXPECT_EQ(window->historyPanel()->layout().headPathLength(), 2u);
 }
 
 TEST_F(GuiTest, HoverAndSelectionAreHighlightedInTheImage) {

@@ -1,7 +1,7 @@
 #pragma once
 // The main window: viewport in the centre; docks for Tools (operators and the
-// generated operator panel), Selection/Inspector, Statistics and History (the head
-// path); menus File / Edit / Select / Mesh / View / Help; a toolbar with the clipping
+// generated operator panel), Selection/Inspector, Statistics and History (the
+// event tree); menus File / Edit / Select / Mesh / View / Help; a toolbar with the clipping
 // plane; a status bar with counts and the current hint.
 
 #include <map>
@@ -19,6 +19,7 @@ class QTimer;
 
 namespace hexforge::gui {
 
+class HistoryPanel;
 class OperatorPanel;
 class Session;
 class Viewport;
@@ -36,7 +37,7 @@ class MainWindow : public QMainWindow {
 
   Viewport* viewport() const { return viewport_; }
   OperatorPanel* operatorPanel() const { return panel_; }
-  QListWidget* historyList() const { return history_; }
+  HistoryPanel* historyPanel() const { return history_; }
   // The action of an operator (Mesh menu), or nullptr.
   QAction* operatorAction(const std::string& id) const;
   QAction* action(const QString& objectName) const;
@@ -66,7 +67,7 @@ class MainWindow : public QMainWindow {
   Viewport* viewport_;
   OperatorPanel* panel_ = nullptr;
   QListWidget* tools_ = nullptr;
-  QListWidget* history_ = nullptr;
+  HistoryPanel* history_ = nullptr;
   QLabel* inspector_ = nullptr;
   QLabel* statistics_ = nullptr;
   QLabel* counts_ = nullptr;

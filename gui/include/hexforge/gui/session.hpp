@@ -49,6 +49,7 @@ class Session : public QObject, public kernel::DocumentObserver {
   const kernel::Document& document() const { return *document_; }
   Scene& scene() { return *scene_; }
   const storage::Project* project() const { return project_.get(); }
+  storage::Project* project() { return project_.get(); }  // bookmarks (the history panel)
   bool unnamed() const { return unnamed_; }
   // Folder of unnamed projects: $HEXFORGE_UNNAMED_DIR, else the per-user data folder.
   static std::filesystem::path unnamedFolder();

@@ -1,0 +1,87 @@
+#pragma once
+// The History dock: the whole event tree drawn from a HistoryLayout (rows = events in
+// creation order, lanes = branches), the root→head path emphasised, the redo chain and
+// other branches in their own colours. Click checks a state out (through
+// Session::checkout, so big meshes move head on the worker); right click: Checkout,
+// Redo along this branch, Name this state… (a project bookmark), Export this state…,
+// collapse/expand linear runs. Hover shows the state's counts.
+//
+// It follows the Session's change signals and syncs the layout incrementally; only the
+// rows in view are painted, so a history of thousands of events costs the same per
+// frame as a short one.
+
+#include <filesystem>
+#include <map>
+
+#include <QAbstractScrollArea>
+#include <QString>
+
+#include "hexforge/gui/history_layout.hpp"
+#include "hexforge/kernel/mesh.hpp"
+
+class QMenu;
+
+namespace hexforge::gui {
+
+class Session;
+
+class HistoryPanel : public QAbstractScrollArea {
+  Q_OBJECT
+
+ public:
+  explicit HistoryPanel(Session& session, QWidget* parent = nullptr);
+
+  const HistoryLayout& layout() const { return layout_; }
+  // Catches up with the document (normally from the Session's signals).
+  void refresh();
+  // The head measured hanging vertices and min SJ (the status bar's summary did).
+  void rememberQuality(kernel::EventId e, std::size_t hanging, double minSj);
+
+  // Where `e` is drawn, in viewport() coordinates, after scrolling it into view; an empty
+  // rect when it is hidden in a collapsed run.
+  QRect nodeRect(kernel::EventId e);
+  kernel::EventId eventAt(const QPoint& viewportPos) const;
+  QString toolTipFor(kernel::EventId e) const;
+  // The context menu of a node (actions named history:checkout, history:redo-branch,
+  // history:name, history:export, history:collapse / history:expand, history:collapse-all).
+  QMenu* contextMenuFor(kernel::EventId e);
+
+  // The menu actions' work, callable without their dialogs.
+  void checkout(kernel::EventId e);
+  void redoAlongBranch(kernel::EventId e);
+  void nameState(kernel::EventId e, const QString& name);  // empty: remove the name
+  QString stateName(kernel::EventId e) const;
+  void exportState(kernel::EventId e, const std::filesystem::path& path) const;
+  // The mesh of state `e`, from a copy of the head mesh moved along the route: the
+  // document and its head are not touched.
+  kernel::Mesh meshOf(kernel::EventId e) const;
+  void toggleRun(kernel::EventId e);
+  void collapseLongRuns();
+
+ signals:
+  void error(const QString& text);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
+  bool viewportEvent(QEvent* event) override;
+
+ private:
+  void reload();  // a new document: layout and bookmarks from scratch
+  void updateScrollBars();
+  void scrollToRow(std::size_t displayRow);
+  int rowHeight() const;
+  int laneX(int lane) const;
+  int textX() const;
+  QRect badgeRect(kernel::EventId e, int rowTop) const;
+  QString rowText(kernel::EventId e) const;
+  std::vector<kernel::EventId> namedEvents() const;
+
+  Session& session_;
+  HistoryLayout layout_;
+  std::map<kernel::EventId, QString> names_;
+};
+
+}  // namespace hexforge::gui

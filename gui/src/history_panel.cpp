@@ -1,0 +1,354 @@
+#include "hexforge/gui/history_panel.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <QContextMenuEvent>
+#include <QDateTime>
+#include <QFileDialog>
+#include <QHelpEvent>
+#include <QInputDialog>
+#include <QMenu>
+#include <QPainter>
+#include <QPainterPath>
+#include <QScrollBar>
+#include <QToolTip>
+
+#include "hexforge/gui/session.hpp"
+#include "hexforge/storage/mesh_files.hpp"
+
+namespace hexforge::gui {
+
+using namespace hexforge::kernel;
+
+namespace {
+
+constexpr int kLaneWidth = 14;
+constexpr int kMargin = 8;
+
+// Green applied / red cancelled as in the paper, in two lightnesses so both read on a
+// light and on a dark base.
+struct Palette {
+  QColor applied, undone, other, text, dimText, headRow;
+};
+Palette paletteFor(const QPalette& p) {
+  const bool dark = p.color(QPalette::Base).lightness() < 128;
+  Palette c;
+  c.applied = dark ? QColor(92, 214, 110) : QColor(34, 150, 60);
+  c.undone = dark ? QColor(255, 110, 96) : QColor(205, 48, 40);
+  c.other = dark ? QColor(130, 136, 146) : QColor(150, 154, 162);
+  c.text = p.color(QPalette::Text);
+  c.dimText = dark ? QColor(150, 154, 162) : QColor(120, 124, 132);
+  c.headRow = p.color(QPalette::Highlight);
+  c.headRow.setAlpha(60);
+  return c;
+}
+
+QColor colorOf(const Palette& c, NodeStatus s) {
+  switch (s) {
+    case NodeStatus::Applied: return c.applied;
+    case NodeStatus::Undone: return c.undone;
+    case NodeStatus::OtherBranch: break;
+  }
+  return c.other;
+}
+
+}  // namespace
+
+HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QAbstractScrollArea(parent), session_(session) {
+  setObjectName("history");
+  viewport()->setMouseTracking(true);
+  verticalScrollBar()->setSingleStep(rowHeight());
+  connect(&session_, &Session::meshChanged, this, &HistoryPanel::refresh);
+  connect(&session_, &Session::documentReplaced, this, &HistoryPanel::reload);
+  connect(&session_, &Session::busyChanged, this, [this](bool busy) {
+    if (!busy) refresh();
+  });
+  reload();
+}
+
+int HistoryPanel::rowHeight() const { return fontMetrics().height() + 6; }
+int HistoryPanel::laneX(int lane) const { return kMargin + lane * kLaneWidth + kLaneWidth / 2 - horizontalScrollBar()->value(); }
+int HistoryPanel::textX() const { return kMargin + std::max(1, layout_.laneCount()) * kLaneWidth + 6 - horizontalScrollBar()->value(); }
+
+void HistoryPanel::reload() {
+  layout_.reset();
+  names_.clear();
+  if (const auto* project = session_.project())
+    for (const auto& [e, name] : project->bookmarks()) names_[e] = QString::fromStdString(name);
+  refresh();
+}
+
+void HistoryPanel::refresh() {
+  // While a worker owns the document nothing may read it; the layout keeps what it had.
+  if (session_.busy()) return;
+  const EventId oldHead = layout_.head();
+  if (!layout_.sync(session_.document().history())) return;
+  updateScrollBars();
+  if (layout_.head() != oldHead && layout_.head() != kNone) scrollToRow(layout_.displayRow(layout_.head()));
+  viewport()->update();
+}
+
+void HistoryPanel::rememberQuality(EventId e, std::size_t hanging, double minSj) { layout_.rememberQuality(e, hanging, minSj); }
+
+void HistoryPanel::updateScrollBars() {
+  const int h = rowHeight();
+  verticalScrollBar()->setPageStep(viewport()->height());
+  verticalScrollBar()->setRange(0, std::max(0, int(layout_.visibleRowCount()) * h - viewport()->height()));
+  // Lanes plus room for a label; long labels are clipped rather than measured per row.
+  const int width = kMargin + layout_.laneCount() * kLaneWidth + 360;
+  horizontalScrollBar()->setPageStep(viewport()->width());
+  horizontalScrollBar()->setRange(0, std::max(0, width - viewport()->width()));
+}
+
+void HistoryPanel::scrollToRow(std::size_t row) {
+  const int h = rowHeight(), top = int(row) * h, v = verticalScrollBar()->value();
+  if (top < v) verticalScrollBar()->setValue(top);
+  else if (top + h > v + viewport()->height()) verticalScrollBar()->setValue(top + h - viewport()->height());
+}
+
+void HistoryPanel::resizeEvent(QResizeEvent* event) {
+  QAbstractScrollArea::resizeEvent(event);
+  updateScrollBars();
+}
+
+QString HistoryPanel::rowText(EventId e) const {
+  const HistoryNode& n = layout_.node(e);
+  QString text;
+  if (auto it = names_.find(e); it != names_.end()) text += "★ " + it->second + " — ";
+  text += QString("#%1 %2").arg(e).arg(QString::fromStdString(n.label));
+  return text;
+}
+
+QRect HistoryPanel::badgeRect(EventId e, int rowTop) const {
+  const HistoryNode& n = layout_.node(e);
+  if (n.hiddenCount == 0) return {};
+  const QFontMetrics fm = fontMetrics();
+  const QString meta = QString("  %1 · %2").arg(QString::fromStdString(n.operatorId),
+                                                 QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("HH:mm:ss"));
+  const int x = textX() + fm.horizontalAdvance(rowText(e)) + fm.horizontalAdvance(meta) + 8;
+  const QString badge = QString("+%1").arg(n.hiddenCount);
+  return QRect(x, rowTop + 2, fm.horizontalAdvance(badge) + 10, rowHeight() - 4);
+}
+
+void HistoryPanel::paintEvent(QPaintEvent*) {
+  QPainter p(viewport());
+  p.setRenderHint(QPainter::Antialiasing);
+  const Palette c = paletteFor(palette());
+  p.fillRect(viewport()->rect(), palette().color(QPalette::Base));
+  if (layout_.size() == 0) return;
+  const int h = rowHeight(), scroll = verticalScrollBar()->value();
+  const std::size_t first = std::size_t(scroll / h);
+  const std::size_t last = std::min(layout_.visibleRowCount(), std::size_t((scroll + viewport()->height()) / h + 1));
+  if (first >= last) return;
+  auto centreY = [&](EventId e) { return int(layout_.displayRow(e)) * h - scroll + h / 2; };
+
+  // Edges first: only the lane segments that overlap the rows in view.
+  const EventId firstEvent = layout_.eventAtDisplayRow(first);
+  const EventId lastEvent = last >= layout_.visibleRowCount() ? EventId(layout_.size() - 1) : layout_.eventAtDisplayRow(last);
+  for (int lane = 0; lane < layout_.laneCount(); ++lane) {
+    const auto [b, e] = layout_.segmentsCrossing(lane, firstEvent, lastEvent);
+    const auto& segs = layout_.segments(lane);
+    for (std::size_t i = b; i < e; ++i) {
+      const HistoryNode& child = layout_.node(segs[i].child);
+      const HistoryNode& parent = layout_.node(child.parent);
+      const int x0 = laneX(parent.lane), x1 = laneX(lane), y0 = centreY(parent.id), y1 = centreY(child.id);
+      QPen pen(colorOf(c, child.status), child.status == NodeStatus::Applied ? 2.5 : 1.5);
+      if (child.status == NodeStatus::OtherBranch) pen.setStyle(Qt::DashLine);
+      p.setPen(pen);
+      QPainterPath path(QPointF(x0, y0));
+      if (x0 != x1) path.quadTo(QPointF(x1, y0), QPointF(x1, std::min(y1, y0 + h / 2 + 2)));
+      path.lineTo(QPointF(x1, y1));
+      p.setBrush(Qt::NoBrush);
+      p.drawPath(path);
+    }
+  }
+
+  const QFontMetrics fm = fontMetrics();
+  QFont bold = font();
+  bold.setBold(true);
+  for (std::size_t row = first; row < last; ++row) {
+    const EventId e = layout_.eventAtDisplayRow(row);
+    if (e == kNone) break;
+    const HistoryNode& n = layout_.node(e);
+    const int top = int(row) * h - scroll, y = top + h / 2;
+    if (e == layout_.head()) p.fillRect(QRect(0, top, viewport()->width(), h), c.headRow);
+    const QColor col = colorOf(c, n.status);
+    p.setPen(QPen(e == layout_.head() ? c.text : col.darker(130), e == layout_.head() ? 2 : 1));
+    p.setBrush(n.status == NodeStatus::OtherBranch ? palette().color(QPalette::Base) : col);
+    const int r = e == layout_.head() ? 6 : 4;
+    p.drawEllipse(QPoint(laneX(n.lane), y), r, r);
+
+    const QString text = rowText(e);
+    p.setFont(n.status == NodeStatus::Applied ? bold : font());
+    p.setPen(n.status == NodeStatus::OtherBranch ? c.dimText : (n.status == NodeStatus::Undone ? col : c.text));
+    const int tx = textX();
+    p.drawText(QPoint(tx, top + (h + fm.ascent() - fm.descent()) / 2), text);
+    const int textW = QFontMetrics(p.font()).horizontalAdvance(text);
+    p.setFont(font());
+    p.setPen(c.dimText);
+    const QString meta = QString("  %1 · %2").arg(QString::fromStdString(n.operatorId),
+                                                   QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("HH:mm:ss"));
+    p.drawText(QPoint(tx + textW, top + (h + fm.ascent() - fm.descent()) / 2), meta);
+    if (n.hiddenCount > 0) {
+      const QRect badge = badgeRect(e, top);
+      p.setPen(c.dimText);
+      p.setBrush(Qt::NoBrush);
+      p.drawRoundedRect(badge, 4, 4);
+      p.drawText(badge, Qt::AlignCenter, QString("+%1").arg(n.hiddenCount));
+    }
+  }
+}
+
+EventId HistoryPanel::eventAt(const QPoint& pos) const {
+  if (pos.y() < 0) return kNone;
+  return layout_.eventAtDisplayRow(std::size_t((pos.y() + verticalScrollBar()->value()) / rowHeight()));
+}
+
+QRect HistoryPanel::nodeRect(EventId e) {
+  if (e >= layout_.size() || !layout_.isVisible(e)) return {};
+  const std::size_t row = layout_.displayRow(e);
+  scrollToRow(row);
+  const int h = rowHeight(), top = int(row) * h - verticalScrollBar()->value();
+  return QRect(laneX(layout_.node(e).lane) - kLaneWidth / 2, top, viewport()->width(), h);
+}
+
+void HistoryPanel::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QAbstractScrollArea::mousePressEvent(event);
+  const EventId e = eventAt(event->pos());
+  if (e == kNone) return;
+  const int top = int(layout_.displayRow(e)) * rowHeight() - verticalScrollBar()->value();
+  if (badgeRect(e, top).contains(event->pos())) toggleRun(e);
+  else checkout(e);
+}
+
+void HistoryPanel::contextMenuEvent(QContextMenuEvent* event) {
+  const EventId e = eventAt(event->pos());
+  if (e == kNone) return;
+  QMenu* menu = contextMenuFor(e);
+  menu->setAttribute(Qt::WA_DeleteOnClose);
+  menu->popup(event->globalPos());
+}
+
+QMenu* HistoryPanel::contextMenuFor(EventId e) {
+  auto* menu = new QMenu(this);
+  menu->setObjectName("history:menu");
+  auto add = [&](const char* name, const QString& text, auto fn) {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(name);
+    connect(a, &QAction::triggered, this, [this, fn] {
+      try {
+        fn();
+      } catch (const std::exception& ex) {
+        emit error(QString::fromStdString(ex.what()));
+      }
+    });
+    a->setEnabled(!session_.busy());
+    return a;
+  };
+  add("history:checkout", tr("Checkout"), [this, e] { checkout(e); });
+  add("history:redo-branch", tr("Redo along this branch"), [this, e] { redoAlongBranch(e); });
+  add("history:name", tr("Name this state…"), [this, e] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, tr("Name this state"), tr("Name (empty removes it):"), QLineEdit::Normal,
+                                               stateName(e), &ok);
+    if (ok) nameState(e, name.trimmed());
+  });
+  add("history:export", tr("Export this state…"), [this, e] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export state #%1").arg(e), {},
+                                                   tr("MEDIT (*.mesh);;VTK legacy (*.vtk);;VTK XML (*.vtu)"));
+    if (!p.isEmpty()) exportState(e, p.toStdString());
+  });
+  menu->addSeparator();
+  if (layout_.node(e).hiddenCount > 0) add("history:expand", tr("Expand run (%1)").arg(layout_.node(e).hiddenCount), [this, e] { toggleRun(e); });
+  else add("history:collapse", tr("Collapse the run below"), [this, e] { toggleRun(e); });
+  add("history:collapse-all", tr("Collapse all linear runs"), [this] { collapseLongRuns(); });
+  return menu;
+}
+
+void HistoryPanel::checkout(EventId e) { session_.checkout(e); }
+
+void HistoryPanel::redoAlongBranch(EventId e) {
+  if (session_.busy()) return;
+  session_.checkout(HistoryLayout::redoLeaf(session_.document().history(), e));
+}
+
+void HistoryPanel::nameState(EventId e, const QString& name) {
+  storage::Project* project = session_.project();
+  if (!project) throw std::runtime_error("no project to store the name in");
+  // The project's connection is the worker's while it writes an event.
+  if (session_.busy()) throw std::runtime_error("wait for the running operator to finish");
+  project->setBookmark(e, name.toStdString());
+  if (name.isEmpty()) names_.erase(e);
+  else names_[e] = name;
+  viewport()->update();
+}
+
+QString HistoryPanel::stateName(EventId e) const {
+  auto it = names_.find(e);
+  return it == names_.end() ? QString() : it->second;
+}
+
+std::vector<EventId> HistoryPanel::namedEvents() const {
+  std::vector<EventId> out;
+  for (const auto& [e, name] : names_) out.push_back(e);
+  return out;
+}
+
+Mesh HistoryPanel::meshOf(EventId e) const {
+  if (session_.busy()) throw std::runtime_error("wait for the running operator to finish");
+  const Document& doc = session_.document();
+  const Route route = doc.history().routeTo(e);
+  Mesh mesh = doc.mesh();
+  for (EventId r : route.revert) mesh.revert(doc.history().event(r).delta);
+  for (EventId a : route.apply) mesh.apply(doc.history().event(a).delta);
+  return mesh;
+}
+
+void HistoryPanel::exportState(EventId e, const std::filesystem::path& path) const {
+  storage::saveMesh(path, meshOf(e), {.overwrite = true});
+}
+
+void HistoryPanel::toggleRun(EventId e) {
+  if (layout_.node(e).hiddenCount > 0) layout_.expandRun(e);
+  else layout_.collapseRun(e, namedEvents());
+  updateScrollBars();
+  viewport()->update();
+}
+
+void HistoryPanel::collapseLongRuns() {
+  layout_.collapseLongRuns(4, namedEvents());
+  updateScrollBars();
+  viewport()->update();
+}
+
+QString HistoryPanel::toolTipFor(EventId e) const {
+  const HistoryNode& n = layout_.node(e);
+  QString tip = QString("<b>#%1 %2</b><br>%3 · %4").arg(e).arg(rowText(e).toHtmlEscaped(),
+                                                             QString::fromStdString(n.operatorId).toHtmlEscaped(),
+                                                             QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("yyyy-MM-dd HH:mm:ss"));
+  const char* status = n.status == NodeStatus::Applied ? "applied (on the head path)"
+                       : n.status == NodeStatus::Undone ? "undone (redo re-applies it)"
+                                                        : "other branch";
+  tip += QString("<br>%1%2").arg(tr(status), e == layout_.head() ? tr(", head") : QString());
+  tip += tr("<br>hexes: %1").arg(n.liveHexes);
+  tip += tr("<br>hanging vertices: %1").arg(n.hangingVertices ? QString::number(*n.hangingVertices) : tr("not measured"));
+  tip += tr("<br>min scaled Jacobian: %1")
+             .arg(n.minScaledJacobian ? QString::number(*n.minScaledJacobian, 'f', 3) : tr("not measured"));
+  if (!n.hangingVertices) tip += tr("<br><i>(measured when the state is head)</i>");
+  if (n.hiddenCount) tip += tr("<br>%1 events collapsed below").arg(n.hiddenCount);
+  return tip;
+}
+
+bool HistoryPanel::viewportEvent(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    const EventId e = eventAt(help->pos());
+    if (e != kNone) QToolTip::showText(help->globalPos(), toolTipFor(e), viewport());
+    else QToolTip::hideText();
+    return true;
+  }
+  return QAbstractScrollArea::viewportEvent(event);
+}
+
+}  // namespace hexforge::gui
