@@ -15,6 +15,6 @@ target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage he
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The viewport's CPU side (gui/'s Qt-free view model), when the GUI is configured.
 if(TARGET hexforge_gui_core)
-  target_sources(hexforge-bench PRIVATE gui_benchmarks.cpp)
+  target_sources(hexforge-bench PRIVATE gui_benchmarks.cpp history_benchmarks.cpp)
   target_link_libraries(hexforge-bench PRIVATE hexforge_gui_core)
 endif()

@@ -18,7 +18,8 @@ hexforge_add_plugin(gui-test-acme ${CMAKE_SOURCE_DIR}/plugins/examples/twist/twi
 target_compile_definitions(hexforge_plugin_gui-test-acme PRIVATE ACME_TWIST_VERSION="1.0.0")
 
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
-add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp)
+add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp)
+target_include_directories(gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
 add_dependencies(gui_tests hexforge_plugin_gui-test-acme hexforge_plugin_refine hexforge_plugin_topology)
 
@@ -38,10 +39,21 @@ if(XVFB_RUN)
       LongOperatorRunsOnAWorkerAndTheSceneCatchesUp
       CancellingALongOperatorRollsItBack
       ProjectSaveAsReopensAndExportWrites
-      ScreenshotAfterAScriptedSessionShowsTheMesh)
+      ScreenshotAfterAScriptedSessionShowsTheMesh
+      HistoryPanelTest.ClickingTheOldBranchLeafChecksOutThatState
+      HistoryPanelTest.RedoAlongBranchAndExportOfAStateThatIsNotHead
+      HistoryPanelTest.BookmarksNamedInThePanelSurviveReopen
+      HistoryPanelTest.WidgetUpdateAfterOneEventInA10000EventProject)
+    # Names without a suite are GuiTest's; "Suite.Name" names another fixture.
+    if(suite_test MATCHES "\\.")
+      set(filter ${suite_test})
+      string(REPLACE "HistoryPanelTest." "history." suite_test ${suite_test})
+    else()
+      set(filter GuiTest.${suite_test})
+    endif()
     add_test(NAME gui.window.${suite_test}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24 -nolisten tcp"
-                     $<TARGET_FILE:gui_tests> --gtest_filter=GuiTest.${suite_test})
+                     $<TARGET_FILE:gui_tests> --gtest_filter=${filter})
     # xvfb-run -a picks its display number racily: one window test at a time.
     set_tests_properties(gui.window.${suite_test} PROPERTIES
       TIMEOUT 120 LABELS "gui" RESOURCE_LOCK xvfb_run
