@@ -73,6 +73,7 @@ int HistoryPanel::textX() const { return kMargin + std::max(1, layout_.laneCount
 
 void HistoryPanel::reload() {
   layout_.reset();
+  document_ = &session_.document();
   names_.clear();
   if (const auto* project = session_.project())
     for (const auto& [e, name] : project->bookmarks()) names_[e] = QString::fromStdString(name);
@@ -82,6 +83,9 @@ void HistoryPanel::reload() {
 void HistoryPanel::refresh() {
   // While a worker owns the document nothing may read it; the layout keeps what it had.
   if (session_.busy()) return;
+  // Whatever order the window's and the panel's slots run in, another document is
+  // never appended onto this one's layout.
+  if (&session_.document() != document_) return reload();
   const EventId oldHead = layout_.head();
   if (!layout_.sync(session_.document().history())) return;
   updateScrollBars();

@@ -17,6 +17,7 @@
 #include <QString>
 
 #include "hexforge/gui/history_layout.hpp"
+#include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/mesh.hpp"
 
 class QMenu;
@@ -81,6 +82,7 @@ class HistoryPanel : public QAbstractScrollArea {
 
   Session& session_;
   HistoryLayout layout_;
+  const kernel::Document* document_ = nullptr;  // the one the layout was built from
   std::map<kernel::EventId, QString> names_;
 };
 
