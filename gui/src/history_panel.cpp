@@ -217,12 +217,16 @@ QRect HistoryPanel::nodeRect(EventId e) {
   return QRect(laneX(layout_.node(e).lane) - kLaneWidth / 2, top, viewport()->width(), h);
 }
 
+QRect HistoryPanel::badgeRectOf(EventId e) const {
+  if (e >= layout_.size() || !layout_.isVisible(e)) return {};
+  return badgeRect(e, int(layout_.displayRow(e)) * rowHeight() - verticalScrollBar()->value());
+}
+
 void HistoryPanel::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return QAbstractScrollArea::mousePressEvent(event);
   const EventId e = eventAt(event->pos());
   if (e == kNone) return;
-  const int top = int(layout_.displayRow(e)) * rowHeight() - verticalScrollBar()->value();
-  if (badgeRect(e, top).contains(event->pos())) toggleRun(e);
+  if (badgeRectOf(e).contains(event->pos())) toggleRun(e);
   else checkout(e);
 }
 

@@ -43,6 +43,7 @@ if(XVFB_RUN)
       HistoryPanelTest.ClickingTheOldBranchLeafChecksOutThatState
       HistoryPanelTest.RedoAlongBranchAndExportOfAStateThatIsNotHead
       HistoryPanelTest.BookmarksNamedInThePanelSurviveReopen
+      HistoryPanelTest.LongRunsCollapseToABadgeThatAClickExpands
       HistoryPanelTest.WidgetUpdateAfterOneEventInA10000EventProject)
     # Names without a suite are GuiTest's; "Suite.Name" names another fixture.
     if(suite_test MATCHES "\\.")

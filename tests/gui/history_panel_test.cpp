@@ -225,6 +225,43 @@ TEST_F(HistoryPanelTest, BookmarksNamedInThePanelSurviveReopen) {
   EXPECT_TRUE(panel()->stateName(3).isEmpty());
 }
 
+TEST_F(HistoryPanelTest, LongRunsCollapseToABadgeThatAClickExpands) {
+  const auto path = testDir() / "runs.hexf";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  {
+    // 120 moves with a branch every 30 (from 5 events back), so there are runs and lanes.
+    const test::MoveVerticesOperator move;
+    Document doc = Document::withUnitCube();
+    for (int i = 0; i < 120; ++i) {
+      if (i % 30 == 29) doc.checkout(EventId(doc.history().size() - 6));
+      doc.apply(move, {{"dx", 1e-3}, {"dy", 0.0}, {"dz", 0.0}}, Selection{{}, {}, {}, {6}});
+    }
+    storage::Project::create(path, doc);
+  }
+  window->openFile(QString::fromStdString(path.string()));
+  ASSERT_EQ(panel()->layout().size(), 121u);
+  EXPECT_GE(panel()->layout().laneCount(), 2);
+  QMenu* menu = panel()->contextMenuFor(0);
+  menu->findChild<QAction*>("history:collapse-all")->trigger();
+  delete menu;
+  const std::size_t shown = panel()->layout().visibleRowCount();
+  EXPECT_LT(shown, 30u);
+  EXPECT_TRUE(panel()->layout().isVisible(head()));
+  panel()->grab().save("history_panel_collapsed.png");
+  // The root's run: its badge sits right of the label; a click there expands, not checks out.
+  ASSERT_GT(panel()->layout().node(0).hiddenCount, 0u);
+  const EventId before = head();
+  ASSERT_FALSE(panel()->nodeRect(0).isEmpty());  // scrolled into view
+  const QRect badge = panel()->badgeRectOf(0);
+  ASSERT_FALSE(badge.isEmpty());
+  QTest::mouseClick(panel()->viewport(), Qt::LeftButton, Qt::NoModifier, badge.center());
+  QCoreApplication::processEvents();
+  const bool expanded = panel()->layout().node(0).hiddenCount == 0;
+  EXPECT_TRUE(expanded);
+  EXPECT_EQ(head(), before);
+  EXPECT_GT(panel()->layout().visibleRowCount(), shown);
+}
+
 // Not a pass/fail timing (the machine is shared): prints the widget's cost of catching
 // up with one event (layout sync + repaint of the visible rows) in a 10,000-event
 // project, as a JSON line like hexforge-bench's; asserts only that it happened.

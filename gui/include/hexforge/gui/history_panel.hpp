@@ -42,6 +42,8 @@ class HistoryPanel : public QAbstractScrollArea {
   // rect when it is hidden in a collapsed run.
   QRect nodeRect(kernel::EventId e);
   kernel::EventId eventAt(const QPoint& viewportPos) const;
+  // The "+N" badge of a collapsed run's first node (empty when none or out of view).
+  QRect badgeRectOf(kernel::EventId e) const;
   QString toolTipFor(kernel::EventId e) const;
   // The context menu of a node (actions named history:checkout, history:redo-branch,
   // history:name, history:export, history:collapse / history:expand, history:collapse-all).
