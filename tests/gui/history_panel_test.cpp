@@ -22,6 +22,8 @@
 #include <QSignalBlocker>
 #include <QTest>
 #include <QTimer>
+#include <QToolTip>
+#include <QHelpEvent>
 
 #include "hexforge/gui/history_panel.hpp"
 #include "hexforge/gui/main_window.hpp"
@@ -131,6 +133,14 @@ TEST_F(HistoryPanelTest, ClickingTheOldBranchLeafChecksOutThatState) {
   EXPECT_TRUE(panel()->toolTipFor(4).contains("hexes: 28")) << panel()->toolTipFor(4).toStdString();
   EXPECT_TRUE(panel()->toolTipFor(3).contains("hanging vertices: 0"));
   EXPECT_TRUE(panel()->toolTipFor(3).contains("min scaled Jacobian: 1.000"));
+
+  // A real tooltip event over node 4's row shows its counts.
+  const QRect r4 = panel()->nodeRect(4);
+  QHelpEvent help(QEvent::ToolTip, r4.center(), panel()->viewport()->mapToGlobal(r4.center()));
+  QApplication::sendEvent(panel()->viewport(), &help);
+  EXPECT_TRUE(QToolTip::isVisible());
+  EXPECT_TRUE(QToolTip::text().contains("hexes: 28")) << QToolTip::text().toStdString();
+  QToolTip::hideText();
 
   // Back to the new branch by its leaf, too.
   clickNode(4);
