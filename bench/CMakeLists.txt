@@ -18,6 +18,6 @@ set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 target_compile_definitions(hexforge-bench PRIVATE HEXFORGE_EXAMPLE_JOURNALS_DIR="${CMAKE_SOURCE_DIR}/examples/journals")
 # The viewport's CPU side (gui/'s Qt-free view model), when the GUI is configured.
 if(TARGET hexforge_gui_core)
-  target_sources(hexforge-bench PRIVATE gui_benchmarks.cpp)
+  target_sources(hexforge-bench PRIVATE gui_benchmarks.cpp history_benchmarks.cpp)
   target_link_libraries(hexforge-bench PRIVATE hexforge_gui_core)
 endif()
