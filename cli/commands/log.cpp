@@ -58,15 +58,9 @@ void printTree(const kernel::History& h, std::ostream& out) {
 
 // The root's journal line: an imported root names its file as the import recorded it
 // ("Import part.mesh"), which the replay looks up beside the journal.
-std::string rootLine(const kernel::Event& root) {
-  const std::string prefix = "Import ";
-  if (root.label.starts_with(prefix)) return "import " + kernel::quoteJournalWord(root.label.substr(prefix.size()));
-  return "";
-}
-
 int writeJournal(const LogArgs& args, const storage::Project::Opened& opened) {
   const OperatorsSession ops;  // for the declarations: defaults are left out of lines
-  kernel::JournalOptions options{rootLine(opened.document->history().event(0)), opened.project->bookmarks(),
+  kernel::JournalOptions options{kernel::journalRootLine(opened.document->history().event(0)), opened.project->bookmarks(),
                                  args.allBranches};
   const std::string text = kernel::formatJournal(opened.document->history(), ops.registry, options);
   if (args.journal == "-") {

@@ -266,6 +266,13 @@ void MainWindow::buildMenus() {
         const QString p = QFileDialog::getSaveFileName(this, tr("Export mesh"), {}, tr("MEDIT (*.mesh);;VTK legacy (*.vtk);;VTK XML (*.vtu)"));
         if (!p.isEmpty()) session_.exportMesh(p.toStdString());
       }));
+  add(file, "file:export-journal", tr("Export &journal…"), QKeySequence(), guarded([this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export journal"), {}, tr("Hexforge journal (*.hexj)"));
+        if (!p.isEmpty()) {
+          session_.exportJournal(p.toStdString());
+          statusBar()->showMessage(tr("Wrote the journal of event %1 to %2").arg(session_.document().head()).arg(p), 5000);
+        }
+      }));
   add(file, "file:recover", tr("Recover unnamed project…"), QKeySequence(), [this] {
     const QString dir = QString::fromStdString(Session::unnamedFolder().string());
     const QString p = QFileDialog::getOpenFileName(this, tr("Recover unnamed project"), dir, tr("Hexforge projects (*.hexf)"));

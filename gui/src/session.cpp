@@ -1,5 +1,8 @@
 #include "hexforge/gui/session.hpp"
 
+#include "hexforge/kernel/journal.hpp"
+#include "hexforge/storage/atomic_write.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
@@ -106,6 +109,13 @@ void Session::importMesh(const std::filesystem::path& path) {
 
 void Session::exportMesh(const std::filesystem::path& path) const {
   storage::saveMesh(path, document_->mesh(), {.overwrite = true});
+}
+
+void Session::exportJournal(const std::filesystem::path& path) const {
+  const kernel::JournalOptions options{kernel::journalRootLine(document_->history().event(0)),
+                                       project_ ? project_->bookmarks() : std::vector<std::pair<EventId, std::string>>{},
+                                       false};
+  storage::writeFileAtomically(path, kernel::formatJournal(document_->history(), registry_, options));
 }
 
 // ---- selection --------------------------------------------------------------------

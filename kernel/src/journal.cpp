@@ -245,4 +245,10 @@ std::string formatJournal(const History& history, const Registry& registry, cons
   return out;
 }
 
+std::string journalRootLine(const Event& root) {
+  const std::string prefix = "Import ";
+  if (root.label.starts_with(prefix)) return "import " + quoteJournalWord(root.label.substr(prefix.size()));
+  return "";
+}
+
 }  // namespace hexforge::kernel

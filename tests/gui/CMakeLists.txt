@@ -35,6 +35,7 @@ if(XVFB_RUN)
       PickingAgreesWithWhatIsDrawnOnAnImportedModel
       RefineThePickedHexByH
       RefineTwiceByHThenMakeConformingByQ
+      ExportedJournalReplaysToTheSameMesh
       OperatorErrorsLeaveTheDocumentUnchanged
       RectangleSelectionCountsVisibleOrAllVertices
       ClippingPlaneRevealsAndPicksTheInteriorHex

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include <QAction>
@@ -25,6 +26,7 @@
 #include "hexforge/gui/operator_panel.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/viewport.hpp"
+#include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
 
@@ -228,6 +230,26 @@ TEST_F(GuiTest, RefineTwiceByHThenMakeConformingByQ) {
   session->clearSelection();
   key(Qt::Key_H);
   EXPECT_EQ(hexes(), 26u + 27);
+}
+
+TEST_F(GuiTest, ExportedJournalReplaysToTheSameMesh) {
+  hoverCentre();
+  key(Qt::Key_E);
+  hoverCentre();
+  key(Qt::Key_H);
+  ASSERT_EQ(hexes(), 1u + 27);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "gui_export_journal_test.hexj";
+  std::filesystem::remove(path);
+  QAction* exportJournal = window->action("file:export-journal");
+  ASSERT_NE(exportJournal, nullptr);  // File → Export journal…
+  session->exportJournal(path);       // (the action's dialog only asks for this path)
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto commands = parseJournal(text, session->registry());
+  ASSERT_EQ(commands.size(), 2u) << text;
+  const auto replayed = runJournal(commands, session->registry());
+  EXPECT_TRUE(replayed.document->mesh() == session->document().mesh()) << text;
+  std::filesystem::remove(path);
 }
 
 TEST_F(GuiTest, OperatorErrorsLeaveTheDocumentUnchanged) {

@@ -60,6 +60,8 @@ class Session : public QObject, public kernel::DocumentObserver {
   void saveProjectAs(const std::filesystem::path& path);
   void importMesh(const std::filesystem::path& path);  // a new unnamed project rooted at the mesh
   void exportMesh(const std::filesystem::path& path) const;
+  // The journal of the root→head path (docs/journal.md), with the project's bookmarks.
+  void exportJournal(const std::filesystem::path& path) const;
 
   // ---- selection and hover ----
   const kernel::Selection& selection() const { return selection_; }

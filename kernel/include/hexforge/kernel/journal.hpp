@@ -72,6 +72,10 @@ std::string formatEventLine(const Event& event, const Registry& registry);
 // A path or name as one journal word (quoted when it has spaces, quotes, '#', …).
 std::string quoteJournalWord(const std::string& word);
 
+// The line that recreates a history's root: "import part.mesh" for a root imported from a
+// mesh (its label names the file), empty for the unit cube.
+std::string journalRootLine(const Event& root);
+
 struct JournalOptions {
   // The line that recreates the root ("import part.mesh"); empty: the unit cube, no line.
   std::string rootLine;
