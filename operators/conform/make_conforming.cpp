@@ -93,7 +93,9 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
         plans.erase(h);
         continue;
       }
-      points.addRelations(h);
+      // Only a hex refined for being next to a deeper region needs points that are not
+      // in the star of its corners; templates and other refinements find theirs there.
+      if (plan.action == Action::Refine && plan.urgency == conform::kUrgencyDeeper) points.addRelations(h);
       plans[h] = std::move(plan);
     }
     int urgency = -1;

@@ -88,7 +88,7 @@ HexPlan planHex(const kernel::Mesh& mesh, const RefinedRegion& region, HexId h) 
                 "interface is conformed by face-refining its other side, which needs nothing else refined there)"};
   }
   if (gridFaces.empty() && splitEdges.none()) return {};
-  if (deeper) return {Action::Refine, -1, 3, {}};
+  if (deeper) return {Action::Refine, -1, kUrgencyDeeper, {}};
   if (gridFaces.size() >= 2) return {Action::Refine, -1, 2, {}};
   if (gridFaces.size() == 1) {
     std::bitset<12> own;

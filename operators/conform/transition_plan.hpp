@@ -18,6 +18,8 @@ namespace hexforge::operators::conform {
 
 enum class Action { None, EdgeTransition, FaceTransition, FaceRefine, Refine, Refuse };
 
+inline constexpr int kUrgencyDeeper = 3;  // HexPlan::urgency of a neighbour more than a level finer
+
 struct HexPlan {
   Action action = Action::None;
   int local = -1;      // the face (FaceTransition, FaceRefine) or edge (EdgeTransition)
