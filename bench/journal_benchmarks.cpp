@@ -12,6 +12,7 @@
 #include "hexforge/kernel/journal.hpp"
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/registry.hpp"
+#include "core/core_operators.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
 
@@ -24,8 +25,7 @@ const Registry& coreRegistry() {
   static const Registry r = [] {
     Registry reg;
     reg.beginPlugin("core", "bench");
-    operators::registerRefineOperators(reg);
-    operators::registerTopologyOperators(reg);
+    operators::registerCoreOperators(reg);
     reg.commitPlugin();
     return reg;
   }();

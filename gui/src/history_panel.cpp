@@ -274,7 +274,14 @@ QMenu* HistoryPanel::contextMenuFor(EventId e) {
   return menu;
 }
 
-void HistoryPanel::checkout(EventId e) { session_.checkout(e); }
+void HistoryPanel::checkout(EventId e) {
+  // Called from a mouse event: nothing may escape into Qt (a failed project write, say).
+  try {
+    session_.checkout(e);
+  } catch (const std::exception& ex) {
+    emit error(QString::fromStdString(ex.what()));
+  }
+}
 
 void HistoryPanel::redoAlongBranch(EventId e) {
   if (session_.busy()) return;

@@ -247,8 +247,8 @@ void MainWindow::buildMenus() {
         QString path = p.endsWith(".hexf") ? p : p + ".hexf";
         if (session_.project() && QFileInfo(path) == QFileInfo(QString::fromStdString(session_.project()->path().string())))
           throw std::invalid_argument("that is the open project itself; every action is already in it");
-        // The dialog asked before replacing; the project is copied, never written in place.
-        for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(path + suffix);
+        // The dialog asked before replacing; the project is copied beside the old file and
+        // renamed over it only once complete.
         session_.saveProjectAs(path.toStdString());
         addRecent(path);
       }));

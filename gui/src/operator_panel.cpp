@@ -64,13 +64,17 @@ void OperatorPanel::rebuild() {
   const OperatorDeclaration& d = op_->declaration();
   title_->setText(QString::fromStdString(d.label + "  (" + d.id + ")"));
   description_->setText(QString::fromStdString(d.description));
+  // The defaults as the kernel completes them (an Int default of a Real parameter becomes
+  // a double, …): reading the declaration's variant directly could throw inside a slot.
+  const Parameters defaults = completeParameters(d, {});
   for (const ParamDeclaration& p : d.parameters) {
     QWidget* w = nullptr;
     const double lo = p.min.value_or(-1e9), hi = p.max.value_or(1e9);
+    const ParamValue& value = defaults.at(p.name);
     switch (p.type) {
       case ParamType::Bool: {
         auto* c = new QCheckBox(form_);
-        c->setChecked(std::get<bool>(p.defaultValue));
+        c->setChecked(std::get<bool>(value));
         w = c;
         break;
       }
@@ -78,15 +82,15 @@ void OperatorPanel::rebuild() {
         auto* s = new QSpinBox(form_);
         s->setRange(int(std::max(lo, double(std::numeric_limits<int>::min()))),
                     int(std::min(hi, double(std::numeric_limits<int>::max()))));
-        s->setValue(int(std::get<std::int64_t>(p.defaultValue)));
+        s->setValue(int(std::get<std::int64_t>(value)));
         w = s;
         break;
       }
       case ParamType::Real: {
         auto* s = new QDoubleSpinBox(form_);
-        s->setDecimals(4);
+        s->setDecimals(6);
         s->setRange(lo, hi);
-        s->setValue(std::get<double>(p.defaultValue));
+        s->setValue(std::get<double>(value));
         w = s;
         break;
       }
@@ -94,10 +98,10 @@ void OperatorPanel::rebuild() {
         if (!p.choices.empty()) {
           auto* c = new QComboBox(form_);
           for (const auto& choice : p.choices) c->addItem(QString::fromStdString(choice));
-          c->setCurrentText(QString::fromStdString(std::get<std::string>(p.defaultValue)));
+          c->setCurrentText(QString::fromStdString(std::get<std::string>(value)));
           w = c;
         } else {
-          w = new QLineEdit(QString::fromStdString(std::get<std::string>(p.defaultValue)), form_);
+          w = new QLineEdit(QString::fromStdString(std::get<std::string>(value)), form_);
         }
         break;
       }

@@ -87,10 +87,25 @@ void Session::openProject(const std::filesystem::path& path) {
   replace(std::move(opened.document), std::move(opened.project), false);
 }
 
+void Session::requireIdle(const char* what) const {
+  // While the worker owns the document nothing may read it or its project file.
+  if (busy()) throw std::runtime_error(std::string(what) + ": wait until the running operator ends (or cancel it)");
+}
+
 void Session::saveProjectAs(const std::filesystem::path& path) {
+  requireIdle("Save As");
   if (path.extension() != storage::kProjectExtension)
     throw std::invalid_argument("project files end in .hexf: " + path.string());
-  project_->saveAs(path);
+  // An existing file is replaced only once the copy is complete: copy beside it, then
+  // rename over it, then drop the replaced file's journal files.
+  std::filesystem::path scratch = path;
+  scratch += ".saving.hexf";
+  std::error_code ignored;
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(scratch.string() + suffix, ignored);
+  project_->saveAs(scratch);  // closes the copy: its journal is checkpointed into it
+  std::filesystem::rename(scratch, path);
+  // The replaced file's WAL and shared-memory files would be read as the new file's.
+  for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
   const auto oldUnnamed = unnamed_ ? unnamedPath_ : std::filesystem::path();
   openProject(path);
   // Its content now lives under the new name; nothing left to recover.
@@ -108,10 +123,12 @@ void Session::importMesh(const std::filesystem::path& path) {
 }
 
 void Session::exportMesh(const std::filesystem::path& path) const {
+  requireIdle("Export");
   storage::saveMesh(path, document_->mesh(), {.overwrite = true});
 }
 
 void Session::exportJournal(const std::filesystem::path& path) const {
+  requireIdle("Export journal");
   const kernel::JournalOptions options{kernel::journalRootLine(document_->history().event(0)),
                                        project_ ? project_->bookmarks() : std::vector<std::pair<EventId, std::string>>{},
                                        false};

@@ -21,6 +21,10 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
   connect(&session_, &Session::meshChanged, this, qOverload<>(&QWidget::update));
   connect(&session_, &Session::selectionChanged, this, qOverload<>(&QWidget::update));
   connect(&session_, &Session::hoverChanged, this, qOverload<>(&QWidget::update));
+  // A clip moved while the worker owned the mesh is applied once it is done.
+  connect(&session_, &Session::busyChanged, this, [this](bool busy) {
+    if (!busy && clipPending_) setClip(clipAxis_, clipFraction_);
+  });
   fitAll();
 }
 
@@ -43,6 +47,7 @@ void Viewport::setStandardView(const char* name) {
 }
 
 void Viewport::fitAll() {
+  if (session_.busy()) return;  // the worker owns the mesh; the scene catches up after it
   Vec3 lo, hi;
   session_.scene().bounds(lo, hi);
   camera_.setViewport(std::max(width(), 1), std::max(height(), 1));
@@ -63,6 +68,8 @@ void Viewport::setHangingVertices(std::vector<VertexId> vertices) {
 void Viewport::setClip(int axis, double fraction) {
   clipAxis_ = axis;
   clipFraction_ = fraction;
+  clipPending_ = session_.busy();
+  if (clipPending_) return;  // the worker owns the mesh: applied when it ends
   spatial::Clip clip;
   if (axis >= 0) {
     Vec3 lo, hi;

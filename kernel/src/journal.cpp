@@ -59,8 +59,7 @@ bool isDigits(const std::string& s) { return !s.empty() && s.find_first_not_of("
 
 // Bookmark names are one word that cannot be mistaken for an event id.
 void checkName(const Word& w, std::size_t line) {
-  if (isDigits(w.text)) throw JournalError(line, w.column, "a bookmark name cannot be a number ('" + w.text + "')");
-  if (w.text.empty()) throw JournalError(line, w.column, "empty bookmark name");
+  if (const auto problem = bookmarkNameProblem(w.text)) throw JournalError(line, w.column, *problem);
 }
 
 const std::vector<std::string_view> kKeywords = {"undo", "redo", "checkout", "bookmark", "import", "export"};
@@ -249,6 +248,13 @@ std::string journalRootLine(const Event& root) {
   const std::string prefix = "Import ";
   if (root.label.starts_with(prefix)) return "import " + quoteJournalWord(root.label.substr(prefix.size()));
   return "";
+}
+
+std::optional<std::string> bookmarkNameProblem(std::string_view name) {
+  if (name.empty()) return "empty bookmark name";
+  if (isDigits(std::string(name)))
+    return "a bookmark name cannot be a number ('" + std::string(name) + "'): it would read as an event id";
+  return std::nullopt;
 }
 
 }  // namespace hexforge::kernel

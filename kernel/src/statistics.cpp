@@ -60,27 +60,41 @@ bool onBilinearQuad(const std::array<Vec3, 4>& q, const Vec3& p, double eps) {
   return (bilinearPoint(q, std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0)) - p).norm() <= eps;
 }
 
+// One boundary quad ready for "does this point lie on it": its corners, bounding box and
+// tolerance (a millionth of its longest edge). Shared by the whole-mesh search and the
+// one-face test so both decide alike.
+struct QuadProbe {
+  std::array<VertexId, 4> ids;
+  std::array<Vec3, 4> q;
+  Vec3 lo, hi;
+  double eps = 0;
+
+  QuadProbe(const Mesh& mesh, FaceRef face) : ids(mesh.faceVertices(face)) {
+    double size = 0;
+    for (int k = 0; k < 4; ++k) q[k] = mesh.position(ids[k]);
+    for (int k = 0; k < 4; ++k) size = std::max(size, (q[k] - q[(k + 1) % 4]).norm());
+    eps = 1e-6 * size;
+    lo = q[0], hi = q[0];
+    for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  bool isCorner(VertexId v) const { return v == ids[0] || v == ids[1] || v == ids[2] || v == ids[3]; }
+  bool holds(const Vec3& p) const {
+    if ((p.array() < lo.array() - eps).any() || (p.array() > hi.array() + eps).any()) return false;
+    return onBilinearQuad(q, p, eps);
+  }
+};
+
 }  // namespace
 
 std::vector<VertexId> verticesHangingOn(const Mesh& mesh, FaceRef face) {
-  const auto ids = mesh.faceVertices(face);
-  std::array<Vec3, 4> q;
-  double size = 0;
-  for (int k = 0; k < 4; ++k) q[k] = mesh.position(ids[k]);
-  for (int k = 0; k < 4; ++k) size = std::max(size, (q[k] - q[(k + 1) % 4]).norm());
-  const double eps = 1e-6 * size;  // as findHangingVertices
-  Vec3 lo = q[0], hi = q[0];
-  for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const QuadProbe probe(mesh, face);
   std::vector<VertexId> out;
-  for (VertexId corner : ids)
+  for (VertexId corner : probe.ids)
     mesh.forEachCorner(corner, [&](HexId h, int) {
       if (h == face.hex) return;
-      for (VertexId v : mesh.vertices(h)) {
-        if (v == ids[0] || v == ids[1] || v == ids[2] || v == ids[3]) continue;
-        const Vec3& p = mesh.position(v);
-        if ((p.array() < lo.array() - eps).any() || (p.array() > hi.array() + eps).any()) continue;
-        if (onBilinearQuad(q, p, eps) && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
-      }
+      for (VertexId v : mesh.vertices(h))
+        if (!probe.isCorner(v) && probe.holds(mesh.position(v)) && std::find(out.begin(), out.end(), v) == out.end())
+          out.push_back(v);
     });
   std::sort(out.begin(), out.end());
   return out;
@@ -112,25 +126,16 @@ std::vector<VertexId> findHangingVertices(const Mesh& mesh) {
 
   std::vector<std::uint8_t> hanging(mesh.vertexCount(), 0);
   for (FaceRef f : faces) {
-    const auto ids = mesh.faceVertices(f);
-    std::array<Vec3, 4> q;
-    double size = 0;
-    for (int k = 0; k < 4; ++k) q[k] = mesh.position(ids[k]);
-    for (int k = 0; k < 4; ++k) size = std::max(size, (q[k] - q[(k + 1) % 4]).norm());
-    const double eps = 1e-6 * size;
-    Vec3 lo = q[0], hi = q[0];
-    for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const CellKey a = keyOf(lo - Vec3::Constant(eps)), b = keyOf(hi + Vec3::Constant(eps));
+    const QuadProbe probe(mesh, f);
+    const CellKey a = keyOf(probe.lo - Vec3::Constant(probe.eps)), b = keyOf(probe.hi + Vec3::Constant(probe.eps));
     for (std::int64_t x = a.x; x <= b.x; ++x)
       for (std::int64_t y = a.y; y <= b.y; ++y) {
         // Cells with the same (x, y) are contiguous in z: one range per column.
         auto it = std::lower_bound(grid.begin(), grid.end(), std::pair<CellKey, VertexId>{{x, y, a.z}, 0});
         for (; it != grid.end() && it->first.x == x && it->first.y == y && it->first.z <= b.z; ++it) {
           const VertexId v = it->second;
-          if (hanging[v] || v == ids[0] || v == ids[1] || v == ids[2] || v == ids[3]) continue;
-          const Vec3& p = mesh.position(v);
-          if ((p.array() < lo.array() - eps).any() || (p.array() > hi.array() + eps).any()) continue;
-          if (onBilinearQuad(q, p, eps)) hanging[v] = 1;
+          if (hanging[v] || probe.isCorner(v)) continue;
+          if (probe.holds(mesh.position(v))) hanging[v] = 1;
         }
       }
   }

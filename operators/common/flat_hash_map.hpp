@@ -5,10 +5,20 @@
 // functor; a key equal to `empty` must never be inserted.
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
 namespace hexforge::operators {
+
+// For integer keys (ids, packed faces): Fibonacci hashing, the high bits folded down so
+// the power-of-two mask sees them.
+struct IdHash {
+  std::size_t operator()(std::uint64_t k) const {
+    const std::uint64_t h = k * 0x9E3779B97F4A7C15ull;
+    return std::size_t(h ^ (h >> 29));
+  }
+};
 
 template <class Key, class Value, class Hash>
 class FlatHashMap {

@@ -5,6 +5,7 @@
 
 #include "common/flat_hash_map.hpp"
 #include "common/labels.hpp"
+#include "common/refine_hexes.hpp"
 #include "conform/transition_plan.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/statistics.hpp"
@@ -18,10 +19,7 @@ void checkNothingHangs(const Mesh& mesh, const RefinedRegion& region, const std:
   // are all paired when the plan was right; open ones are boundary, or a configuration no
   // template conforms, such as a refinement across an earlier face refinement — nor on the
   // open faces of the hexes around those (a new point of such a face hangs on them).
-  struct FaceHash {
-    std::size_t operator()(std::uint32_t k) const { return std::size_t(k * 0x9E3779B97F4A7C15ull >> 13); }
-  };
-  FlatHashMap<std::uint32_t, bool, FaceHash> checked{kNone};
+  FlatHashMap<std::uint32_t, bool, IdHash> checked{kNone};
   const auto check = [&](FaceRef face) {
     const std::uint32_t packed = kernel::packFace(face.hex, face.face);
     if (checked.find(packed)) return;
@@ -49,9 +47,7 @@ void checkNothingHangs(const Mesh& mesh, const RefinedRegion& region, const std:
   // ...and no hex around the refined region with anything left to do.
   std::vector<HexId> around;
   for (const auto& p : region.parents()) region.sharersOf(p.hex, around);
-  std::sort(around.begin(), around.end());
-  around.erase(std::unique(around.begin(), around.end()), around.end());
-  for (HexId h : around)
+  for (HexId h : sortedUnique(std::move(around)))
     if (planHex(mesh, region, h).action != Action::None)
       throw std::logic_error("make-conforming: hex " + std::to_string(h) + " still next to a refinement after the pass");
 }

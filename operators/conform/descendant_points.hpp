@@ -25,13 +25,10 @@ class DescendantPoints {
  private:
   void add(std::uint32_t parent, int local, bool edge);  // each (parent, face|edge) once
 
-  struct KeyHash {
-    std::size_t operator()(std::uint64_t k) const { return std::size_t((k * 0x9E3779B97F4A7C15ull) >> 11); }
-  };
   const kernel::Mesh& mesh_;
   const RefinedRegion& region_;
   PointIndex points_;
-  FlatHashMap<std::uint64_t, bool, KeyHash> done_{~0ull};
+  FlatHashMap<std::uint64_t, bool, IdHash> done_{~0ull};
   std::vector<Relation> relations_;
 };
 

@@ -41,11 +41,6 @@ const HexRotation& rotationTakingEdge(int a, int b) {
 // Hexes to decide (again), collected with repeats and made ascending and distinct once.
 using HexList = std::vector<HexId>;
 
-void makeDistinct(HexList& hexes) {
-  std::sort(hexes.begin(), hexes.end());
-  hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
-}
-
 }  // namespace
 
 const OperatorDeclaration& MakeConforming::declaration() const {
@@ -81,7 +76,7 @@ OperatorResult MakeConforming::run(const OperatorInput& input, Transaction& tx) 
   for (int round = 0;; ++round) {
     input.progress.checkpoint();
     input.progress.report(std::min(0.9, 0.1 * round), "deciding transitions");
-    makeDistinct(affected);
+    affected = sortedUnique(std::move(affected));
     for (HexId h : affected) {
       if (!mesh.isLive(h)) {
         plans.erase(h);

@@ -73,9 +73,6 @@ class RefinedRegion {
   static FaceKey faceKey(const kernel::HexVertices& hv, int f);
   static EdgeKey edgeKey(kernel::VertexId a, kernel::VertexId b);
 
-  struct IdHash {
-    std::size_t operator()(std::uint64_t k) const { return std::size_t((k * 0x9E3779B97F4A7C15ull) >> 17); }
-  };
   struct EdgeLink {
     Relation relation;
     std::uint32_t next;  // kNone ends the chain

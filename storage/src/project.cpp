@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <system_error>
 
+#include "hexforge/kernel/journal.hpp"
 #include "head_move_kinds.hpp"
 #include "project_load.hpp"
 #include "project_open.hpp"
@@ -158,6 +159,8 @@ void Project::saveAs(const fs::path& target) const {
 void Project::setBookmark(EventId event, const std::string& name) {
   if (!document_->history().contains(event))
     throw ProjectError(path_.string(), 0, "cannot bookmark event " + std::to_string(event) + ": no such event");
+  if (!name.empty())
+    if (const auto problem = kernel::bookmarkNameProblem(name)) throw ProjectError(path_.string(), 0, *problem);
   project_open::guarded(path_, [&] {
     sql::Statement s(connection_->db.get(), name.empty() ? "DELETE FROM bookmarks WHERE event = ?1"
                                                          : "INSERT OR REPLACE INTO bookmarks(event, name) VALUES(?1, ?2)");

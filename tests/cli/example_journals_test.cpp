@@ -14,10 +14,11 @@
 namespace {
 
 struct Expected {
-  std::optional<int> hexes, vertices;  // nullopt: not known yet (see needsOperator)
+  std::optional<int> hexes, vertices;
   int genus, components, cavities, hanging, boundaryFaces;  // boundaryFaces -1: not known yet
   std::optional<std::vector<int>> edgeValences;
-  const char* needsOperator = nullptr;  // skipped until this operator is registered
+  // Extrude, refine and remove on the cube's lattice keep perfect hexes; transitions do not.
+  double sjMinAbove = 0.99;
 };
 
 const std::map<std::string, Expected>& expected() {
@@ -28,18 +29,12 @@ const std::map<std::string, Expected>& expected() {
       {"components.hexj", {12, 64, -3, 4, 0, 0, 56, {{1, 2}}}},     // four boxes: chi 4
       {"valence3-corner.hexj", {3, 16, 0, 1, 0, 0, 14, {{1, 2, 3}}}},
       // 27 refined + 3 face (13) + 3 edge (5) transitions + the far corner child.
-      {"refine-conform.hexj", {82, 125, 0, 1, 0, 0, 66, {{1, 2, 3, 4, 5}}, "core.make-conforming"}},
+      {"refine-conform.hexj", {82, 125, 0, 1, 0, 0, 66, {{1, 2, 3, 4, 5}}, 0.49}},  // min SJ 0.5
   };
   return table;
 }
 
 fs::path journals() { return HEXFORGE_EXAMPLE_JOURNALS_DIR; }
-
-bool hasOperator(const std::string& id) {
-  for (const auto& op : nlohmann::json::parse(hexforge("ops --json").out))
-    if (op["id"] == id) return true;
-  return false;
-}
 
 TEST(ExampleJournals, EveryJournalHasExpectedStatistics) {
   std::size_t found = 0;
@@ -56,8 +51,6 @@ class ExampleJournal : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExampleJournal, RunsAndMeetsItsStatistics) {
   const Expected& want = expected().at(GetParam());
-  if (want.needsOperator && !hasOperator(want.needsOperator))
-    GTEST_SKIP() << GetParam() << " needs " << want.needsOperator << ", which is not available yet";
   const CommandResult r = hexforge("run '" + (journals() / GetParam()).string() + "' --stats --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto s = nlohmann::json::parse(r.out)["statistics"];
@@ -79,9 +72,7 @@ TEST_P(ExampleJournal, RunsAndMeetsItsStatistics) {
   }
   EXPECT_EQ(s["inverted_hexes"], 0);
   EXPECT_EQ(s["nonmanifold_faces"], 0);
-  if (!want.needsOperator) {  // extrude, refine and remove on the cube's lattice keep perfect hexes
-    EXPECT_GT(s["sj"]["min"].get<double>(), 0.99);
-  }
+  EXPECT_GT(s["sj"]["min"].get<double>(), want.sjMinAbove);
 }
 
 std::vector<std::string> names() {

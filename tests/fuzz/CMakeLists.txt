@@ -43,7 +43,7 @@ add_test(NAME delta_fuzzer_corpus
 add_executable(journal_fuzzer journal_fuzzer.cpp)
 target_compile_options(journal_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
 target_link_options(journal_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_libraries(journal_fuzzer PRIVATE hexforge_kernel hexforge_ops_refine hexforge_ops_topology)
+target_link_libraries(journal_fuzzer PRIVATE hexforge_kernel hexforge_ops_core)
 if(HEXFORGE_SANITIZE)
   target_compile_options(hexforge_kernel PRIVATE -fsanitize=fuzzer-no-link)  # coverage, see above
 endif()

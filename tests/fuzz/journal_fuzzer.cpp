@@ -11,6 +11,7 @@
 
 #include "hexforge/kernel/journal.hpp"
 #include "hexforge/kernel/registry.hpp"
+#include "core/core_operators.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
 
@@ -22,8 +23,7 @@ const Registry& coreRegistry() {
   static const Registry r = [] {
     Registry reg;
     reg.beginPlugin("core", "fuzz");
-    hexforge::operators::registerRefineOperators(reg);
-    hexforge::operators::registerTopologyOperators(reg);
+    hexforge::operators::registerCoreOperators(reg);
     reg.commitPlugin();
     return reg;
   }();

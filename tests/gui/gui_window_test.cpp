@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+
+#include <unistd.h>
 #include <memory>
 
 #include <QAction>
@@ -238,7 +240,8 @@ TEST_F(GuiTest, ExportedJournalReplaysToTheSameMesh) {
   hoverCentre();
   key(Qt::Key_H);
   ASSERT_EQ(hexes(), 1u + 27);
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "gui_export_journal_test.hexj";
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("gui_export_journal_test." + std::to_string(::getpid()) + ".hexj");
   std::filesystem::remove(path);
   QAction* exportJournal = window->action("file:export-journal");
   ASSERT_NE(exportJournal, nullptr);  // File → Export journal…

@@ -13,7 +13,7 @@ add_executable(operator_tests
   remove_test.cpp
   subdivide2_test.cpp
 )
-target_link_libraries(operator_tests PRIVATE hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform hexforge_storage hexforge_plugins
+target_link_libraries(operator_tests PRIVATE hexforge_ops_core hexforge_storage hexforge_plugins
                       GTest::gtest_main)
 target_include_directories(operator_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(operator_tests PRIVATE

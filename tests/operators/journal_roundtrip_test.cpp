@@ -11,6 +11,7 @@
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/registry.hpp"
 #include "operator_test_support.hpp"
+#include "core/core_operators.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
 
@@ -21,8 +22,7 @@ const Registry& coreRegistry() {
   static const Registry r = [] {
     Registry reg;
     reg.beginPlugin("core", "test");
-    registerRefineOperators(reg);
-    registerTopologyOperators(reg);
+    registerCoreOperators(reg);
     reg.commitPlugin();
     return reg;
   }();
@@ -67,6 +67,8 @@ Document randomHistory(unsigned seed) {
         doc.undo();
       } else if (pick == 10) {
         doc.checkout(EventId(std::uniform_int_distribution<std::size_t>(0, doc.history().size() - 1)(rng)));
+      } else if (pick == 11) {
+        doc.apply(op("make-conforming"), {}, {});  // refuses when nothing hangs
       }
     } catch (const KernelError&) {
       // Refused (e.g. an extrusion into existing hexes): the document is unchanged.

@@ -60,6 +60,8 @@ class Session : public QObject, public kernel::DocumentObserver {
   void saveProjectAs(const std::filesystem::path& path);
   void importMesh(const std::filesystem::path& path);  // a new unnamed project rooted at the mesh
   void exportMesh(const std::filesystem::path& path) const;
+  // Throws (a message for the user) while an operator runs on the worker.
+  void requireIdle(const char* what) const;
   // The journal of the root→head path (docs/journal.md), with the project's bookmarks.
   void exportJournal(const std::filesystem::path& path) const;
 

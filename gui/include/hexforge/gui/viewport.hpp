@@ -82,6 +82,7 @@ class Viewport : public QOpenGLWidget {
   bool through_ = false;
   int clipAxis_ = -1;
   double clipFraction_ = 0.5;
+  bool clipPending_ = false;
   // Mouse state.
   QPoint pressPos_, lastPos_;
   Qt::MouseButton pressButton_ = Qt::NoButton;

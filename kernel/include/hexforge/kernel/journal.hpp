@@ -72,6 +72,10 @@ std::string formatEventLine(const Event& event, const Registry& registry);
 // A path or name as one journal word (quoted when it has spaces, quotes, '#', …).
 std::string quoteJournalWord(const std::string& word);
 
+// Why `name` cannot name a state in a journal (a number would read as an event id; an
+// empty name), or nullopt when it can. Projects refuse such bookmarks too.
+std::optional<std::string> bookmarkNameProblem(std::string_view name);
+
 // The line that recreates a history's root: "import part.mesh" for a root imported from a
 // mesh (its label names the file), empty for the unit cube.
 std::string journalRootLine(const Event& root);

@@ -1,0 +1,14 @@
+#pragma once
+// Every built-in operator family in one registry call, for the programs that link the
+// operators instead of loading their plugin modules (tests, fuzzers, benchmarks): one
+// list, so a new family is not left out of one of them.
+
+#include "hexforge/kernel/registry.hpp"
+
+namespace hexforge::operators {
+
+// Registers core-refine, core-topology and core-conform into the plugin `registry` has
+// begun (Registry::beginPlugin).
+void registerCoreOperators(kernel::Registry& registry);
+
+}  // namespace hexforge::operators
