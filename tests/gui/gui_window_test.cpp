@@ -31,47 +31,17 @@
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
+#include "window_fixture.hpp"
 
 namespace hexforge::gui {
 namespace {
 
 using namespace hexforge::kernel;
 
-class GuiTest : public ::testing::Test {
+class GuiTest : public WindowFixture {
  protected:
-  void SetUp() override {
-    session = std::make_unique<Session>();
-    window = std::make_unique<MainWindow>(*session);
-    window->resize(1000, 700);
-    window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-    window->activateWindow();
-    window->viewport()->setFocus();
-    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
-    viewport()->setStandardView("front");
-  }
-  void TearDown() override {
-    window.reset();
-    session.reset();
-  }
-  Viewport* viewport() const { return window->viewport(); }
-  QPoint centre() const { return QPoint(viewport()->width() / 2, viewport()->height() / 2); }
-  void hoverCentre() {
-    // A real mouse move, as the user makes it (the viewport tracks the mouse); first
-    // elsewhere, since Qt drops a move to where the pointer already is.
-    QTest::mouseMove(viewport(), centre() + QPoint(7, 5));
-    QCoreApplication::processEvents();
-    QTest::mouseMove(viewport(), centre());
-    QCoreApplication::processEvents();
-  }
-  void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) {
-    QTest::keyClick(viewport(), Qt::Key(k), m);
-    QCoreApplication::processEvents();
-  }
+  GuiTest() : WindowFixture(QSize(1000, 700)) {}
   std::size_t hexes() const { return session->document().mesh().liveHexCount(); }
-
-  std::unique_ptr<Session> session;
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(GuiTest, StartsOnTheUnitCubeInAnUnnamedProjectWithTheCoreOperators) {

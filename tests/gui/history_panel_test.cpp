@@ -30,43 +30,17 @@
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "test_operators.hpp"
+#include "window_fixture.hpp"
 
 namespace hexforge::gui {
 namespace {
 
 using namespace hexforge::kernel;
 
-class HistoryPanelTest : public ::testing::Test {
+class HistoryPanelTest : public WindowFixture {
  protected:
-  void SetUp() override { start(); }
-  void start() {
-    session = std::make_unique<Session>();
-    window = std::make_unique<MainWindow>(*session);
-    window->resize(1200, 800);
-    window->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-    window->activateWindow();
-    window->viewport()->setFocus();
-    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
-    window->viewport()->setStandardView("front");
-  }
-  void TearDown() override { stop(); }
-  void stop() {
-    window.reset();
-    session.reset();
-  }
-  Viewport* viewport() const { return window->viewport(); }
+  HistoryPanelTest() : WindowFixture(QSize(1200, 800)) {}
   HistoryPanel* panel() const { return window->historyPanel(); }
-  void hoverCentre() {
-    const QPoint c(viewport()->width() / 2, viewport()->height() / 2);
-    QTest::mouseMove(viewport(), c + QPoint(7, 5));
-    QTest::mouseMove(viewport(), c);
-    QCoreApplication::processEvents();
-  }
-  void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) {
-    QTest::keyClick(viewport(), Qt::Key(k), m);
-    QCoreApplication::processEvents();
-  }
   void clickNode(EventId e) {
     const QRect r = panel()->nodeRect(e);
     ASSERT_FALSE(r.isEmpty()) << e;
@@ -103,8 +77,6 @@ class HistoryPanelTest : public ::testing::Test {
     return state3;
   }
 
-  std::unique_ptr<Session> session;
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(HistoryPanelTest, ClickingTheOldBranchLeafChecksOutThatState) {
