@@ -21,16 +21,7 @@ namespace {
 
 using namespace hexforge::kernel;
 
-const Registry& coreRegistry() {
-  static const Registry r = [] {
-    Registry reg;
-    reg.beginPlugin("core", "bench");
-    operators::registerCoreOperators(reg);
-    reg.commitPlugin();
-    return reg;
-  }();
-  return r;
-}
+const Registry& coreRegistry() { return hexforge::operators::coreRegistry("bench"); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

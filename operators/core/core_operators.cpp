@@ -1,5 +1,9 @@
 #include "core/core_operators.hpp"
 
+#include <map>
+#include <mutex>
+#include <string>
+
 #include "conform/conform_operators.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
@@ -10,6 +14,19 @@ void registerCoreOperators(kernel::Registry& registry) {
   registerRefineOperators(registry);
   registerTopologyOperators(registry);
   registerConformOperators(registry);
+}
+
+const kernel::Registry& coreRegistry(const char* version) {
+  static std::mutex mutex;
+  static std::map<std::string, kernel::Registry> registries;
+  const std::lock_guard lock(mutex);
+  auto [it, inserted] = registries.try_emplace(version);
+  if (inserted) {
+    it->second.beginPlugin("core", version);
+    registerCoreOperators(it->second);
+    it->second.commitPlugin();
+  }
+  return it->second;
 }
 
 }  // namespace hexforge::operators

@@ -11,4 +11,8 @@ namespace hexforge::operators {
 // begun (Registry::beginPlugin).
 void registerCoreOperators(kernel::Registry& registry);
 
+// A registry holding only the core families, as plugin "core@<version>" (`version` says
+// who registered them: "test", "fuzz", "bench"). Built once per version; never changes.
+const kernel::Registry& coreRegistry(const char* version);
+
 }  // namespace hexforge::operators

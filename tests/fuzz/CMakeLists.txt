@@ -18,10 +18,15 @@ else()
                   "are neither sanitized nor coverage-instrumented and the fuzzers run blind")
 endif()
 
-add_executable(medit_fuzzer medit_fuzzer.cpp)
-target_compile_options(medit_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_options(medit_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_libraries(medit_fuzzer PRIVATE hexforge_storage)
+# A libFuzzer target linking the given libraries.
+function(hexforge_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${HEXFORGE_FUZZ_FLAGS})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+endfunction()
+
+hexforge_add_fuzzer(medit_fuzzer hexforge_storage)
 
 # Replays the seed corpus once (no fuzzing), so a fuzz build's ctest catches regressions.
 # Run the fuzzer itself by hand, e.g.
@@ -31,19 +36,13 @@ add_test(NAME medit_fuzzer_corpus
 
 # The project BLOB decoders (delta, id list, mesh and DAG checkpoints), e.g.
 #   delta_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/delta
-add_executable(delta_fuzzer delta_fuzzer.cpp)
-target_compile_options(delta_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_options(delta_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_libraries(delta_fuzzer PRIVATE hexforge_storage)
+hexforge_add_fuzzer(delta_fuzzer hexforge_storage)
 add_test(NAME delta_fuzzer_corpus
          COMMAND delta_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/delta)
 
 # The journal parser, with the core operators' declarations, e.g.
 #   journal_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/journal
-add_executable(journal_fuzzer journal_fuzzer.cpp)
-target_compile_options(journal_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_options(journal_fuzzer PRIVATE ${HEXFORGE_FUZZ_FLAGS})
-target_link_libraries(journal_fuzzer PRIVATE hexforge_kernel hexforge_ops_core)
+hexforge_add_fuzzer(journal_fuzzer hexforge_kernel hexforge_ops_core)
 if(HEXFORGE_SANITIZE)
   target_compile_options(hexforge_kernel PRIVATE -fsanitize=fuzzer-no-link)  # coverage, see above
 endif()

@@ -19,16 +19,7 @@ namespace {
 
 using namespace hexforge::kernel;
 
-const Registry& coreRegistry() {
-  static const Registry r = [] {
-    Registry reg;
-    reg.beginPlugin("core", "fuzz");
-    hexforge::operators::registerCoreOperators(reg);
-    reg.commitPlugin();
-    return reg;
-  }();
-  return r;
-}
+const Registry& coreRegistry() { return hexforge::operators::coreRegistry("fuzz"); }
 
 [[noreturn]] void fail(const char* what, const std::string& line) {
   std::fprintf(stderr, "%s: '%s'\n", what, line.c_str());

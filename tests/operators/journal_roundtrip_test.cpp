@@ -18,16 +18,7 @@
 namespace hexforge::operators::test {
 namespace {
 
-const Registry& coreRegistry() {
-  static const Registry r = [] {
-    Registry reg;
-    reg.beginPlugin("core", "test");
-    registerCoreOperators(reg);
-    reg.commitPlugin();
-    return reg;
-  }();
-  return r;
-}
+const Registry& coreRegistry() { return hexforge::operators::coreRegistry("test"); }
 
 const Operator& op(const char* id) { return *coreRegistry().find(id); }
 

@@ -61,6 +61,20 @@ std::string conformAndCheck(Document& doc) {
   return result.label;
 }
 
+// Make-conforming refuses with a message containing `reason`; mesh and history unchanged.
+void expectRefusal(Document& doc, const std::string& reason) {
+  const Mesh before = doc.mesh();
+  const std::size_t events = doc.history().size();
+  try {
+    doc.apply(kMakeConforming, {}, {}, kChecked);
+    ADD_FAILURE() << "expected a refusal: " << reason;
+  } catch (const KernelError& e) {
+    EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(doc.mesh() == before);
+  EXPECT_EQ(doc.history().size(), events);
+}
+
 std::vector<HexId> liveHexesWhere(const Mesh& m, const std::function<bool(const Vec3&)>& centroidTest) {
   std::vector<HexId> out;
   for (HexId h = 0; h < m.hexCount(); ++h) {
@@ -160,17 +174,7 @@ TEST(MakeConformingFaceRefine, AFaceRefinedNeighbourAndAnotherRefinementIsRefuse
   Document doc(makeGrid(3, 1, 1));
   applyChecked(doc, kFaceRefine, {}, faces({{0, 3}}));
   applyChecked(doc, kRefine3, {}, hexes({2}));  // hex 1 now faces both
-  const Mesh before = doc.mesh();
-  const std::size_t events = doc.history().size();
-  try {
-    doc.apply(kMakeConforming, {}, {}, kChecked);
-    FAIL() << "expected a refusal";
-  } catch (const KernelError& e) {
-    EXPECT_NE(std::string(e.what()).find("hex 1 faces a face-refined hex across face 1:"), std::string::npos)
-        << e.what();
-  }
-  EXPECT_TRUE(doc.mesh() == before);
-  EXPECT_EQ(doc.history().size(), events);
+  expectRefusal(doc, "hex 1 faces a face-refined hex across face 1:");
 }
 
 TEST(MakeConformingFaceRefine, ARefinementAcrossAFaceRefinedFaceIsRefusedNotLeftHanging) {
@@ -180,30 +184,12 @@ TEST(MakeConformingFaceRefine, ARefinementAcrossAFaceRefinedFaceIsRefusedNotLeft
   Document doc(makeGrid(2, 1, 1));
   applyChecked(doc, kFaceRefine, {}, faces({{0, 3}}));
   applyChecked(doc, kRefine3, {}, hexes({1}));
-  const Mesh before = doc.mesh();
-  try {
-    doc.apply(kMakeConforming, {}, {}, kChecked);
-    FAIL() << "expected a refusal";
-  } catch (const KernelError& e) {
-    EXPECT_NE(std::string(e.what()).find("no template conforms it"), std::string::npos) << e.what();
-  }
-  EXPECT_TRUE(doc.mesh() == before);
+  expectRefusal(doc, "no template conforms it");
 }
 
 TEST(MakeConformingIdempotence, OnAConformingMeshItChangesNothingAndSaysSo) {
   Document doc(makeGrid(2, 2, 2));
-  const auto expectNothingToDo = [&] {
-    const Mesh before = doc.mesh();
-    const std::size_t events = doc.history().size();
-    try {
-      doc.apply(kMakeConforming, {}, {}, kChecked);
-      FAIL() << "expected 'nothing to do'";
-    } catch (const KernelError& e) {
-      EXPECT_NE(std::string(e.what()).find("nothing to do"), std::string::npos) << e.what();
-    }
-    EXPECT_TRUE(doc.mesh() == before);
-    EXPECT_EQ(doc.history().size(), events);
-  };
+  const auto expectNothingToDo = [&] { expectRefusal(doc, "nothing to do"); };
   expectNothingToDo();
   applyChecked(doc, kRefine3, {}, hexes({0}));
   conformAndCheck(doc);
