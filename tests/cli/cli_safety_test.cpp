@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -144,6 +149,28 @@ TEST(CliSafety, MissingFoldersAreNamed) {
   CommandResult r = hexforge("new /nonexistent-hexforge-folder/x.hexf");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("the folder /nonexistent-hexforge-folder does not exist"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliSafety, RunOnAFullDiskPublishesNothingAndLeavesNoSideFiles) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs (CI runs as root)";
+  TempDir dir;
+  const fs::path mount = dir / "small";
+  fs::create_directories(mount);
+  if (std::system(("mount -t tmpfs -o size=600k tmpfs " + q(mount)).c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here";
+  const fs::path journal = dir / "big.hexj", out = mount / "out.hexf";
+  writeFile(journal, "refine3\nrefine3\nrefine3\nrefine3\n");  // 531,441 hexes: far more than 600 KB
+  const CommandResult r = hexforge("run " + q(journal) + " -o " + q(out));
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(mount)) left.push_back(e.path().filename().string());
+  std::system(("umount " + q(mount)).c_str());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("full"), std::string::npos) << r.err;
+  EXPECT_TRUE(left.empty()) << left.front();
 }
 
 }  // namespace

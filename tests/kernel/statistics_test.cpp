@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "hexforge/kernel/grid.hpp"
 #include "hexforge/kernel/invariants.hpp"
 #include "hexforge/kernel/statistics.hpp"
@@ -145,3 +147,16 @@ TEST(Statistics, InvertedHexesAreCounted) {
   EXPECT_EQ(s.invertedHexes, 1u);
   EXPECT_LT(s.sjMin, 0);
 }
+
+namespace {
+
+TEST(Statistics, CoordinatesNearOverflowMakeDegenerateHexesNotNonsense) {
+  HexSoup soup = makeGrid(2, 1, 1);
+  for (Vec3& p : soup.points) p *= 1e308;  // differences overflow: no finite Jacobian
+  const auto s = computeStatistics(Mesh::fromSoup(soup, BuildPolicy::Lenient));
+  EXPECT_EQ(s.degenerateHexes, 2u);
+  EXPECT_TRUE(std::isnan(s.sjMin));
+  EXPECT_EQ(s.hangingVertices, 0u);
+}
+
+}  // namespace
