@@ -41,10 +41,9 @@ nlohmann::json statisticsJson(const kernel::MeshStatistics& s) {
 
 std::string statisticsTable(const kernel::MeshStatistics& s) {
   std::string out;
-  auto row = [&out](const char* label, const std::string& value) {
-    char line[160];
-    std::snprintf(line, sizeof line, "  %-22s %s\n", label, value.c_str());
-    out += line;
+  // No fixed-size line buffer: a long value (the reason the genus is undefined) is kept whole.
+  auto row = [&out](const std::string& label, const std::string& value) {
+    out += "  " + label + std::string(label.size() < 22 ? 22 - label.size() : 0, ' ') + " " + value + "\n";
   };
   auto num = [](auto v) { return std::to_string(v); };
   std::string valences;

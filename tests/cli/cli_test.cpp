@@ -202,3 +202,19 @@ TEST(CliList, BoundaryFacesAreWhatExtrudeAcceptsInterfaceFacesAreListedApart) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(hexforge("list '" + project + "' faces --boundary --interface").exitCode, 2);
 }
+
+TEST(Cli, StatsTableSaysWhyTheGenusIsUndefinedInFull) {
+  // An octant refined 3×3×3: 3 interface faces of 12 hanging points each, 6 shared.
+  // The reason is longer than a terminal line; it used to be cut at 160 bytes together
+  // with its newline, so the next row ran into it.
+  TempDir dir;
+  const std::string project = (dir / "p.hexf").string(), mesh = (dir / "p.mesh").string();
+  ASSERT_EQ(hexforge("new '" + project + "'").exitCode, 0);
+  ASSERT_EQ(hexforge("apply '" + project + "' subdivide2").exitCode, 0);
+  ASSERT_EQ(hexforge("apply '" + project + "' refine3 hexes=1").exitCode, 0);
+  ASSERT_EQ(hexforge("export '" + project + "' '" + mesh + "'").exitCode, 0);
+  const CommandResult r = hexforge("stats '" + mesh + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("undefined: 30 hanging vertices"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(make it conforming first)\n  blocks (#B)"), std::string::npos) << r.out;
+}
