@@ -20,13 +20,18 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/history_panel.hpp
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
+  include/hexforge/gui/recent_sessions.hpp
   include/hexforge/gui/session.hpp
+  include/hexforge/gui/start_dialog.hpp
   include/hexforge/gui/viewport.hpp
   src/main_window.cpp
   src/mesh_renderer.cpp
   src/offscreen_render.cpp
   src/operator_panel.cpp
   src/display_support.cpp
+  src/elided_label.hpp
+  src/recent_sessions.cpp
+  src/start_dialog.cpp
   src/history_panel.cpp
   src/run_gui.cpp
   src/session.cpp

@@ -25,6 +25,7 @@ namespace {
 
 constexpr int kLaneWidth = 14;
 constexpr int kMargin = 8;
+constexpr int kMinLabelWidth = 120;  // below this a label is elided no further: the panel scrolls
 
 // Green applied / red cancelled as in the paper, in two lightnesses so both read on a
 // light and on a dark base.
@@ -59,6 +60,9 @@ HistoryPanel::HistoryPanel(Session& session, QWidget* parent) : QAbstractScrollA
   setObjectName("history");
   viewport()->setMouseTracking(true);
   verticalScrollBar()->setSingleStep(rowHeight());
+  connect(verticalScrollBar(), &QScrollBar::valueChanged, this, [this] {
+    if (!scrolling_) followHead_ = false;
+  });
   connect(&session_, &Session::meshChanged, this, &HistoryPanel::refresh);
   connect(&session_, &Session::documentReplaced, this, &HistoryPanel::reload);
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
@@ -75,6 +79,7 @@ void HistoryPanel::reload() {
   layout_.reset();
   document_ = &session_.document();
   names_.clear();
+  followHead_ = true;
   if (const auto* project = session_.project())
     for (const auto& [e, name] : project->bookmarks()) names_[e] = QString::fromStdString(name);
   refresh();
@@ -89,31 +94,49 @@ void HistoryPanel::refresh() {
   const EventId oldHead = layout_.head();
   if (!layout_.sync(session_.document().history())) return;
   updateScrollBars();
-  if (layout_.head() != oldHead && layout_.head() != kNone) scrollToRow(layout_.displayRow(layout_.head()));
+  if (layout_.head() != oldHead && layout_.head() != kNone) {
+    followHead_ = true;
+    scrollToRow(layout_.displayRow(layout_.head()));
+  }
   viewport()->update();
 }
 
 void HistoryPanel::rememberQuality(EventId e, std::size_t hanging, double minSj) { layout_.rememberQuality(e, hanging, minSj); }
 
 void HistoryPanel::updateScrollBars() {
+  scrolling_ = true;  // a range that shrinks moves the value: not the user's doing
   const int h = rowHeight();
   verticalScrollBar()->setPageStep(viewport()->height());
   verticalScrollBar()->setRange(0, std::max(0, int(layout_.visibleRowCount()) * h - viewport()->height()));
-  // Lanes plus room for a label; long labels are clipped rather than measured per row.
-  const int width = kMargin + layout_.laneCount() * kLaneWidth + 360;
+  // Lanes plus a label's minimum room: labels are elided to the width there is, so only
+  // a wide tree of lanes scrolls sideways.
+  const int width = kMargin + layout_.laneCount() * kLaneWidth + kMinLabelWidth;
   horizontalScrollBar()->setPageStep(viewport()->width());
   horizontalScrollBar()->setRange(0, std::max(0, width - viewport()->width()));
+  scrolling_ = false;
 }
 
 void HistoryPanel::scrollToRow(std::size_t row) {
+  scrolling_ = true;
   const int h = rowHeight(), top = int(row) * h, v = verticalScrollBar()->value();
   if (top < v) verticalScrollBar()->setValue(top);
   else if (top + h > v + viewport()->height()) verticalScrollBar()->setValue(top + h - viewport()->height());
+  scrolling_ = false;
+}
+
+bool HistoryPanel::isRowInView(EventId e) const {
+  if (e >= layout_.size() || !layout_.isVisible(e)) return false;
+  const int top = int(layout_.displayRow(e)) * rowHeight() - verticalScrollBar()->value();
+  return top >= 0 && top + rowHeight() <= viewport()->height();
 }
 
 void HistoryPanel::resizeEvent(QResizeEvent* event) {
   QAbstractScrollArea::resizeEvent(event);
   updateScrollBars();
+  // A project opened before the dock reached its final size, or a window made smaller:
+  // head stays in view unless the user has scrolled elsewhere.
+  if (followHead_ && layout_.head() != kNone && layout_.head() < layout_.size())
+    scrollToRow(layout_.displayRow(layout_.head()));
 }
 
 QString HistoryPanel::rowText(EventId e) const {
@@ -124,16 +147,44 @@ QString HistoryPanel::rowText(EventId e) const {
   return text;
 }
 
-QRect HistoryPanel::badgeRect(EventId e, int rowTop) const {
+HistoryPanel::RowParts HistoryPanel::rowParts(EventId e, int rowTop) const {
+  // Right to left in priority: the badge (clickable) always fits, then the label gets the
+  // room it needs and the meta what is left; whatever does not fit is elided.
   const HistoryNode& n = layout_.node(e);
-  if (n.hiddenCount == 0) return {};
-  const QFontMetrics fm = fontMetrics();
+  QFont labelFont = font();
+  labelFont.setBold(n.status == NodeStatus::Applied);
+  const QFontMetrics fm = fontMetrics(), lm(labelFont);
+  RowParts parts;
+  parts.labelX = textX();
+  const int right = viewport()->width() - 4;
+  int badgeW = 0;
+  QString badge;
+  if (n.hiddenCount > 0) {
+    badge = QString("+%1").arg(n.hiddenCount);
+    badgeW = fm.horizontalAdvance(badge) + 10;
+  }
+  const int room = std::max(kMinLabelWidth, right - parts.labelX - (badgeW ? badgeW + 8 : 0));
+  const QString label = rowText(e);
   const QString meta = QString("  %1 · %2").arg(QString::fromStdString(n.operatorId),
                                                  QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("HH:mm:ss"));
-  const int x = textX() + fm.horizontalAdvance(rowText(e)) + fm.horizontalAdvance(meta) + 8;
-  const QString badge = QString("+%1").arg(n.hiddenCount);
-  return QRect(x, rowTop + 2, fm.horizontalAdvance(badge) + 10, rowHeight() - 4);
+  parts.label = lm.elidedText(label, Qt::ElideRight, room);
+  const int labelW = lm.horizontalAdvance(parts.label);
+  parts.metaX = parts.labelX + labelW;
+  const int metaRoom = room - labelW;
+  parts.meta = metaRoom > fm.horizontalAdvance("  …") ? fm.elidedText(meta, Qt::ElideRight, metaRoom) : QString();
+  if (badgeW) {
+    const int x = parts.metaX + fm.horizontalAdvance(parts.meta) + 8;
+    parts.badge = QRect(x, rowTop + 2, badgeW, rowHeight() - 4);
+  }
+  return parts;
 }
+
+std::pair<QString, QString> HistoryPanel::shownTexts(EventId e) const {
+  const RowParts parts = rowParts(e, 0);
+  return {parts.label, parts.meta};
+}
+
+QRect HistoryPanel::badgeRect(EventId e, int rowTop) const { return rowParts(e, rowTop).badge; }
 
 void HistoryPanel::paintEvent(QPaintEvent*) {
   QPainter p(viewport());
@@ -183,19 +234,16 @@ void HistoryPanel::paintEvent(QPaintEvent*) {
     const int r = e == layout_.head() ? 6 : 4;
     p.drawEllipse(QPoint(laneX(n.lane), y), r, r);
 
-    const QString text = rowText(e);
+    const RowParts parts = rowParts(e, top);
+    const int baseline = top + (h + fm.ascent() - fm.descent()) / 2;
     p.setFont(n.status == NodeStatus::Applied ? bold : font());
     p.setPen(n.status == NodeStatus::OtherBranch ? c.dimText : (n.status == NodeStatus::Undone ? col : c.text));
-    const int tx = textX();
-    p.drawText(QPoint(tx, top + (h + fm.ascent() - fm.descent()) / 2), text);
-    const int textW = QFontMetrics(p.font()).horizontalAdvance(text);
+    p.drawText(QPoint(parts.labelX, baseline), parts.label);
     p.setFont(font());
     p.setPen(c.dimText);
-    const QString meta = QString("  %1 · %2").arg(QString::fromStdString(n.operatorId),
-                                                   QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("HH:mm:ss"));
-    p.drawText(QPoint(tx + textW, top + (h + fm.ascent() - fm.descent()) / 2), meta);
+    p.drawText(QPoint(parts.metaX, baseline), parts.meta);
     if (n.hiddenCount > 0) {
-      const QRect badge = badgeRect(e, top);
+      const QRect badge = parts.badge;
       p.setPen(c.dimText);
       p.setBrush(Qt::NoBrush);
       p.drawRoundedRect(badge, 4, 4);
@@ -339,7 +387,8 @@ void HistoryPanel::collapseLongRuns() {
 
 QString HistoryPanel::toolTipFor(EventId e) const {
   const HistoryNode& n = layout_.node(e);
-  QString tip = QString("<b>#%1 %2</b><br>%3 · %4").arg(e).arg(rowText(e).toHtmlEscaped(),
+  // rowText already starts with the name and "#id": the id once, not twice.
+  QString tip = QString("<b>%1</b><br>%2 · %3").arg(rowText(e).toHtmlEscaped(),
                                                              QString::fromStdString(n.operatorId).toHtmlEscaped(),
                                                              QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("yyyy-MM-dd HH:mm:ss"));
   const char* status = n.status == NodeStatus::Applied ? "applied (on the head path)"

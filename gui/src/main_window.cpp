@@ -1,16 +1,19 @@
 #include "hexforge/gui/main_window.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFrame>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
@@ -28,9 +31,12 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "elided_label.hpp"
 #include "hexforge/gui/history_panel.hpp"
 #include "hexforge/gui/operator_panel.hpp"
+#include "hexforge/gui/recent_sessions.hpp"
 #include "hexforge/gui/session.hpp"
+#include "hexforge/gui/start_dialog.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
@@ -68,11 +74,30 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   buildDocks();
   buildMenus();
 
+  // Status bar: message | hover hint | counts. The message and the hint are elided to
+  // their room, so neither runs into the counts, which keep their full width.
   counts_ = new QLabel(this);
-  hint_ = new QLabel(this);
-  statusBar()->addWidget(hint_, 1);
+  counts_->setObjectName("status:counts");
+  hint_ = new ElidedLabel(this);
+  hint_->setObjectName("status:hint");
+  message_ = new ElidedLabel(this);
+  message_->setObjectName("status:message");
+  auto* separator = new QFrame(this);
+  separator->setFrameShape(QFrame::VLine);
+  separator->setFrameShadow(QFrame::Sunken);
+  statusBar()->addWidget(message_, 3);
+  statusBar()->addWidget(separator);
+  statusBar()->addWidget(hint_, 2);
   statusBar()->addPermanentWidget(counts_);
-  connect(viewport_, &Viewport::hintChanged, hint_, &QLabel::setText);
+  messageTimer_ = new QTimer(this);
+  messageTimer_->setSingleShot(true);
+  connect(messageTimer_, &QTimer::timeout, this, [this] { message_->setFullText(QString()); });
+  connect(viewport_, &Viewport::hintChanged, hint_, &ElidedLabel::setFullText);
+  dockTimer_ = new QTimer(this);
+  dockTimer_->setSingleShot(true);
+  dockTimer_->setInterval(0);
+  connect(dockTimer_, &QTimer::timeout, this, &MainWindow::restoreDockProportions);
+  connect(&session_, &Session::aboutToReplace, this, &MainWindow::recordSession);
 
   auto onMesh = [this] {
     refreshHistory();
@@ -91,7 +116,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   connect(&session_, &Session::busyChanged, this, &MainWindow::onBusy);
   connect(&session_, &Session::message, this, [this](const QString& text, bool error) {
     // Non-modal: an operator's refusal is a status message, the document is unchanged.
-    statusBar()->showMessage((error ? tr("Refused: ") : QString()) + text, error ? 8000 : 4000);
+    showStatus((error ? tr("Refused: ") : QString()) + text, error ? 8000 : 4000);
   });
   setWindowTitle(tr("Hexforge — unnamed project"));
   refreshHistory();
@@ -144,10 +169,10 @@ void MainWindow::runOperator(const std::string& id) {
                   .arg(QString::fromStdString(d.label)));
     return;
   }
-  const bool panelShowsIt = panel_->currentOperator() == op;
+  // The values its panel last showed this session (the defaults if it never did).
+  const Parameters params = panel_->parametersFor(*op);
   if (session_.activeOperator() != op) session_.setActiveOperator(op);
-  const Parameters params = panelShowsIt ? panel_->parameters() : Parameters{};
-  if (!panelShowsIt) panel_->setOperator(op);
+  if (panel_->currentOperator() != op) panel_->setOperator(op);
   session_.apply(*op, params);
 }
 
@@ -179,6 +204,7 @@ void MainWindow::buildDocks() {
   toolsDock->setObjectName("dock:tools");
   toolsDock->setWidget(toolsBox);
   addDockWidget(Qt::LeftDockWidgetArea, toolsDock);
+  toolsDock_ = toolsDock;
 
   inspector_ = new QLabel(this);
   inspector_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
@@ -211,9 +237,9 @@ void MainWindow::buildDocks() {
   historyDock->setObjectName("dock:history");
   historyDock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
+  rightDocks_ = {inspectorDock, statsDock, historyDock};
   // The viewport gets most of the width.
-  resizeDocks({toolsDock, inspectorDock}, {270, 250}, Qt::Horizontal);
-  resizeDocks({inspectorDock, statsDock, historyDock}, {200, 180, 300}, Qt::Vertical);
+  restoreDockProportions();
 }
 
 void MainWindow::buildMenus() {
@@ -241,7 +267,9 @@ void MainWindow::buildMenus() {
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
   recentMenu_->setObjectName("menu:recent");
-  add(file, "file:saveas", tr("Save project &as…"), QKeySequence::SaveAs, guarded([this] {
+  // Spelled out: QKeySequence::SaveAs is empty without a desktop's platform theme (plain
+  // X11, openbox), which left Ctrl+Shift+S unbound.
+  add(file, "file:saveas", tr("Save project &as…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), guarded([this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), {}, tr("Hexforge projects (*.hexf)"));
         if (p.isEmpty()) return;
         QString path = p.endsWith(".hexf") ? p : p + ".hexf";
@@ -255,7 +283,7 @@ void MainWindow::buildMenus() {
   // Every action is already on disk: Ctrl+S only says so (or names an unnamed project).
   add(file, "file:save", tr("&Save"), QKeySequence::Save, [this] {
     if (session_.unnamed()) action("file:saveas")->trigger();
-    else statusBar()->showMessage(tr("Saved: every action is written to the project as it happens"), 3000);
+    else showStatus(tr("Saved: every action is written to the project as it happens"), 3000);
   });
   file->addSeparator();
   add(file, "file:import", tr("&Import mesh…"), QKeySequence(), [this] {
@@ -270,16 +298,12 @@ void MainWindow::buildMenus() {
         const QString p = QFileDialog::getSaveFileName(this, tr("Export journal"), {}, tr("Hexforge journal (*.hexj)"));
         if (!p.isEmpty()) {
           session_.exportJournal(p.toStdString());
-          statusBar()->showMessage(tr("Wrote the journal of event %1 to %2").arg(session_.document().head()).arg(p), 5000);
+          showStatus(tr("Wrote the journal of event %1 to %2").arg(session_.document().head()).arg(p), 5000);
         }
       }));
-  add(file, "file:recover", tr("Recover unnamed project…"), QKeySequence(), [this] {
-    const QString dir = QString::fromStdString(Session::unnamedFolder().string());
-    const QString p = QFileDialog::getOpenFileName(this, tr("Recover unnamed project"), dir, tr("Hexforge projects (*.hexf)"));
-    if (!p.isEmpty()) openFile(p);
-  });
+  add(file, "file:recent-sessions", tr("Recent sessions / recover…"), QKeySequence(), [this] { showRecentSessions(); });
   file->addSeparator();
-  add(file, "file:quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+  add(file, "file:quit", tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), [this] { close(); });
   refreshRecentMenu();
 
   auto* edit = menuBar()->addMenu(tr("&Edit"));
@@ -313,6 +337,11 @@ void MainWindow::buildMenus() {
   sj->setCheckable(true);
   auto* dark = add(view, "view:dark", tr("&Dark theme"), QKeySequence(), [this](bool on) { setDarkTheme(on); });
   dark->setCheckable(true);
+  view->addSeparator();
+  // Keys for the clipping plane: they work under every window manager (Alt+drag is often
+  // the window manager's own gesture).
+  add(view, "view:clip-back", tr("Clip plane back"), QKeySequence(Qt::Key_BracketLeft), [this] { moveClip(-1); });
+  add(view, "view:clip-forward", tr("Clip plane forward"), QKeySequence(Qt::Key_BracketRight), [this] { moveClip(1); });
 
   // The clipping plane: an axis and a slider that drags the plane through the mesh.
   auto* bar = addToolBar(tr("Main"));
@@ -332,15 +361,24 @@ void MainWindow::buildMenus() {
   clipSlider_->setRange(0, 1000);
   clipSlider_->setValue(500);
   clipSlider_->setMaximumWidth(220);
-  auto applyClip = [this, axis] { viewport_->setClip(axis->currentIndex() - 1, clipSlider_->value() / 1000.0); };
+  clipValue_ = new QLabel(bar);
+  clipValue_->setObjectName("clip:value");
+  clipValue_->setMinimumWidth(clipValue_->fontMetrics().horizontalAdvance("x ≤ -0000.000 (100%)"));
+  auto applyClip = [this, axis] {
+    viewport_->setClip(axis->currentIndex() - 1, clipSlider_->value() / 1000.0);
+    refreshClipValue();
+  };
   connect(axis, &QComboBox::currentIndexChanged, this, applyClip);
   connect(clipSlider_, &QSlider::valueChanged, this, applyClip);
   bar->addWidget(axis);
   bar->addWidget(clipSlider_);
+  bar->addWidget(clipValue_);
   connect(viewport_, &Viewport::clipMoved, this, [this](double f) {
     const QSignalBlocker quiet(clipSlider_);
     clipSlider_->setValue(int(f * 1000 + 0.5));
+    refreshClipValue();
   });
+  refreshClipValue();
 
   auto* help = menuBar()->addMenu(tr("&Help"));
   add(help, "help:shortcuts", tr("&Shortcuts"), QKeySequence(Qt::Key_F1), [this] { showShortcuts(); });
@@ -349,20 +387,42 @@ void MainWindow::buildMenus() {
   });
 }
 
+std::vector<std::pair<QString, QString>> MainWindow::shortcutRows() const {
+  std::vector<std::pair<QString, QString>> rows;
+  std::vector<const QAction*> seen;
+  auto describe = [this](const QAction* a) {
+    QString text = a->text().remove('&');
+    const QString name = a->objectName();
+    if (name.startsWith("op:")) {
+      text += " (" + name.mid(3) + ")";
+      if (!session_.registry().find(name.mid(3).toStdString())) text += tr(" — not available");
+    }
+    return text;
+  };
+  auto take = [&](const QAction* a) {
+    if (a->shortcuts().isEmpty() || std::find(seen.begin(), seen.end(), a) != seen.end()) return;
+    seen.push_back(a);
+    QStringList keys;
+    for (const QKeySequence& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText);
+    rows.emplace_back(keys.join(" / "), describe(a));
+  };
+  std::function<void(const QMenu*)> walk = [&](const QMenu* menu) {
+    for (const QAction* a : menu->actions()) {
+      if (a->menu()) walk(a->menu());
+      else take(a);
+    }
+  };
+  for (const QAction* top : menuBar()->actions())
+    if (top->menu()) walk(top->menu());
+  for (const QAction* a : findChildren<QAction*>()) take(a);  // bound outside the menus
+  for (const auto& gesture : Viewport::gestures()) rows.push_back(gesture);
+  return rows;
+}
+
 void MainWindow::showShortcuts() {
   QString html = "<table>";
-  auto row = [&](const QString& key, const QString& what) { html += "<tr><td><b>" + key + "</b>&nbsp;&nbsp;</td><td>" + what + "</td></tr>"; };
-  for (const auto& [id, a] : operatorActions_)
-    if (!a->shortcut().isEmpty())
-      row(a->shortcut().toString(QKeySequence::NativeText), a->text() + " (" + QString::fromStdString(id) + ")" + (a->isEnabled() ? "" : tr(" — not available")));
-  for (const char* name : {"edit:undo", "edit:redo", "edit:redo-alt", "file:new", "file:open", "file:save", "file:saveas",
-                           "select:clear", "select:through", "view:fit", "view:ortho", "view:sj", "help:shortcuts"})
-    if (QAction* a = action(name)) row(a->shortcut().toString(QKeySequence::NativeText), a->text().remove('&'));
-  row(tr("Left drag"), tr("orbit"));
-  row(tr("Right / middle drag"), tr("pan"));
-  row(tr("Wheel"), tr("zoom to cursor"));
-  row(tr("Click / Ctrl+click"), tr("select / add or remove what the active operator works on"));
-  row(tr("Shift+drag"), tr("select vertices in a rectangle (Ctrl: add, Alt: subtract)"));
+  for (const auto& [keys, what] : shortcutRows())
+    html += "<tr><td><b>" + keys.toHtmlEscaped() + "</b>&nbsp;&nbsp;</td><td>" + what.toHtmlEscaped() + "</td></tr>";
   html += "</table>";
   auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Shortcuts"), html, QMessageBox::Close, this);
   box->setObjectName("shortcuts");
@@ -491,7 +551,105 @@ void MainWindow::onBusy(bool busy) {
   }
 }
 
-void MainWindow::showError(const QString& text) { statusBar()->showMessage(tr("Error: ") + text, 8000); }
+void MainWindow::showError(const QString& text) { showStatus(tr("Error: ") + text, 8000); }
+
+void MainWindow::showStatus(const QString& text, int milliseconds) {
+  message_->setFullText(text);
+  messageTimer_->start(milliseconds);
+}
+
+void MainWindow::showRecentSessions(bool atStart) {
+  const auto* project = session_.project();
+  auto sessions = listRecentSessions(8, project ? project->path() : std::filesystem::path());
+  if (atStart && sessions.empty()) return;
+  auto* dialog = new StartDialog(std::move(sessions), this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &StartDialog::openRequested, this, &MainWindow::openFile);
+  connect(dialog, &StartDialog::browseRequested, this, [this] {
+    const QString dir = QString::fromStdString(Session::unnamedFolder().string());
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open a project"), dir, tr("Hexforge projects (*.hexf)"));
+    if (!p.isEmpty()) openFile(p);
+  });
+  dialog->open();  // window-modal, without blocking: the window is usable behind it once closed
+}
+
+void MainWindow::recordSession() {
+  // An untouched cube is deleted as it closes; a busy document may not be read.
+  if (session_.busy() || session_.untouched() || !session_.project()) return;
+  const Document& d = session_.document();
+  // The whole mesh from the iso view, not the last frame: a close-up of one face says
+  // nothing about which model it was.
+  QImage thumbnail;
+  try {
+    thumbnail = renderThumbnail(session_.scene(), viewport_->style());
+  } catch (const std::exception&) {
+    // No OpenGL context to be had: the session is listed without a picture.
+  }
+  recordSessionSummary(session_.project()->path(), d.history(), std::int64_t(d.mesh().liveHexCount()), thumbnail);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  recordSession();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::moveClip(int steps) {
+  if (viewport_->clipAxis() < 0) {
+    showStatus(tr("The clipping plane is off: choose an axis (x, y or z) in the toolbar's Clip box"), 4000);
+    return;
+  }
+  clipSlider_->setValue(std::clamp(clipSlider_->value() + 50 * steps, 0, 1000));
+}
+
+void MainWindow::refreshClipValue() {
+  static const char* const axes[] = {"x", "y", "z"};
+  const int axis = viewport_->clipAxis();
+  clipValue_->setText(axis < 0 ? tr("off")
+                               : QString("%1 ≤ %2 (%3%)")
+                                     .arg(axes[axis])
+                                     .arg(viewport_->clipOffset(), 0, 'f', 3)
+                                     .arg(qRound(viewport_->clipFraction() * 100)));
+}
+
+void MainWindow::rememberDockProportions() {
+  const int w = std::max(width(), 1);
+  auto docked = [this](QDockWidget* d) { return d->isVisible() && !d->isFloating(); };
+  if (docked(toolsDock_)) toolsShare_ = double(toolsDock_->width()) / w;
+  if (docked(rightDocks_[0])) rightShare_ = double(rightDocks_[0]->width()) / w;
+  bool allDocked = true;
+  for (QDockWidget* d : rightDocks_) allDocked = allDocked && docked(d) && dockWidgetArea(d) == Qt::RightDockWidgetArea;
+  if (allDocked)
+    for (std::size_t i = 0; i < rightDocks_.size(); ++i) rightHeights_[i] = std::max(1, rightDocks_[i]->height());
+}
+
+void MainWindow::restoreDockProportions() {
+  const int w = width();
+  QList<QDockWidget*> horizontal;
+  QList<int> widths;
+  for (auto [dock, share] : {std::pair{toolsDock_, toolsShare_}, std::pair{rightDocks_[0], rightShare_}})
+    if (!dock->isFloating()) horizontal << dock, widths << std::max(1, int(share * w));
+  resizeDocks(horizontal, widths, Qt::Horizontal);
+  QList<QDockWidget*> vertical;
+  QList<int> heights;
+  for (std::size_t i = 0; i < rightDocks_.size(); ++i)
+    if (!rightDocks_[i]->isFloating() && dockWidgetArea(rightDocks_[i]) == Qt::RightDockWidgetArea)
+      vertical << rightDocks_[i], heights << int(rightHeights_[i] * 100);
+  // Relative sizes: Qt scales them to the room the area has.
+  if (vertical.size() == int(rightDocks_.size())) resizeDocks(vertical, heights, Qt::Vertical);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  dockTimer_->start();  // after the layout has settled at the new size
+}
+
+bool MainWindow::event(QEvent* event) {
+  // Dock separators are dragged on the main window itself: the end of such a drag is the
+  // user choosing new proportions (a window resize never sends one).
+  const bool result = QMainWindow::event(event);
+  if (event->type() == QEvent::MouseButtonRelease) rememberDockProportions();
+  return result;
+}
 
 void MainWindow::setDarkTheme(bool dark) {
   QApplication::setStyle(QStyleFactory::create("Fusion"));

@@ -28,6 +28,7 @@ OperatorPanel::OperatorPanel(Session& session, QWidget* parent) : QWidget(parent
   description_ = new QLabel(this);
   description_->setWordWrap(true);
   needs_ = new QLabel(this);
+  needs_->setObjectName("needs");
   needs_->setWordWrap(true);
   form_ = new QWidget(this);
   formLayout_ = new QFormLayout(form_);
@@ -48,8 +49,19 @@ OperatorPanel::OperatorPanel(Session& session, QWidget* parent) : QWidget(parent
 }
 
 void OperatorPanel::setOperator(const Operator* op) {
+  remember();
   op_ = op;
   rebuild();
+}
+
+void OperatorPanel::remember() {
+  if (op_ && !op_->declaration().parameters.empty()) remembered_[op_->declaration().id] = parameters();
+}
+
+Parameters OperatorPanel::parametersFor(const Operator& op) const {
+  if (&op == op_) return parameters();
+  auto it = remembered_.find(op.declaration().id);
+  return it == remembered_.end() ? Parameters{} : it->second;
 }
 
 void OperatorPanel::rebuild() {
@@ -66,7 +78,12 @@ void OperatorPanel::rebuild() {
   description_->setText(QString::fromStdString(d.description));
   // The defaults as the kernel completes them (an Int default of a Real parameter becomes
   // a double, …): reading the declaration's variant directly could throw inside a slot.
-  const Parameters defaults = completeParameters(d, {});
+  Parameters defaults = completeParameters(d, {});
+  // Values kept from earlier in the session (they came from these very widgets, so they
+  // have the declared types and ranges).
+  if (auto it = remembered_.find(d.id); it != remembered_.end())
+    for (const auto& [name, value] : it->second)
+      if (auto slot = defaults.find(name); slot != defaults.end() && slot->second.index() == value.index()) slot->second = value;
   for (const ParamDeclaration& p : d.parameters) {
     QWidget* w = nullptr;
     const double lo = p.min.value_or(-1e9), hi = p.max.value_or(1e9);
@@ -134,21 +151,27 @@ Parameters OperatorPanel::parameters() const {
 void OperatorPanel::refreshNeeds() {
   if (!op_) return;
   const OperatorDeclaration& d = op_->declaration();
-  const Selection s = session_.selectionFor(d);
-  const std::size_t n = s.hexes.size() + s.faces.size() + s.edges.size() + s.vertices.size();
+  auto count = [](const Selection& s) { return s.hexes.size() + s.faces.size() + s.edges.size() + s.vertices.size(); };
+  const std::size_t selected = count(session_.selectionFor(d, false));
+  // With nothing selected the operator takes what is under the cursor: say so, rather
+  // than calling the hovered element "selected".
+  const std::size_t n = selected > 0 ? selected : count(session_.selectionFor(d));
   QString text;
   if (d.accepts == kSelectNothing) text = tr("Works on the whole mesh.");
   else
-    text = tr("Needs: %1%2 — %3 selected")
+    text = tr("Needs: %1%2 — %3")
                .arg(QString::fromStdString(describeSelectionKinds(d.accepts)))
                .arg(d.selectionRequired ? "" : tr(" (optional)"))
-               .arg(n);
+               .arg(selected > 0 ? tr("%1 selected").arg(selected)
+                                 : n > 0 ? tr("nothing selected, %1 hovered").arg(n) : tr("nothing selected"));
   needs_->setText(text);
   apply_->setEnabled(!session_.busy() && (!d.selectionRequired || n > 0));
 }
 
 void OperatorPanel::applyClicked() {
-  if (op_) session_.apply(*op_, parameters());
+  if (!op_) return;
+  remember();
+  session_.apply(*op_, parameters());
 }
 
 }  // namespace hexforge::gui

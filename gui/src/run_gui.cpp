@@ -33,7 +33,10 @@ int runGui(int argc, char** argv, const std::string& file) {
   Session session;
   MainWindow window(session);
   window.show();
+  // A file named on the command line opens; otherwise the recent sessions are offered
+  // over the fresh unit cube (which is deleted on close if nothing was done with it).
   if (!file.empty()) window.openFile(QString::fromStdString(file));
+  else window.showRecentSessions(true);
   return app.exec();
 }
 

@@ -38,8 +38,21 @@ Session::Session(QObject* parent) : QObject(parent), host_(std::make_unique<plug
 Session::~Session() {
   waitForWorker();
   scene_.reset();
-  project_.reset();
+  closeProject();
   if (document_) document_->unsubscribe(this);
+}
+
+bool Session::untouched() const {
+  return unnamed_ && fromCube_ && document_ && document_->history().size() == 1 && project_ &&
+         project_->bookmarks().empty();
+}
+
+void Session::closeProject() {
+  const bool discard = untouched() && !unnamedPath_.empty();
+  project_.reset();  // closes the connection first: its WAL is folded in or left beside it
+  if (!discard) return;
+  std::error_code ignored;
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(unnamedPath_.string() + suffix, ignored);
 }
 
 std::filesystem::path Session::unnamedFolder() {
@@ -48,25 +61,26 @@ std::filesystem::path Session::unnamedFolder() {
   return std::filesystem::path(data.toStdString()) / "hexforge" / "unnamed";
 }
 
-std::unique_ptr<storage::Project> Session::createUnnamed(Document& document) {
+std::unique_ptr<storage::Project> Session::createUnnamed(Document& document, std::filesystem::path& path) {
   const auto folder = unnamedFolder();
   std::filesystem::create_directories(folder);
   // Time + pid: two windows never share a file, and sorting by name sorts by age.
-  const auto path = folder / ("unnamed-" + std::to_string(nowMs()) + "-" + std::to_string(::getpid()) + ".hexf");
-  auto project = storage::Project::create(path, document);
-  unnamedPath_ = path;
-  return project;
+  path = folder / ("unnamed-" + std::to_string(nowMs()) + "-" + std::to_string(::getpid()) + ".hexf");
+  return storage::Project::create(path, document);
 }
 
-void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storage::Project> project, bool unnamed) {
+void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storage::Project> project,
+                      std::filesystem::path unnamedPath, bool fromCube) {
   waitForWorker();
+  if (document_) emit aboutToReplace();
   scene_.reset();
-  project_.reset();
+  closeProject();
   if (document_) document_->unsubscribe(this);
   document_ = std::move(document);
   project_ = std::move(project);
-  unnamed_ = unnamed;
-  if (!unnamed) unnamedPath_.clear();
+  unnamed_ = !unnamedPath.empty();
+  unnamedPath_ = std::move(unnamedPath);
+  fromCube_ = fromCube;
   document_->subscribe(this);
   scene_ = std::make_unique<Scene>(document_->mesh());
   selection_ = {};
@@ -78,8 +92,9 @@ void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storag
 
 void Session::newUnitCube() {
   auto document = std::make_unique<Document>(makeGrid(1, 1, 1), "Unit cube");
-  auto project = createUnnamed(*document);
-  replace(std::move(document), std::move(project), true);
+  std::filesystem::path path;
+  auto project = createUnnamed(*document, path);
+  replace(std::move(document), std::move(project), std::move(path), true);
 }
 
 void Session::openProject(const std::filesystem::path& path) {
@@ -88,7 +103,7 @@ void Session::openProject(const std::filesystem::path& path) {
   std::error_code ec;
   if (project_ && std::filesystem::equivalent(path, project_->path(), ec)) return;
   auto opened = storage::Project::open(path);
-  replace(std::move(opened.document), std::move(opened.project), false);
+  replace(std::move(opened.document), std::move(opened.project), {}, false);
 }
 
 void Session::requireIdle(const char* what) const {
@@ -122,8 +137,9 @@ void Session::saveProjectAs(const std::filesystem::path& path) {
 void Session::importMesh(const std::filesystem::path& path) {
   auto loaded = storage::loadMesh(path);
   auto document = std::make_unique<Document>(storage::compactSoup(loaded.mesh), "Import " + path.filename().string());
-  auto project = createUnnamed(*document);
-  replace(std::move(document), std::move(project), true);
+  std::filesystem::path unnamedPath;
+  auto project = createUnnamed(*document, unnamedPath);
+  replace(std::move(document), std::move(project), std::move(unnamedPath), false);
 }
 
 void Session::exportMesh(const std::filesystem::path& path) const {
@@ -195,7 +211,7 @@ void Session::setActiveOperator(const Operator* op) {
 
 // ---- editing ----------------------------------------------------------------------
 
-Selection Session::selectionFor(const OperatorDeclaration& d) const {
+Selection Session::selectionFor(const OperatorDeclaration& d, bool withHover) const {
   Selection s;
   if (d.accepts & kSelectHexes) {
     s.hexes = selection_.hexes;
@@ -207,7 +223,7 @@ Selection Session::selectionFor(const OperatorDeclaration& d) const {
   if (d.accepts & (kSelectFaces | kSelectBoundaryFaces)) s.faces = selection_.faces;
   if (d.accepts & kSelectEdges) s.edges = selection_.edges;
   if (d.accepts & kSelectVertices) s.vertices = selection_.vertices;
-  if (s.empty() && hover_ && d.accepts != kSelectNothing) {
+  if (withHover && s.empty() && hover_ && d.accepts != kSelectNothing) {
     switch (pickKindFor(d)) {
       case PickKind::Face: s.faces = {hover_->face}; break;
       case PickKind::Hex: s.hexes = {hover_->face.hex}; break;

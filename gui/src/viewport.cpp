@@ -65,6 +65,24 @@ void Viewport::setHangingVertices(std::vector<VertexId> vertices) {
   update();
 }
 
+const std::vector<std::pair<QString, QString>>& Viewport::gestures() {
+  static const std::vector<std::pair<QString, QString>> list = {
+      {tr("Left drag"), tr("orbit")},
+      {tr("Right / middle drag"), tr("pan")},
+      {tr("Wheel"), tr("zoom to the cursor")},
+      {tr("Click / Ctrl+click"), tr("select / add or remove what the active operator works on")},
+      {tr("Shift+drag"), tr("select vertices in a rectangle (Ctrl: add, Alt: subtract)")},
+      {tr("Drag the clip handle"), tr("move the clipping plane (the disc at the plane's top corner)")},
+      {tr("Alt+drag up/down"), tr("move the clipping plane (where the window manager leaves Alt+drag alone)")},
+  };
+  return list;
+}
+
+double Viewport::clipOffset() const {
+  if (clipAxis_ < 0) return 0;
+  return clipLo_[clipAxis_] + clipFraction_ * (clipHi_[clipAxis_] - clipLo_[clipAxis_]);
+}
+
 void Viewport::setClip(int axis, double fraction) {
   clipAxis_ = axis;
   clipFraction_ = fraction;
@@ -72,10 +90,9 @@ void Viewport::setClip(int axis, double fraction) {
   if (clipPending_) return;  // the worker owns the mesh: applied when it ends
   spatial::Clip clip;
   if (axis >= 0) {
-    Vec3 lo, hi;
-    session_.scene().bounds(lo, hi);
+    session_.scene().bounds(clipLo_, clipHi_);
     clip.axis = axis;
-    clip.offset = lo[axis] + fraction * (hi[axis] - lo[axis]);
+    clip.offset = clipOffset();
   }
   session_.scene().setClip(clip);
   session_.setHover(std::nullopt);
@@ -129,8 +146,9 @@ void Viewport::paintGL() {
   renderer_.sync(session_.scene().geometry());
   const auto& hover = session_.hover();
   renderer_.render(deviceCamera, style_, hover && !session_.busy() ? int(hover->slot) : -1, overlays());
-  if (style_.colorBySj || rubberBand_) {
+  if (style_.colorBySj || rubberBand_ || clipAxis_ >= 0) {
     QPainter painter(this);
+    if (clipAxis_ >= 0) drawClipPlane(painter);
     if (style_.colorBySj) drawLegend(painter);
     if (rubberBand_) {
       painter.setPen(QPen(QColor(30, 120, 255), 1, Qt::DashLine));
@@ -152,6 +170,72 @@ void Viewport::drawLegend(QPainter& p) {
   p.drawText(bar.left() - 28, bar.top() + 10, "1.0");
   p.drawText(bar.left() - 28, bar.bottom(), "0.0");
   p.drawText(bar.left() - 10, bar.bottom() + 16, "SJ");
+}
+
+std::vector<QPointF> Viewport::clipOutline() const {
+  std::vector<QPointF> out;
+  if (clipAxis_ < 0) return out;
+  Camera c = camera_;
+  c.setViewport(width(), height());
+  const int u = (clipAxis_ + 1) % 3, v = (clipAxis_ + 2) % 3;
+  for (int corner = 0; corner < 4; ++corner) {
+    Vec3 p;
+    p[clipAxis_] = clipOffset();
+    p[u] = (corner == 1 || corner == 2) ? clipHi_[u] : clipLo_[u];
+    p[v] = corner >= 2 ? clipHi_[v] : clipLo_[v];
+    const Vec3 s = c.project(p);
+    out.emplace_back(s.x(), s.y());
+  }
+  return out;
+}
+
+QPointF Viewport::clipSweep() const {
+  if (clipAxis_ < 0) return {};
+  Camera c = camera_;
+  c.setViewport(width(), height());
+  Vec3 centre = (clipLo_ + clipHi_) / 2, lo = centre, hi = centre;
+  lo[clipAxis_] = clipLo_[clipAxis_];
+  hi[clipAxis_] = clipHi_[clipAxis_];
+  const Vec3 a = c.project(lo), b = c.project(hi);
+  return {b.x() - a.x(), b.y() - a.y()};
+}
+
+std::optional<QPointF> Viewport::clipHandlePosition() const {
+  // Beyond the outline's top-most corner, away from its centre: on the plane's edge but
+  // off the mesh, so it never covers the cut the user wants to click on.
+  const auto outline = clipOutline();
+  if (outline.empty()) return std::nullopt;
+  QPointF centre;
+  for (const QPointF& p : outline) centre += p / 4;
+  const QPointF top = *std::min_element(outline.begin(), outline.end(),
+                                        [](const QPointF& a, const QPointF& b) { return a.y() < b.y(); });
+  QPointF out = top - centre;
+  const double length = std::hypot(out.x(), out.y());
+  out = length > 1 ? out / length : QPointF(0, -1);
+  return top + out * (kClipHandleRadius + 8);
+}
+
+void Viewport::drawClipPlane(QPainter& p) {
+  // The plane as the outline of the bounds' cross-section, and a disc beyond its top
+  // corner to drag it by, with a tick along the direction the plane moves.
+  const auto outline = clipOutline();
+  if (outline.empty()) return;
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(QPen(QColor(230, 120, 20, 200), 1.5, Qt::DashLine));
+  p.setBrush(QColor(230, 120, 20, 28));
+  p.drawPolygon(outline.data(), int(outline.size()));
+  const QPointF handle = *clipHandlePosition();
+  const QPointF sweep = clipSweep();
+  const double length = std::hypot(sweep.x(), sweep.y());
+  p.setPen(QPen(QColor(230, 120, 20), 2));
+  if (length > 1) p.drawLine(handle, handle + sweep * (24 / length));
+  p.setBrush(QColor(255, 170, 60));
+  p.drawEllipse(handle, kClipHandleRadius, kClipHandleRadius);
+}
+
+void Viewport::dragClipTo(double fraction) {
+  setClip(clipAxis_, std::clamp(fraction, 0.0, 1.0));
+  emit clipMoved(clipFraction_);
 }
 
 std::optional<spatial::SurfaceHit> Viewport::pickAt(QPointF pixel) const {
@@ -235,29 +319,51 @@ void Viewport::rectangleSelect(const QRect& rect, RectangleMode mode) {
   session_.setSelection(std::move(s));
 }
 
+namespace {
+bool nearHandle(const std::optional<QPointF>& handle, QPointF pos) {
+  return handle && std::hypot(handle->x() - pos.x(), handle->y() - pos.y()) <= Viewport::kClipHandleRadius + 4;
+}
+}  // namespace
+
 void Viewport::mousePressEvent(QMouseEvent* e) {
   pressPos_ = lastPos_ = e->position().toPoint();
   pressButton_ = e->button();
   pressModifiers_ = e->modifiers();
   dragged_ = false;
+  clipDrag_ = e->button() == Qt::LeftButton && e->modifiers() == Qt::NoModifier && !session_.busy() &&
+              nearHandle(clipHandlePosition(), e->position());
+  if (clipDrag_) {
+    clipPressFraction_ = clipFraction_;
+    clipPressSweep_ = clipSweep();
+  }
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   const QPoint pos = e->position().toPoint();
   if (e->buttons() == Qt::NoButton) {
     hoverAt(e->position());
+    if (nearHandle(clipHandlePosition(), e->position())) setCursor(Qt::SizeAllCursor);
+    else unsetCursor();
     return;
   }
   if ((pos - pressPos_).manhattanLength() > 3) dragged_ = true;
   const QPoint d = pos - lastPos_;
   lastPos_ = pos;
   if (!dragged_) return;
-  if (pressButton_ == Qt::LeftButton && (pressModifiers_ & Qt::ShiftModifier)) {
+  if (clipDrag_) {
+    // The plane follows the mouse along the axis as drawn on screen: the displacement
+    // since the press, projected on the sweep vector. Seen along the axis (no sweep on
+    // screen) it behaves like Alt+drag: up moves the plane forward.
+    const QPointF moved = e->position() - QPointF(pressPos_);
+    const QPointF sweep = clipPressSweep_;
+    const double length2 = sweep.x() * sweep.x() + sweep.y() * sweep.y();
+    dragClipTo(length2 > 400 ? clipPressFraction_ + (moved.x() * sweep.x() + moved.y() * sweep.y()) / length2
+                             : clipPressFraction_ - moved.y() / std::max(height(), 1));
+  } else if (pressButton_ == Qt::LeftButton && (pressModifiers_ & Qt::ShiftModifier)) {
     rubberBand_ = QRect(pressPos_, pos).normalized();
   } else if (pressButton_ == Qt::LeftButton && (pressModifiers_ & Qt::AltModifier) && clipAxis_ >= 0) {
     // Dragging the plane: the full height of the view sweeps it through the mesh.
-    setClip(clipAxis_, std::clamp(clipFraction_ - double(d.y()) / std::max(height(), 1), 0.0, 1.0));
-    emit clipMoved(clipFraction_);
+    dragClipTo(clipFraction_ - double(d.y()) / std::max(height(), 1));
   } else if (pressButton_ == Qt::LeftButton) {
     camera_.orbit(d.x(), d.y());
   } else {
@@ -274,10 +380,11 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
                                                                      : RectangleMode::Replace;
     rectangleSelect(*rubberBand_, mode);
     rubberBand_.reset();
-  } else if (!dragged_ && pressButton_ == Qt::LeftButton) {
+  } else if (!dragged_ && pressButton_ == Qt::LeftButton && !clipDrag_) {
     clickAt(e->position(), pressModifiers_ & Qt::ControlModifier);
   }
   pressButton_ = Qt::NoButton;
+  clipDrag_ = false;
   update();
 }
 
@@ -288,6 +395,10 @@ void Viewport::wheelEvent(QWheelEvent* e) {
   update();
 }
 
-void Viewport::leaveEvent(QEvent*) { session_.setHover(std::nullopt); }
+void Viewport::leaveEvent(QEvent*) {
+  // Nothing is under the cursor any more: neither the highlight nor its hint stays.
+  session_.setHover(std::nullopt);
+  emit hintChanged(QString());
+}
 
 }  // namespace hexforge::gui

@@ -18,7 +18,7 @@ hexforge_add_plugin(gui-test-acme ${CMAKE_SOURCE_DIR}/plugins/examples/twist/twi
 target_compile_definitions(hexforge_plugin_gui-test-acme PRIVATE ACME_TWIST_VERSION="1.0.0")
 
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
-add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp)
+add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp start_view_test.cpp)
 target_include_directories(gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
 target_compile_definitions(gui_tests PRIVATE HEXFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

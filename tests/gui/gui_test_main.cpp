@@ -1,5 +1,6 @@
 // main() of the GUI tests: a QApplication (the tests run under Xvfb: see CMakeLists.txt)
-// and a private, empty place for everything the GUI writes (unnamed projects, settings).
+// and a private, empty place for everything the GUI writes (unnamed projects, settings,
+// the recent sessions' thumbnails).
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   ::setenv("XDG_RUNTIME_DIR", dir, 1);
   ::setenv("XDG_CONFIG_HOME", (std::string(dir) + "/config").c_str(), 1);
   ::setenv("XDG_DATA_HOME", (std::string(dir) + "/data").c_str(), 1);
+  ::setenv("XDG_CACHE_HOME", (std::string(dir) + "/cache").c_str(), 1);
   ::setenv("HEXFORGE_UNNAMED_DIR", (std::string(dir) + "/unnamed").c_str(), 1);
   QSurfaceFormat format;
   format.setVersion(3, 3);

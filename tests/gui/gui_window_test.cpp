@@ -11,7 +11,10 @@
 #include <memory>
 
 #include <QAction>
+#include <QApplication>
+#include <QFileDialog>
 #include <QListWidget>
+#include <QTimer>
 #include <QMenu>
 #include <QMessageBox>
 #include <QComboBox>
@@ -31,6 +34,7 @@
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
+#include "../../gui/src/elided_label.hpp"
 #include "window_fixture.hpp"
 
 namespace hexforge::gui {
@@ -120,6 +124,134 @@ TEST_F(GuiTest, HelpShortcutsListsTheOperatorKeys) {
   for (const char* needle : {"core.extrude", "core.refine3", "core.face-refine", "core.make-conforming", "core.subdivide2",
                              "core.remove", "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+Y", "Ctrl+O", "Ctrl+S"})
     EXPECT_TRUE(text.contains(needle)) << needle;
+}
+
+TEST_F(GuiTest, ShortcutsDialogIsGeneratedFromEveryBoundActionAndGesture) {
+  window->action("help:shortcuts")->trigger();
+  auto* box = window->findChild<QMessageBox*>("shortcuts");
+  ASSERT_NE(box, nullptr);
+  const QString text = box->text();
+  // Every action the window binds a key to is listed with that key: nothing can be
+  // bound without the dialog knowing.
+  int bound = 0;
+  for (const QAction* a : window->findChildren<QAction*>())
+    for (const QKeySequence& k : a->shortcuts()) {
+      ++bound;
+      EXPECT_TRUE(text.contains(k.toString(QKeySequence::NativeText).toHtmlEscaped()))
+          << a->objectName().toStdString() << " " << k.toString().toStdString();
+    }
+  EXPECT_GT(bound, 25);  // a sanity bound: the loop really saw the window's keys
+  for (const char* needle : {"Alt+1", "Alt+7", "Ctrl+Shift+S", "Save project as", "Alt+drag", "clip handle", "[", "]",
+                             "Clip plane forward"})
+    EXPECT_TRUE(text.contains(needle)) << needle;
+  for (const auto& [gesture, what] : Viewport::gestures()) EXPECT_TRUE(text.contains(gesture)) << gesture.toStdString();
+}
+
+TEST_F(GuiTest, CtrlShiftSOpensSaveAs) {
+  // Ctrl+Shift+S must reach Save As whatever the platform theme says QKeySequence::SaveAs
+  // is (empty on plain X11). Its file dialog is modal: a timer closes it once it is up.
+  QString seen;
+  QTimer closer;
+  QObject::connect(&closer, &QTimer::timeout, [&] {
+    if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+      seen = dialog->windowTitle();
+      dialog->reject();
+    }
+  });
+  closer.start(20);
+  key(Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);  // returns when the dialog closed
+  closer.stop();
+  EXPECT_EQ(seen, "Save project as");
+  EXPECT_TRUE(session->unnamed());  // cancelled: nothing saved
+}
+
+TEST_F(GuiTest, PanelCountsTheHoveredElementAsHoveredNotSelected) {
+  auto* tools = window->findChild<QListWidget*>("tools");
+  for (int i = 0; i < tools->count(); ++i)
+    if (tools->item(i)->data(Qt::UserRole).toString() == "core.extrude") tools->setCurrentRow(i);
+  auto* needs = window->operatorPanel()->findChild<QLabel*>("needs");
+  ASSERT_NE(needs, nullptr);
+  session->setHover(std::nullopt);
+  EXPECT_TRUE(needs->text().endsWith("nothing selected")) << needs->text().toStdString();
+  hoverCentre();
+  ASSERT_TRUE(session->hover());
+  EXPECT_TRUE(needs->text().contains("nothing selected, 1 hovered")) << needs->text().toStdString();
+  EXPECT_FALSE(needs->text().contains("1 selected")) << needs->text().toStdString();
+  QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, centre());
+  ASSERT_EQ(session->selection().faces.size(), 1u);
+  EXPECT_TRUE(needs->text().endsWith("1 selected")) << needs->text().toStdString();
+}
+
+TEST_F(GuiTest, HoverHintClearsWhenTheMouseLeavesTheViewport) {
+  auto* hint = window->findChild<QLabel*>("status:hint");
+  ASSERT_NE(hint, nullptr);
+  hoverCentre();
+  ASSERT_TRUE(session->hover());
+  EXPECT_TRUE(hint->text().startsWith("hex 0, face 2")) << hint->text().toStdString();
+  QEvent leave(QEvent::Leave);
+  QApplication::sendEvent(viewport(), &leave);
+  EXPECT_FALSE(session->hover());
+  EXPECT_TRUE(hint->text().isEmpty()) << hint->text().toStdString();
+}
+
+TEST_F(GuiTest, OperatorParametersAreKeptForTheSessionAcrossPanels) {
+  auto* tools = window->findChild<QListWidget*>("tools");
+  auto choose = [&](const char* id) {
+    for (int i = 0; i < tools->count(); ++i)
+      if (tools->item(i)->data(Qt::UserRole).toString() == id) tools->setCurrentRow(i);
+    ASSERT_EQ(window->operatorPanel()->currentOperator(), session->registry().find(id));
+  };
+  choose("core.extrude");
+  auto* distance = qobject_cast<QDoubleSpinBox*>(window->operatorPanel()->parameterWidget("distance"));
+  ASSERT_NE(distance, nullptr);
+  const double byDefault = distance->value();
+  distance->setValue(byDefault + 1.5);
+  choose("core.refine3");
+  choose("core.extrude");
+  distance = qobject_cast<QDoubleSpinBox*>(window->operatorPanel()->parameterWidget("distance"));
+  EXPECT_DOUBLE_EQ(distance->value(), byDefault + 1.5);
+  // E while another panel is shown runs with the kept value too.
+  choose("core.refine3");
+  hoverCentre();
+  key(Qt::Key_E);
+  ASSERT_EQ(hexes(), 2u);
+  const Event& e = session->document().history().event(session->document().head());
+  EXPECT_DOUBLE_EQ(std::get<double>(e.parameters.at("distance")), byDefault + 1.5);
+}
+
+TEST_F(GuiTest, RefusalMessagesStayClearOfTheStatusBarCounts) {
+  auto* message = window->findChild<QLabel*>("status:message");
+  auto* counts = window->findChild<QLabel*>("status:counts");
+  ASSERT_NE(message, nullptr);
+  ASSERT_NE(counts, nullptr);
+  session->setHover(std::nullopt);
+  session->clearSelection();
+  key(Qt::Key_H);  // refused: nothing under the cursor; a long message
+  ASSERT_TRUE(message->text().contains("nothing selected and nothing under the cursor")) << message->text().toStdString();
+  QTRY_VERIFY_WITH_TIMEOUT(message->isVisible() && counts->isVisible(), 5000);
+  const QRect m = message->geometry(), c = counts->geometry();
+  EXPECT_LE(m.right(), c.left()) << "message " << m.right() << " counts " << c.left();
+  EXPECT_GE(c.width(), counts->sizeHint().width());  // the counts are shown whole
+  // The message fits its room: elided, the whole text in its tooltip.
+  const auto* elided = static_cast<const ElidedLabel*>(message);
+  EXPECT_LE(message->fontMetrics().horizontalAdvance(elided->shownText()), message->contentsRect().width());
+  EXPECT_TRUE(elided->shownText().endsWith(QChar(0x2026))) << elided->shownText().toStdString();
+  EXPECT_EQ(message->toolTip(), message->text());
+}
+
+TEST_F(GuiTest, DocksRegainTheirShareWhenTheWindowGrowsAgain) {
+  auto* tools = window->findChild<QDockWidget*>("dock:tools");
+  auto* history = window->findChild<QDockWidget*>("dock:history");
+  ASSERT_NE(tools, nullptr);
+  ASSERT_NE(history, nullptr);
+  QTRY_VERIFY_WITH_TIMEOUT(tools->width() > 200, 5000);
+  const int toolsWidth = tools->width(), historyHeight = history->height();
+  const QSize big = window->size();
+  window->resize(520, 420);
+  QTRY_VERIFY_WITH_TIMEOUT(tools->width() < toolsWidth - 20, 5000);
+  window->resize(big);
+  QTRY_VERIFY_WITH_TIMEOUT(std::abs(tools->width() - toolsWidth) <= 12, 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(std::abs(history->height() - historyHeight) <= 12, 5000);
 }
 
 TEST_F(GuiTest, ViewKeysThemeAndRecentFiles) {
@@ -298,6 +430,62 @@ TEST_F(GuiTest, ClippingPlaneRevealsAndPicksTheInteriorHex) {
   EXPECT_NEAR(window->findChild<QSlider*>("clip:slider")->value(), 300, 20);
   viewport()->setClip(-1, 0.5);
   EXPECT_EQ(session->scene().surface().quadCount(), 54u);
+}
+
+TEST_F(GuiTest, ClipPlaneMovesByKeysAndByItsHandleAndShowsItsValue) {
+  auto* axis = window->findChild<QComboBox*>("clip:axis");
+  auto* slider = window->findChild<QSlider*>("clip:slider");
+  auto* value = window->findChild<QLabel*>("clip:value");
+  ASSERT_TRUE(axis && slider && value);
+  EXPECT_EQ(value->text(), "off");
+  EXPECT_FALSE(viewport()->clipHandlePosition());
+  key(Qt::Key_BracketRight);  // no axis yet: says how to get one, moves nothing
+  EXPECT_EQ(viewport()->clipAxis(), -1);
+  EXPECT_TRUE(window->findChild<QLabel*>("status:message")->text().contains("clipping plane is off"));
+  hoverCentre();
+  key(Qt::Key_H);
+  ASSERT_EQ(hexes(), 27u);
+  axis->setCurrentIndex(1);  // x
+  EXPECT_EQ(value->text(), "x ≤ 0.500 (50%)");
+  key(Qt::Key_BracketRight);
+  EXPECT_NEAR(viewport()->clipFraction(), 0.55, 1e-9);
+  EXPECT_EQ(slider->value(), 550);
+  EXPECT_EQ(value->text(), "x ≤ 0.550 (55%)");
+  key(Qt::Key_BracketLeft);
+  key(Qt::Key_BracketLeft);
+  key(Qt::Key_BracketLeft);
+  EXPECT_NEAR(viewport()->clipFraction(), 0.40, 1e-9);
+  EXPECT_EQ(session->scene().surface().quadCount(), 2u * 9 + 4u * 3);  // one layer (x-centroid 1/6) kept
+
+  // The handle: a plain left drag on it moves the plane along x (to the right in the
+  // front view), never orbits, never selects. It sits off the mesh (beyond the plane's
+  // top corner), so clicks on the cut itself still pick.
+  const auto handle = viewport()->clipHandlePosition();
+  ASSERT_TRUE(handle);
+  const Camera before = viewport()->camera();
+  Camera c = viewport()->camera();
+  c.setViewport(viewport()->width(), viewport()->height());
+  const double pixelsPerUnit = c.project(Vec3(1, 0.5, 0.5)).x() - c.project(Vec3(0, 0.5, 0.5)).x();
+  ASSERT_GT(pixelsPerUnit, 50);
+  EXPECT_FALSE(viewport()->pickAt(*handle));
+  const QPoint start = handle->toPoint();
+  const QPoint end = start + QPoint(int(0.35 * pixelsPerUnit), 0);
+  QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, start);
+  QTest::mouseMove(viewport(), start + QPoint(6, 0));
+  QTest::mouseMove(viewport(), end);
+  QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, end);
+  EXPECT_NEAR(viewport()->clipFraction(), 0.75, 0.01);
+  EXPECT_EQ(session->scene().surface().quadCount(), 2u * 9 + 4u * 6);  // two layers kept
+  EXPECT_NEAR(slider->value(), 750, 10);
+  EXPECT_TRUE(value->text().startsWith("x ≤ 0.7")) << value->text().toStdString();
+  EXPECT_TRUE(viewport()->camera().eye().isApprox(before.eye()));
+  EXPECT_TRUE(session->selection().empty());
+  // The plane and its handle are drawn (orange over the grey-blue mesh).
+  const QImage img = viewport()->grabFramebuffer();
+  const QPoint h = viewport()->clipHandlePosition()->toPoint();
+  const QColor atHandle = img.pixelColor(h * int(viewport()->devicePixelRatio()));
+  EXPECT_GT(atHandle.red() - atHandle.blue(), 80) << atHandle.name().toStdString();
+  img.save("gui_clip_handle.png");
 }
 
 TEST_F(GuiTest, OperatorPanelOfTheThirdPartyTwistPluginShowsItsParameters) {

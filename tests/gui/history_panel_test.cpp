@@ -15,6 +15,8 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
+#include <QScrollBar>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QInputDialog>
@@ -247,6 +249,63 @@ TEST_F(HistoryPanelTest, LongRunsCollapseToABadgeThatAClickExpands) {
 // Not a pass/fail timing (the machine is shared): prints the widget's cost of catching
 // up with one event (layout sync + repaint of the visible rows) in a 10,000-event
 // project, as a JSON line like hexforge-bench's; asserts only that it happened.
+TEST_F(HistoryPanelTest, TooltipNamesTheEventOnce) {
+  buildTwoBranches();
+  const QString tip = panel()->toolTipFor(4);
+  EXPECT_EQ(tip.count("#4"), 1) << tip.toStdString();
+  EXPECT_TRUE(tip.startsWith("<b>#4 ")) << tip.toStdString();
+}
+
+TEST_F(HistoryPanelTest, LabelsAreElidedToTheRoomOfANarrowDock) {
+  buildTwoBranches();
+  auto* dock = window->findChild<QDockWidget*>("dock:history");
+  ASSERT_NE(dock, nullptr);
+  window->resizeDocks({dock}, {190}, Qt::Horizontal);
+  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->width() < 200, 5000);
+  QFont bold = panel()->font();
+  bold.setBold(true);
+  for (EventId e = 0; e < panel()->layout().size(); ++e) {
+    const auto [label, meta] = panel()->shownTexts(e);
+    const QFontMetrics lm(panel()->layout().node(e).status == NodeStatus::Applied ? bold : panel()->font());
+    const int right = 8 + panel()->layout().laneCount() * 14 + 6 + lm.horizontalAdvance(label) +
+                      panel()->fontMetrics().horizontalAdvance(meta);
+    EXPECT_LE(right, panel()->viewport()->width()) << e << " " << label.toStdString() << meta.toStdString();
+  }
+  // The long refine label does not fit whole: elided, never cut mid-glyph at the border.
+  EXPECT_TRUE(panel()->shownTexts(4).first.endsWith(QChar(0x2026)) || panel()->shownTexts(4).second.isEmpty())
+      << panel()->shownTexts(4).first.toStdString();
+  // Wide again: the whole text.
+  window->resizeDocks({dock}, {600}, Qt::Horizontal);
+  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->width() > 500, 5000);
+  EXPECT_FALSE(panel()->shownTexts(4).first.contains(QChar(0x2026)));
+  EXPECT_TRUE(panel()->shownTexts(4).second.contains("core.refine3"));
+}
+
+TEST_F(HistoryPanelTest, HeadRowIsInViewAfterOpeningAndWhenThePanelShrinks) {
+  const auto path = testDir() / "sixty.hexf";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  {
+    const test::MoveVerticesOperator move;
+    Document doc = Document::withUnitCube();
+    for (int i = 0; i < 80; ++i) doc.apply(move, {{"dx", 1e-3}, {"dy", 0.0}, {"dz", 0.0}}, Selection{{}, {}, {}, {6}});
+    storage::Project::create(path, doc);
+  }
+  window->openFile(QString::fromStdString(path.string()));
+  ASSERT_EQ(panel()->layout().head(), 80u);
+  QTRY_VERIFY_WITH_TIMEOUT(panel()->isRowInView(80), 5000);
+  // The window (and the dock with it) gets smaller, as it does when the layout settles
+  // after opening: head stays in view.
+  window->resize(1200, 420);
+  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->height() < 200, 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(panel()->isRowInView(80), 5000);
+  // Once the user scrolls away, the panel leaves the scrolling to them.
+  panel()->verticalScrollBar()->setValue(0);
+  window->resize(1200, 380);
+  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->height() < 170, 5000);
+  EXPECT_EQ(panel()->verticalScrollBar()->value(), 0);
+  EXPECT_FALSE(panel()->isRowInView(80));
+}
+
 TEST_F(HistoryPanelTest, WidgetUpdateAfterOneEventInA10000EventProject) {
   const auto path = testDir() / "ten-thousand.hexf";
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);

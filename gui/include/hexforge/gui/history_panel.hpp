@@ -45,6 +45,11 @@ class HistoryPanel : public QAbstractScrollArea {
   // The "+N" badge of a collapsed run's first node (empty when none or out of view).
   QRect badgeRectOf(kernel::EventId e) const;
   QString toolTipFor(kernel::EventId e) const;
+  // The label and the "operator · time" text as drawn in `e`'s row: elided to the room
+  // the panel has (the tooltip has them whole).
+  std::pair<QString, QString> shownTexts(kernel::EventId e) const;
+  // Whether `e`'s row lies wholly inside the visible part of the panel (no scrolling).
+  bool isRowInView(kernel::EventId e) const;
   // The context menu of a node (actions named history:checkout, history:redo-branch,
   // history:name, history:export, history:collapse / history:expand, history:collapse-all).
   QMenu* contextMenuFor(kernel::EventId e);
@@ -79,6 +84,13 @@ class HistoryPanel : public QAbstractScrollArea {
   int laneX(int lane) const;
   int textX() const;
   QRect badgeRect(kernel::EventId e, int rowTop) const;
+  // Where a row's parts go: label, meta and the run badge, fitted to the viewport width.
+  struct RowParts {
+    QString label, meta;
+    int labelX = 0, metaX = 0;
+    QRect badge;
+  };
+  RowParts rowParts(kernel::EventId e, int rowTop) const;
   QString rowText(kernel::EventId e) const;
   std::vector<kernel::EventId> namedEvents() const;
 
@@ -86,6 +98,10 @@ class HistoryPanel : public QAbstractScrollArea {
   HistoryLayout layout_;
   const kernel::Document* document_ = nullptr;  // the one the layout was built from
   std::map<kernel::EventId, QString> names_;
+  // The panel keeps head's row in view (after opening, head moves and resizes) until the
+  // user scrolls away; our own scrolling does not count as the user's.
+  bool followHead_ = true;
+  bool scrolling_ = false;
 };
 
 }  // namespace hexforge::gui

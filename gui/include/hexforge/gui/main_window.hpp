@@ -6,10 +6,12 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <QMainWindow>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QListWidget;
 class QMenu;
@@ -19,6 +21,7 @@ class QTimer;
 
 namespace hexforge::gui {
 
+class ElidedLabel;
 class HistoryPanel;
 class OperatorPanel;
 class Session;
@@ -48,6 +51,18 @@ class MainWindow : public QMainWindow {
   void openFile(const QString& path);  // .hexf opens, a mesh file imports
   QString statusText() const;          // the counts in the status bar
   void refreshSummary();                // recompute now (normally coalesced by a timer)
+  // The recent sessions (StartDialog). `atStart`: only when there is one to offer.
+  void showRecentSessions(bool atStart = false);
+  // Status-bar message, beside the counts (never over them); elided to its room.
+  void showStatus(const QString& text, int milliseconds);
+  // Help → Shortcuts as rows (keys, what): every action with a shortcut, by menu, then the
+  // viewport's gestures — generated from the bound actions, so it cannot drift.
+  std::vector<std::pair<QString, QString>> shortcutRows() const;
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
+  bool event(QEvent* event) override;
 
  private:
   void buildActions();
@@ -62,6 +77,13 @@ class MainWindow : public QMainWindow {
   void showShortcuts();
   void showError(const QString& text);
   void onBusy(bool busy);
+  void recordSession();  // the head's hex count and a thumbnail, for the recent sessions
+  void moveClip(int steps);  // [ and ]: the slider by steps of 5%
+  void refreshClipValue();
+  // Docks keep the share of the window the user gave them: a smaller window shrinks them,
+  // a larger one gives their room back (Qt would give it all to the viewport).
+  void rememberDockProportions();
+  void restoreDockProportions();
 
   Session& session_;
   Viewport* viewport_;
@@ -71,7 +93,15 @@ class MainWindow : public QMainWindow {
   QLabel* inspector_ = nullptr;
   QLabel* statistics_ = nullptr;
   QLabel* counts_ = nullptr;
-  QLabel* hint_ = nullptr;
+  ElidedLabel* hint_ = nullptr;
+  ElidedLabel* message_ = nullptr;
+  QTimer* messageTimer_ = nullptr;
+  QLabel* clipValue_ = nullptr;
+  QDockWidget* toolsDock_ = nullptr;
+  std::vector<QDockWidget*> rightDocks_;  // inspector, statistics, history (top to bottom)
+  double toolsShare_ = 270.0 / 1200, rightShare_ = 250.0 / 1200;  // of the window's width
+  std::vector<double> rightHeights_ = {200, 180, 300};              // relative
+  QTimer* dockTimer_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSlider* clipSlider_ = nullptr;
   QTimer* summaryTimer_ = nullptr;

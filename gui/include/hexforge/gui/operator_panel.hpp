@@ -3,6 +3,11 @@
 // per parameter (check box, spin boxes with the declared range, a combo box for
 // choices, a line edit otherwise) initialised to its default, the selection the
 // operator needs, and Apply. A plugin's operator gets its controls with no GUI code.
+// Values the user set are kept per operator for the session: switching to another panel
+// and back (or running the operator by its key) uses them, not the defaults again.
+
+#include <map>
+#include <string>
 
 #include <QWidget>
 
@@ -27,6 +32,8 @@ class OperatorPanel : public QWidget {
   const kernel::Operator* currentOperator() const { return op_; }
   // The values in the widgets, as the operator's parameters.
   kernel::Parameters parameters() const;
+  // What `op` runs with: the values last shown in its panel this session, else its defaults.
+  kernel::Parameters parametersFor(const kernel::Operator& op) const;
   // The widget of one parameter (its objectName is "param:<name>"), for tests.
   QWidget* parameterWidget(const std::string& name) const;
   QPushButton* applyButton() const { return apply_; }
@@ -35,7 +42,9 @@ class OperatorPanel : public QWidget {
   void rebuild();
   void applyClicked();
   void refreshNeeds();
+  void remember();  // the widgets' values, as those of the shown operator
 
+  std::map<std::string, kernel::Parameters> remembered_;  // by operator id
   Session& session_;
   const kernel::Operator* op_ = nullptr;
   QLabel* title_;

@@ -51,6 +51,9 @@ class Session : public QObject, public kernel::DocumentObserver {
   const storage::Project* project() const { return project_.get(); }
   storage::Project* project() { return project_.get(); }  // bookmarks (the history panel)
   bool unnamed() const { return unnamed_; }
+  // An unnamed unit cube nobody edited: closing it deletes its file (it holds nothing
+  // worth recovering, and would only crowd the recent sessions).
+  bool untouched() const;
   // Folder of unnamed projects: $HEXFORGE_UNNAMED_DIR, else the per-user data folder.
   static std::filesystem::path unnamedFolder();
 
@@ -87,7 +90,8 @@ class Session : public QObject, public kernel::DocumentObserver {
   // asyncThreshold() live hexes; then returns true at once and finished() follows.
   bool apply(const kernel::Operator& op, const kernel::Parameters& parameters, std::string* error = nullptr);
   bool applyById(const std::string& id, std::string* error = nullptr);
-  kernel::Selection selectionFor(const kernel::OperatorDeclaration& declaration) const;
+  // `withHover` false: only what is selected (the panel tells the two apart).
+  kernel::Selection selectionFor(const kernel::OperatorDeclaration& declaration, bool withHover = true) const;
   bool busy() const { return workerRunning_.load(); }
   void cancel();  // asks a running worker to stop (its change is rolled back)
   void setAsyncThreshold(std::size_t hexes) { asyncThreshold_ = hexes; }
@@ -103,6 +107,7 @@ class Session : public QObject, public kernel::DocumentObserver {
   void didChange(const kernel::Change& change) override;
 
  signals:
+  void aboutToReplace();    // the current document is still there, about to be closed
   void documentReplaced();  // a new document: everything must be re-read
   void meshChanged();       // the scene caught up with a change
   void selectionChanged();
@@ -113,8 +118,12 @@ class Session : public QObject, public kernel::DocumentObserver {
   void message(const QString& text, bool error);
 
  private:
-  void replace(std::unique_ptr<kernel::Document> document, std::unique_ptr<storage::Project> project, bool unnamed);
-  std::unique_ptr<storage::Project> createUnnamed(kernel::Document& document);
+  // `unnamedPath`: the new project's temporary file when it is unnamed, else empty.
+  void replace(std::unique_ptr<kernel::Document> document, std::unique_ptr<storage::Project> project,
+               std::filesystem::path unnamedPath, bool fromCube);
+  std::unique_ptr<storage::Project> createUnnamed(kernel::Document& document, std::filesystem::path& path);
+  // Closes the project; deletes its file when untouched().
+  void closeProject();
   void catchUp();
   void pollWorker();
   // Runs `job` (returning the label to show) on the worker thread.
@@ -127,6 +136,7 @@ class Session : public QObject, public kernel::DocumentObserver {
   std::unique_ptr<storage::Project> project_;
   std::filesystem::path unnamedPath_;  // the temporary file while unnamed
   bool unnamed_ = true;
+  bool fromCube_ = false;  // the document started as New's unit cube (not an import)
   std::unique_ptr<Scene> scene_;
   kernel::Selection selection_;
   std::optional<spatial::SurfaceHit> hover_;

@@ -5,10 +5,13 @@
 // clipping plane that reveals interior hexes.
 //
 // Mouse: left drag orbit, right or middle drag pan, wheel zoom to cursor, click select
-// (Ctrl+click add/remove), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract),
-// Alt+drag up/down moves the clipping plane.
+// (Ctrl+click add/remove), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract);
+// the clipping plane moves by dragging its handle (drawn beyond the plane's top corner: no
+// modifier, so no window manager can take the gesture) or by Alt+drag up/down.
+// gestures() is the list the Shortcuts dialog shows.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <QOpenGLWidget>
@@ -54,6 +57,13 @@ class Viewport : public QOpenGLWidget {
   void setClip(int axis, double fraction);
   int clipAxis() const { return clipAxis_; }
   double clipFraction() const { return clipFraction_; }
+  double clipOffset() const;  // the plane's coordinate along its axis
+  // Where the plane's drag handle is drawn (widget pixels); none while the clip is off.
+  std::optional<QPointF> clipHandlePosition() const;
+
+  static constexpr double kClipHandleRadius = 8;
+  // The mouse gestures, as (gesture, what it does): the one list the help shows.
+  static const std::vector<std::pair<QString, QString>>& gestures();
 
  signals:
   void hintChanged(const QString& hint);
@@ -72,6 +82,12 @@ class Viewport : public QOpenGLWidget {
  private:
   std::vector<Overlay> overlays() const;
   void drawLegend(QPainter& painter);
+  void drawClipPlane(QPainter& painter);
+  // The plane's outline (the bounds' cross-section) and the screen vector of a sweep
+  // from the bounds' low to high end along the axis, for the handle.
+  std::vector<QPointF> clipOutline() const;
+  QPointF clipSweep() const;
+  void dragClipTo(double fraction);  // moves the plane and tells the toolbar
   void onDocumentReplaced();
 
   Session& session_;
@@ -83,6 +99,10 @@ class Viewport : public QOpenGLWidget {
   int clipAxis_ = -1;
   double clipFraction_ = 0.5;
   bool clipPending_ = false;
+  Vec3 clipLo_ = Vec3::Zero(), clipHi_ = Vec3::Ones();  // bounds the fraction is of
+  bool clipDrag_ = false;  // the press was on the plane's handle
+  double clipPressFraction_ = 0;
+  QPointF clipPressSweep_;
   // Mouse state.
   QPoint pressPos_, lastPos_;
   Qt::MouseButton pressButton_ = Qt::NoButton;
