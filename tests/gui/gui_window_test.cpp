@@ -228,7 +228,7 @@ TEST_F(GuiTest, RefusalMessagesStayClearOfTheStatusBarCounts) {
   session->clearSelection();
   key(Qt::Key_H);  // refused: nothing under the cursor; a long message
   ASSERT_TRUE(message->text().contains("nothing selected and nothing under the cursor")) << message->text().toStdString();
-  QTRY_VERIFY_WITH_TIMEOUT(message->isVisible() && counts->isVisible(), 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return message->isVisible() && counts->isVisible(); }, 5000));
   const QRect m = message->geometry(), c = counts->geometry();
   EXPECT_LE(m.right(), c.left()) << "message " << m.right() << " counts " << c.left();
   EXPECT_GE(c.width(), counts->sizeHint().width());  // the counts are shown whole
@@ -244,14 +244,20 @@ TEST_F(GuiTest, DocksRegainTheirShareWhenTheWindowGrowsAgain) {
   auto* history = window->findChild<QDockWidget*>("dock:history");
   ASSERT_NE(tools, nullptr);
   ASSERT_NE(history, nullptr);
-  QTRY_VERIFY_WITH_TIMEOUT(tools->width() > 200, 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return tools->width() > 200; }, 5000));
   const int toolsWidth = tools->width(), historyHeight = history->height();
   const QSize big = window->size();
+  // Smaller at once, then larger in steps, as a window manager resizes a window the user drags.
   window->resize(520, 420);
-  QTRY_VERIFY_WITH_TIMEOUT(tools->width() < toolsWidth - 20, 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return tools->width() < toolsWidth - 20 || history->height() < historyHeight - 20; }, 5000))
+      << tools->width() << " " << history->height();
+  for (int w = window->width() + 40; w < big.width(); w += 40) {
+    window->resize(w, big.height() * w / big.width());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return window->width() == w; }, 5000));
+  }
   window->resize(big);
-  QTRY_VERIFY_WITH_TIMEOUT(std::abs(tools->width() - toolsWidth) <= 12, 5000);
-  QTRY_VERIFY_WITH_TIMEOUT(std::abs(history->height() - historyHeight) <= 12, 5000);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return std::abs(tools->width() - toolsWidth) <= 12; }, 5000)) << tools->width();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return std::abs(history->height() - historyHeight) <= 12; }, 5000)) << history->height();
 }
 
 TEST_F(GuiTest, ViewKeysThemeAndRecentFiles) {

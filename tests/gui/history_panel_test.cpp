@@ -261,7 +261,7 @@ TEST_F(HistoryPanelTest, LabelsAreElidedToTheRoomOfANarrowDock) {
   auto* dock = window->findChild<QDockWidget*>("dock:history");
   ASSERT_NE(dock, nullptr);
   window->resizeDocks({dock}, {190}, Qt::Horizontal);
-  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->width() < 200, 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->viewport()->width() < 200; }, 5000));
   QFont bold = panel()->font();
   bold.setBold(true);
   for (EventId e = 0; e < panel()->layout().size(); ++e) {
@@ -276,7 +276,7 @@ TEST_F(HistoryPanelTest, LabelsAreElidedToTheRoomOfANarrowDock) {
       << panel()->shownTexts(4).first.toStdString();
   // Wide again: the whole text.
   window->resizeDocks({dock}, {600}, Qt::Horizontal);
-  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->width() > 500, 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->viewport()->width() > 500; }, 5000));
   EXPECT_FALSE(panel()->shownTexts(4).first.contains(QChar(0x2026)));
   EXPECT_TRUE(panel()->shownTexts(4).second.contains("core.refine3"));
 }
@@ -292,16 +292,16 @@ TEST_F(HistoryPanelTest, HeadRowIsInViewAfterOpeningAndWhenThePanelShrinks) {
   }
   window->openFile(QString::fromStdString(path.string()));
   ASSERT_EQ(panel()->layout().head(), 80u);
-  QTRY_VERIFY_WITH_TIMEOUT(panel()->isRowInView(80), 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->isRowInView(80); }, 5000));
   // The window (and the dock with it) gets smaller, as it does when the layout settles
   // after opening: head stays in view.
   window->resize(1200, 420);
-  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->height() < 200, 5000);
-  QTRY_VERIFY_WITH_TIMEOUT(panel()->isRowInView(80), 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->viewport()->height() < 200; }, 5000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->isRowInView(80); }, 5000));
   // Once the user scrolls away, the panel leaves the scrolling to them.
   panel()->verticalScrollBar()->setValue(0);
   window->resize(1200, 380);
-  QTRY_VERIFY_WITH_TIMEOUT(panel()->viewport()->height() < 170, 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->viewport()->height() < 170; }, 5000));
   EXPECT_EQ(panel()->verticalScrollBar()->value(), 0);
   EXPECT_FALSE(panel()->isRowInView(80));
 }

@@ -145,7 +145,7 @@ TEST_F(StartViewTest, RecentSessionsShowCountsAndThumbnailsAndOpenWithOneClick) 
   EXPECT_TRUE(dialog->list()->item(unnamedRow)->text().contains("3 hexes")) << dialog->list()->item(unnamedRow)->text().toStdString();
   // The crashed one is completed from its file after the dialog is shown.
   EXPECT_FALSE(sessions[std::size_t(crashedRow)].hexes);
-  QTRY_VERIFY_WITH_TIMEOUT(dialog->sessions()[std::size_t(crashedRow)].hexes.has_value(), 20000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return dialog->sessions()[std::size_t(crashedRow)].hexes.has_value(); }, 20000));
   EXPECT_EQ(dialog->sessions()[std::size_t(crashedRow)].hexes, 1);
   EXPECT_FALSE(dialog->sessions()[std::size_t(crashedRow)].thumbnail.isNull());
   EXPECT_TRUE(dialog->list()->item(crashedRow)->text().contains("1 hexes"));
@@ -155,11 +155,11 @@ TEST_F(StartViewTest, RecentSessionsShowCountsAndThumbnailsAndOpenWithOneClick) 
   QListWidget* list = dialog->list();
   const QRect r = list->visualItemRect(list->item(namedRow));
   QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, r.center());
-  QTRY_VERIFY_WITH_TIMEOUT(!session->unnamed(), 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !session->unnamed(); }, 5000));
   EXPECT_TRUE(fs::equivalent(session->project()->path(), named));
   EXPECT_EQ(session->document().mesh().liveHexCount(), 2u);
   EXPECT_FALSE(fs::exists(fresh));
-  QTRY_VERIFY_WITH_TIMEOUT(window->findChild<StartDialog*>("start") == nullptr, 5000);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window->findChild<StartDialog*>("start") == nullptr; }, 5000));
   removeProject(named);
 }
 
