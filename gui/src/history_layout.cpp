@@ -46,10 +46,8 @@ void HistoryLayout::append(const Event& event) {
   n.liveHexes = born - std::int64_t(event.delta.killedHexes.size());
   if (event.parent == kNone || event.parent >= nodes_.size()) {
     n.lane = 0;
-    if (lanes_.empty()) {
-      lanes_.emplace_back();
-      laneEnd_.push_back(row);
-    }
+    if (lanes_.empty()) addLane(row);
+    laneTip_[0] = e;
   } else {
     HistoryNode& p = nodes_[event.parent];
     // A node gaining a child inside (or at the start of) a collapsed run breaks the run.
@@ -64,15 +62,33 @@ void HistoryLayout::append(const Event& event) {
       lane = -1;
       for (std::size_t l = 0; l < laneEnd_.size() && lane < 0; ++l)
         if (laneEnd_[l] < from) lane = int(l);
-      if (lane < 0) {
-        lane = int(lanes_.size());
-        lanes_.emplace_back();
-        laneEnd_.push_back(0);
-      }
     }
-    n.lane = lane;
-    lanes_[std::size_t(lane)].push_back({from, row, e});
-    laneEnd_[std::size_t(lane)] = row;
+    if (lane < 0 && row - from >= kMinJumpRows) {
+      // No lane is free all the way: a broken line, its stubs wherever there is room.
+      int out = -1;
+      for (std::size_t l = 0; l < lanes_.size() && out < 0; ++l)
+        if (freeBelow(l, from)) out = int(l);
+      if (out < 0) out = addLane(from + 1);
+      auto& outSegs = lanes_[std::size_t(out)];
+      const auto at = std::upper_bound(outSegs.begin(), outSegs.end(), from,
+                                       [](std::size_t r, const LaneSegment& g) { return r < g.fromRow; });
+      outSegs.insert(at, {from, from, e, SegmentKind::JumpOut});
+      if (laneEnd_[std::size_t(out)] <= from) {
+        laneEnd_[std::size_t(out)] = from + 1;  // the stub hangs below the parent's row
+        laneTip_[std::size_t(out)] = kNone;
+      }
+      int in = laneForJumpIn(row);
+      if (in < 0) in = addLane(row);
+      n.lane = in;
+      n.jumpLane = out;
+      lanes_[std::size_t(in)].push_back({row, row, e, SegmentKind::JumpIn});
+    } else {
+      if (lane < 0) lane = addLane(0);
+      n.lane = lane;
+      lanes_[std::size_t(lane)].push_back({from, row, e});
+    }
+    laneEnd_[std::size_t(n.lane)] = row;
+    laneTip_[std::size_t(n.lane)] = e;
     p.children.push_back(e);
   }
   nodes_.push_back(std::move(n));
@@ -82,6 +98,35 @@ void HistoryLayout::append(const Event& event) {
   const std::size_t low = i & (~i + 1);
   fenwick_.push_back(1 + int(prefix(i - 1) - prefix(i - low)));
   ++visibleCount_;
+}
+
+int HistoryLayout::addLane(std::size_t end) {
+  lanes_.emplace_back();
+  laneEnd_.push_back(end);
+  laneTip_.push_back(kNone);
+  return int(lanes_.size() - 1);
+}
+
+bool HistoryLayout::freeBelow(std::size_t l, std::size_t row) const {
+  // Segments are in row order and do not overlap: only those around `row` can cover it.
+  const auto& segs = lanes_[l];
+  auto it = std::lower_bound(segs.begin(), segs.end(), row, [](const LaneSegment& g, std::size_t r) { return g.toRow < r; });
+  for (; it != segs.end() && it->fromRow <= row; ++it) {
+    if (it->kind == SegmentKind::Whole && it->toRow > row) return false;  // a line passes (or leaves) here
+    if (it->kind == SegmentKind::JumpOut) return false;                    // another stub under this row
+  }
+  return true;
+}
+
+int HistoryLayout::laneForJumpIn(std::size_t row) const {
+  int any = -1;
+  for (std::size_t l = 0; l < lanes_.size(); ++l) {
+    if (laneEnd_[l] + 1 >= row) continue;  // something right above: the stub would touch it
+    const EventId tip = laneTip_[l];
+    if (tip == kNone || !nodes_[tip].children.empty()) return int(l);  // nothing to extend there
+    if (any < 0) any = int(l);
+  }
+  return any;
 }
 
 std::size_t HistoryLayout::prefix(std::size_t row) const {

@@ -164,7 +164,9 @@ HistoryPanel::RowParts HistoryPanel::rowParts(EventId e, int rowTop) const {
     badgeW = fm.horizontalAdvance(badge) + 10;
   }
   const int room = std::max(kMinLabelWidth, right - parts.labelX - (badgeW ? badgeW + 8 : 0));
-  const QString label = rowText(e);
+  // A child reached by a broken line says first where it comes from ("↳#3"), so that
+  // even an elided label keeps it.
+  const QString label = (n.jumpLane >= 0 ? QString("↳#%1 ").arg(n.parent) : QString()) + rowText(e);
   const QString meta = QString("  %1 · %2").arg(QString::fromStdString(n.operatorId),
                                                  QDateTime::fromMSecsSinceEpoch(n.timeMs).toString("HH:mm:ss"));
   parts.label = lm.elidedText(label, Qt::ElideRight, room);
@@ -211,10 +213,35 @@ void HistoryPanel::paintEvent(QPaintEvent*) {
       QPen pen(colorOf(c, child.status), child.status == NodeStatus::Applied ? 2.5 : 1.5);
       if (child.status == NodeStatus::OtherBranch) pen.setStyle(Qt::DashLine);
       p.setPen(pen);
+      p.setBrush(Qt::NoBrush);
+      // A broken line's stubs end in arrowheads: under the parent pointing down, into the
+      // child from above (its row says where it comes from).
+      auto arrowhead = [&](QPointF tip) {
+        QPen solid = pen;
+        solid.setStyle(Qt::SolidLine);
+        p.setPen(solid);
+        p.drawLine(tip, tip + QPointF(-3.5, -4.5));
+        p.drawLine(tip, tip + QPointF(3.5, -4.5));
+        p.setPen(pen);
+      };
+      if (segs[i].kind == SegmentKind::JumpOut) {
+        const QPointF end(x1, y0 + h * 0.55);
+        QPainterPath path(QPointF(x0, y0));
+        if (x0 != x1) path.quadTo(QPointF(x1, y0), end);
+        else path.lineTo(end);
+        p.drawPath(path);
+        arrowhead(end);
+        continue;
+      }
+      if (segs[i].kind == SegmentKind::JumpIn) {
+        const QPointF tip(x1, y1 - 7);
+        p.drawLine(QPointF(x1, y1 - h * 0.6), tip);
+        arrowhead(tip);
+        continue;
+      }
       QPainterPath path(QPointF(x0, y0));
       if (x0 != x1) path.quadTo(QPointF(x1, y0), QPointF(x1, std::min(y1, y0 + h / 2 + 2)));
       path.lineTo(QPointF(x1, y1));
-      p.setBrush(Qt::NoBrush);
       p.drawPath(path);
     }
   }
@@ -395,6 +422,7 @@ QString HistoryPanel::toolTipFor(EventId e) const {
                        : n.status == NodeStatus::Undone ? "undone (redo re-applies it)"
                                                         : "other branch";
   tip += QString("<br>%1%2").arg(tr(status), e == layout_.head() ? tr(", head") : QString());
+  if (n.parent != kNone) tip += tr("<br>parent: #%1").arg(n.parent);
   tip += tr("<br>hexes: %1").arg(n.liveHexes);
   tip += tr("<br>hanging vertices: %1").arg(n.hangingVertices ? QString::number(*n.hangingVertices) : tr("not measured"));
   tip += tr("<br>min scaled Jacobian: %1")

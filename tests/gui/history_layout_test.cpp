@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "hexforge/gui/history_layout.hpp"
@@ -39,23 +40,57 @@ void expectStatuses(const HistoryLayout& layout, const History& h) {
     EXPECT_EQ(int(layout.node(e).status), int(expectedStatus(h, e))) << "event " << e << " head " << h.head();
 }
 
-// No two segments of a lane overlap, and every event but the root is a segment's child
-// drawn in its own lane.
+// No two segments of a lane overlap (a broken line's stubs take the half row below the
+// parent and above the child), and every event but the root is reached either by one
+// whole segment in its own lane or by a stub under its parent plus a stub into it.
 void expectSoundLanes(const HistoryLayout& layout) {
-  std::vector<int> seen(layout.size(), 0);
+  std::vector<int> whole(layout.size(), 0), out(layout.size(), 0), in(layout.size(), 0);
   for (int lane = 0; lane < layout.laneCount(); ++lane) {
     const auto& segs = layout.segments(lane);
-    for (std::size_t i = 0; i < segs.size(); ++i) {
-      EXPECT_LT(segs[i].fromRow, segs[i].toRow);
-      if (i > 0) {
-        EXPECT_GE(segs[i].fromRow, segs[i - 1].toRow) << "lane " << lane;
+    // Occupied half rows: [2*from, 2*to] for a whole line, [2r, 2r+1] / [2r-1, 2r] for stubs.
+    auto span = [](const LaneSegment& g) {
+      switch (g.kind) {
+        case SegmentKind::Whole: return std::pair{2 * g.fromRow, 2 * g.toRow};
+        case SegmentKind::JumpOut: return std::pair{2 * g.fromRow, 2 * g.fromRow + 1};
+        case SegmentKind::JumpIn: break;
       }
-      EXPECT_EQ(layout.node(segs[i].child).lane, lane);
-      EXPECT_EQ(segs[i].fromRow, layout.node(segs[i].child).parent);
-      ++seen[segs[i].child];
+      return std::pair{2 * g.toRow - 1, 2 * g.toRow};
+    };
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const LaneSegment& g = segs[i];
+      const HistoryNode& child = layout.node(g.child);
+      if (i > 0) {
+        EXPECT_GE(g.fromRow, segs[i - 1].fromRow) << "lane " << lane;  // row order
+        EXPECT_GE(g.toRow, segs[i - 1].toRow) << "lane " << lane;
+        EXPECT_GE(span(g).first, span(segs[i - 1]).second) << "lane " << lane << " segment " << i;
+      }
+      switch (g.kind) {
+        case SegmentKind::Whole:
+          EXPECT_LT(g.fromRow, g.toRow);
+          EXPECT_EQ(g.fromRow, child.parent);
+          EXPECT_EQ(g.toRow, g.child);
+          EXPECT_EQ(child.lane, lane);
+          EXPECT_EQ(child.jumpLane, -1);
+          ++whole[g.child];
+          break;
+        case SegmentKind::JumpOut:
+          EXPECT_EQ(g.fromRow, child.parent);
+          EXPECT_EQ(child.jumpLane, lane);
+          EXPECT_GE(g.child - child.parent, kMinJumpRows);
+          ++out[g.child];
+          break;
+        case SegmentKind::JumpIn:
+          EXPECT_EQ(g.toRow, g.child);
+          EXPECT_EQ(child.lane, lane);
+          ++in[g.child];
+          break;
+      }
     }
   }
-  for (EventId e = 1; e < layout.size(); ++e) EXPECT_EQ(seen[e], 1) << e;
+  for (EventId e = 1; e < layout.size(); ++e) {
+    if (layout.node(e).jumpLane < 0) EXPECT_EQ(whole[e] * 100 + out[e] * 10 + in[e], 100) << e;
+    else EXPECT_EQ(whole[e] * 100 + out[e] * 10 + in[e], 11) << e;
+  }
 }
 
 TEST(HistoryLayout, LanesAndRowsStayPutUnderAppendsAndEqualAFreshLayout) {
@@ -79,23 +114,30 @@ TEST(HistoryLayout, LanesAndRowsStayPutUnderAppendsAndEqualAFreshLayout) {
   const EventId extended = move(doc);
   layout.sync(doc.history());
   EXPECT_EQ(layout.node(extended).lane, 0);
-  // A branch from the root while lanes 0 and 1 run below it: a third lane.
+  // A branch from the root (9 rows up) while lanes 0 and 1 run below it: no lane is free
+  // all the way, so the line is broken — a stub under the root in lane 1 (free at row 0)
+  // and the node in lane 1 (free from the row above it; lane 0's tip is right above).
   doc.checkout(0);
   const EventId fromRoot = move(doc);
   layout.sync(doc.history());
-  EXPECT_EQ(layout.node(fromRoot).lane, 2);
-  // Branch 1 extended again after the root branch used rows below it: lane 1 is still
-  // free (nothing drawn in it since its tip), so it stays.
+  EXPECT_EQ(layout.node(fromRoot).jumpLane, 1);
+  EXPECT_EQ(layout.node(fromRoot).lane, 1);
+  EXPECT_EQ(layout.laneCount(), 2);
+  // Branch 1 extended again: its lane has the root branch below its tip, and the line is
+  // short (3 rows), so it is drawn whole in a new lane.
   doc.checkout(next);
   const EventId again = move(doc);
   layout.sync(doc.history());
-  EXPECT_EQ(layout.node(again).lane, 1);
-  // Lane 0 is busy below 4 (its segment 5→extended), so a new branch from 4 takes the
-  // leftmost lane free from row 4 down: a new one.
+  EXPECT_EQ(layout.node(again).lane, 2);
+  EXPECT_EQ(layout.node(again).jumpLane, -1);
+  // A branch from 4 (7 rows up): lanes 0 and 1 are busy at row 4, lane 2 is free there
+  // (for its stub); the node goes to the leftmost lane free above it: lane 0.
   doc.checkout(4);
   const EventId from4 = move(doc);
   layout.sync(doc.history());
-  EXPECT_EQ(layout.node(from4).lane, 3);
+  EXPECT_EQ(layout.node(from4).jumpLane, 2);
+  EXPECT_EQ(layout.node(from4).lane, 0);
+  EXPECT_EQ(layout.laneCount(), 3);  // a whole line per branch would have needed 4
 
   std::vector<int> lanes;
   for (EventId e = 0; e < layout.size(); ++e) lanes.push_back(layout.node(e).lane);
@@ -104,6 +146,47 @@ TEST(HistoryLayout, LanesAndRowsStayPutUnderAppendsAndEqualAFreshLayout) {
   fresh.sync(doc.history());
   for (EventId e = 0; e < layout.size(); ++e) EXPECT_EQ(fresh.node(e).lane, lanes[e]) << e;
   expectStatuses(layout, doc.history());
+}
+
+TEST(HistoryLayout, BranchingAgainAndAgainFromOldStatesReusesLanes) {
+  // A main line of 30 states, then 40 times: check out an old state, edit twice.
+  // Drawn whole, every such branch needs a lane of its own (each line runs from its old
+  // row to the newest one, past all the others); broken lines keep the count small.
+  Document doc = Document::withUnitCube();
+  for (int i = 0; i < 30; ++i) move(doc);
+  HistoryLayout layout;
+  std::mt19937 random(7);
+  std::vector<int> branchesFrom(30, 0);
+  for (int i = 0; i < 40; ++i) {
+    const EventId old = EventId(random() % 30);
+    doc.checkout(old);
+    move(doc);
+    move(doc);
+    layout.sync(doc.history());
+    // The stubs under one state need a lane each (beside the main line's), and the newest
+    // node one free lane: far fewer than the one lane per branch of whole lines.
+    const int most = std::max(*std::max_element(branchesFrom.begin(), branchesFrom.end()), ++branchesFrom[old]);
+    EXPECT_LE(layout.laneCount(), most + 2) << "after " << i + 1 << " branches";
+  }
+  EXPECT_LE(layout.laneCount(), 8);
+  expectSoundLanes(layout);
+  HistoryLayout fresh;
+  fresh.sync(doc.history());
+  for (EventId e = 0; e < layout.size(); ++e) {
+    EXPECT_EQ(fresh.node(e).lane, layout.node(e).lane) << e;
+    EXPECT_EQ(fresh.node(e).jumpLane, layout.node(e).jumpLane) << e;
+  }
+  // Trying variants at the tip (undo, edit, undo, edit): short lines, drawn whole.
+  doc.checkout(layout.size() - 1);
+  const EventId tip = doc.head();
+  move(doc);
+  for (int i = 0; i < 3; ++i) {
+    doc.checkout(tip);
+    move(doc);
+  }
+  layout.sync(doc.history());
+  for (EventId e = tip + 1; e < layout.size(); ++e) EXPECT_EQ(layout.node(e).jumpLane, -1) << e;
+  expectSoundLanes(layout);
 }
 
 TEST(HistoryLayout, StatusesFollowUndoRedoCheckoutAndNewBranches) {

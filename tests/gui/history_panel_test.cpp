@@ -306,6 +306,36 @@ TEST_F(HistoryPanelTest, HeadRowIsInViewAfterOpeningAndWhenThePanelShrinks) {
   EXPECT_FALSE(panel()->isRowInView(80));
 }
 
+TEST_F(HistoryPanelTest, BranchesFromOldStatesAreDrawnBrokenAndShareLanes) {
+  const auto path = testDir() / "old-branches.hexf";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
+  {
+    const test::MoveVerticesOperator move;
+    const Parameters p{{"dx", 1e-3}, {"dy", 0.0}, {"dz", 0.0}};
+    Document doc = Document::withUnitCube();
+    for (int i = 0; i < 12; ++i) doc.apply(move, p, Selection{{}, {}, {}, {6}});
+    for (EventId old : {3u, 5u, 2u, 7u}) {  // four branches from old states, one edit each
+      doc.checkout(old);
+      doc.apply(move, p, Selection{{}, {}, {}, {6}});
+    }
+    storage::Project::create(path, doc);
+  }
+  window->openFile(QString::fromStdString(path.string()));
+  const HistoryLayout& layout = panel()->layout();
+  ASSERT_EQ(layout.size(), 17u);
+  // Whole lines would need a lane per branch (5); broken ones share.
+  EXPECT_LE(layout.laneCount(), 3);
+  for (EventId e = 13; e <= 16; ++e) {
+    ASSERT_GE(layout.node(e).jumpLane, 0) << e;
+    EXPECT_TRUE(panel()->shownTexts(e).first.startsWith(QString("↳#%1 #%2").arg(layout.node(e).parent).arg(e)))
+        << panel()->shownTexts(e).first.toStdString();
+  }
+  EXPECT_TRUE(panel()->toolTipFor(16).contains("parent: #7"));
+  // The picture, for people to look at: arrows under the old states and into the new rows.
+  QCoreApplication::processEvents();
+  panel()->grab().save("history_broken_lines.png");
+}
+
 TEST_F(HistoryPanelTest, WidgetUpdateAfterOneEventInA10000EventProject) {
   const auto path = testDir() / "ten-thousand.hexf";
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path.string() + suffix);
