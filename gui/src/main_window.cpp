@@ -88,6 +88,10 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   statusBar()->addWidget(message_, 3);
   statusBar()->addWidget(separator);
   statusBar()->addWidget(hint_, 2);
+  auto* countsSeparator = new QFrame(this);
+  countsSeparator->setFrameShape(QFrame::VLine);
+  countsSeparator->setFrameShadow(QFrame::Sunken);
+  statusBar()->addPermanentWidget(countsSeparator);
   statusBar()->addPermanentWidget(counts_);
   messageTimer_ = new QTimer(this);
   messageTimer_->setSingleShot(true);

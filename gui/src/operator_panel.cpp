@@ -25,6 +25,8 @@ OperatorPanel::OperatorPanel(Session& session, QWidget* parent) : QWidget(parent
   QFont bold = title_->font();
   bold.setBold(true);
   title_->setFont(bold);
+  title_->setWordWrap(true);  // "Refine 3×3×3  (core.refine3)" is wider than the dock
+  title_->setObjectName("title");
   description_ = new QLabel(this);
   description_->setWordWrap(true);
   needs_ = new QLabel(this);

@@ -182,6 +182,22 @@ TEST_F(GuiTest, PanelCountsTheHoveredElementAsHoveredNotSelected) {
   EXPECT_TRUE(needs->text().endsWith("1 selected")) << needs->text().toStdString();
 }
 
+TEST_F(GuiTest, OperatorPanelTitleWrapsInsteadOfBeingCutInTheNarrowDock) {
+  auto* tools = window->findChild<QListWidget*>("tools");
+  for (int i = 0; i < tools->count(); ++i)
+    if (tools->item(i)->data(Qt::UserRole).toString() == "core.refine3") tools->setCurrentRow(i);
+  auto* title = window->operatorPanel()->findChild<QLabel*>("title");
+  ASSERT_NE(title, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return title->width() > 50; }, 5000));
+  const QFontMetrics fm(title->font());
+  ASSERT_GT(fm.horizontalAdvance(title->text()), title->contentsRect().width()) << "the dock is narrower than the title";
+  // A label that cannot wrap needs its whole text's width and is cut when it gets less.
+  EXPECT_LE(title->minimumSizeHint().width(), title->width());
+  const int needed = fm.boundingRect(QRect(0, 0, title->contentsRect().width(), 10000), Qt::TextWordWrap, title->text()).height();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return title->contentsRect().height() >= needed; }, 5000))
+      << title->contentsRect().height() << " < " << needed;
+}
+
 TEST_F(GuiTest, HoverHintClearsWhenTheMouseLeavesTheViewport) {
   auto* hint = window->findChild<QLabel*>("status:hint");
   ASSERT_NE(hint, nullptr);
