@@ -615,31 +615,39 @@ void MainWindow::refreshClipValue() {
                                      .arg(qRound(viewport_->clipFraction() * 100)));
 }
 
+namespace {
+// Shown in its area of the window (not closed, not floating): the docks whose sizes the
+// proportions are about. isHidden, not isVisible: it also holds before the window is shown.
+bool docked(const QMainWindow& w, QDockWidget* d, Qt::DockWidgetArea area) {
+  return !d->isHidden() && !d->isFloating() && w.dockWidgetArea(d) == area;
+}
+}  // namespace
+
 void MainWindow::rememberDockProportions() {
   const int w = std::max(width(), 1);
-  auto docked = [this](QDockWidget* d) { return d->isVisible() && !d->isFloating(); };
-  if (docked(toolsDock_)) toolsShare_ = double(toolsDock_->width()) / w;
-  if (docked(rightDocks_[0])) rightShare_ = double(rightDocks_[0]->width()) / w;
-  bool allDocked = true;
-  for (QDockWidget* d : rightDocks_) allDocked = allDocked && docked(d) && dockWidgetArea(d) == Qt::RightDockWidgetArea;
-  if (allDocked)
-    for (std::size_t i = 0; i < rightDocks_.size(); ++i) rightHeights_[i] = std::max(1, rightDocks_[i]->height());
+  if (docked(*this, toolsDock_, Qt::LeftDockWidgetArea)) toolsShare_ = double(toolsDock_->width()) / w;
+  for (QDockWidget* d : rightDocks_)
+    if (docked(*this, d, Qt::RightDockWidgetArea)) {
+      rightShare_ = double(d->width()) / w;
+      break;
+    }
+  for (std::size_t i = 0; i < rightDocks_.size(); ++i)
+    if (docked(*this, rightDocks_[i], Qt::RightDockWidgetArea)) rightHeights_[i] = std::max(1, rightDocks_[i]->height());
 }
 
 void MainWindow::restoreDockProportions() {
   const int w = width();
-  QList<QDockWidget*> horizontal;
-  QList<int> widths;
-  for (auto [dock, share] : {std::pair{toolsDock_, toolsShare_}, std::pair{rightDocks_[0], rightShare_}})
-    if (!dock->isFloating()) horizontal << dock, widths << std::max(1, int(share * w));
-  resizeDocks(horizontal, widths, Qt::Horizontal);
-  QList<QDockWidget*> vertical;
-  QList<int> heights;
-  for (std::size_t i = 0; i < rightDocks_.size(); ++i)
-    if (!rightDocks_[i]->isFloating() && dockWidgetArea(rightDocks_[i]) == Qt::RightDockWidgetArea)
-      vertical << rightDocks_[i], heights << int(rightHeights_[i] * 100);
-  // Relative sizes: Qt scales them to the room the area has.
-  if (vertical.size() == int(rightDocks_.size())) resizeDocks(vertical, heights, Qt::Vertical);
+  QList<QDockWidget*> horizontal, vertical;
+  QList<int> widths, heights;
+  if (docked(*this, toolsDock_, Qt::LeftDockWidgetArea)) horizontal << toolsDock_, widths << std::max(1, int(toolsShare_ * w));
+  for (std::size_t i = 0; i < rightDocks_.size(); ++i) {
+    if (!docked(*this, rightDocks_[i], Qt::RightDockWidgetArea)) continue;
+    if (vertical.isEmpty()) horizontal << rightDocks_[i], widths << std::max(1, int(rightShare_ * w));
+    // Relative sizes: Qt scales them to the room the area has.
+    vertical << rightDocks_[i], heights << int(rightHeights_[i] * 100);
+  }
+  if (!horizontal.isEmpty()) resizeDocks(horizontal, widths, Qt::Horizontal);
+  if (vertical.size() > 1) resizeDocks(vertical, heights, Qt::Vertical);
 }
 
 void MainWindow::resizeEvent(QResizeEvent* event) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <system_error>
 
 #include <QCryptographicHash>
@@ -73,11 +74,12 @@ QImage scaledThumbnail(const QImage& image) {
 std::vector<RecentSession> listRecentSessions(std::size_t limit, const fs::path& exclude) {
   // Candidates: named projects the window opened or saved, and every unnamed project.
   std::vector<std::pair<fs::file_time_type, fs::path>> candidates;
+  std::set<fs::path> seen;  // canonical paths: a file named twice (recent and unnamed) is listed once
   std::error_code ec;
+  if (!exclude.empty()) seen.insert(fs::weakly_canonical(exclude, ec));
   auto consider = [&](const fs::path& p) {
-    if (!exclude.empty() && fs::equivalent(p, exclude, ec)) return;
-    for (const auto& c : candidates)
-      if (fs::equivalent(c.second, p, ec)) return;
+    const fs::path canonical = fs::weakly_canonical(p, ec);
+    if (ec || !seen.insert(canonical).second) return;
     if (const auto t = modifiedTime(p)) candidates.emplace_back(*t, p);
   };
   const QSettings settings("hexforge", "hexforge");
