@@ -52,6 +52,7 @@ void Viewport::fitAll() {
   session_.scene().bounds(lo, hi);
   camera_.setViewport(std::max(width(), 1), std::max(height(), 1));
   camera_.fit(lo, hi);
+  navigated_ = false;
   update();
 }
 
@@ -101,7 +102,13 @@ void Viewport::setClip(int axis, double fraction) {
 
 void Viewport::initializeGL() { renderer_.initialize(); }
 
-void Viewport::resizeGL(int w, int h) { camera_.setViewport(w, h); }
+void Viewport::resizeGL(int w, int h) {
+  camera_.setViewport(w, h);
+  // Until the user orbits, pans or zooms, the view stays fitted: the first fit is made
+  // before the widget has its real size (the start showed the cube too large), and a
+  // narrower window would cut a fitted mesh.
+  if (!navigated_) fitAll();
+}
 
 std::vector<Overlay> Viewport::overlays() const {
   std::vector<Overlay> out;
@@ -366,8 +373,10 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
     dragClipTo(clipFraction_ - double(d.y()) / std::max(height(), 1));
   } else if (pressButton_ == Qt::LeftButton) {
     camera_.orbit(d.x(), d.y());
+    navigated_ = true;
   } else {
     camera_.pan(d.x(), d.y());
+    navigated_ = true;
   }
   update();
 }
@@ -392,6 +401,7 @@ void Viewport::wheelEvent(QWheelEvent* e) {
   const double steps = e->angleDelta().y() / 120.0;
   camera_.setViewport(width(), height());
   camera_.zoomAt(e->position().x(), e->position().y(), std::pow(0.85, steps));
+  navigated_ = true;
   update();
 }
 

@@ -198,6 +198,34 @@ TEST_F(GuiTest, OperatorPanelTitleWrapsInsteadOfBeingCutInTheNarrowDock) {
       << title->contentsRect().height() << " < " << needed;
 }
 
+TEST_F(GuiTest, TheViewStaysFittedAsTheWindowChangesUntilTheUserNavigates) {
+  viewport()->setStandardView("iso");
+  auto cornersInside = [&] {
+    Camera c = viewport()->camera();
+    c.setViewport(viewport()->width(), viewport()->height());
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 p = c.project(Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+      if (p.x() < 0 || p.y() < 0 || p.x() > viewport()->width() || p.y() > viewport()->height()) return false;
+    }
+    return true;
+  };
+  ASSERT_TRUE(cornersInside());
+  const int wide = viewport()->width();
+  // Narrower: still the whole cube (fitted again, not cut at the sides).
+  window->resize(window->width() - wide / 2 - 60, window->height());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return viewport()->width() < wide / 2; }, 5000));
+  EXPECT_TRUE(QTest::qWaitFor(cornersInside, 5000));
+  // After an orbit the user owns the view: resizing leaves the camera alone.
+  QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, centre());
+  QTest::mouseMove(viewport(), centre() + QPoint(10, 0));
+  QTest::mouseMove(viewport(), centre() + QPoint(30, 0));
+  QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, centre() + QPoint(30, 0));
+  const Vec3 eye = viewport()->camera().eye();
+  window->resize(window->width() + 200, window->height());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return viewport()->width() > wide / 2 + 150; }, 5000));
+  EXPECT_TRUE(viewport()->camera().eye().isApprox(eye));
+}
+
 TEST_F(GuiTest, HoverHintClearsWhenTheMouseLeavesTheViewport) {
   auto* hint = window->findChild<QLabel*>("status:hint");
   ASSERT_NE(hint, nullptr);

@@ -99,6 +99,7 @@ class Viewport : public QOpenGLWidget {
   int clipAxis_ = -1;
   double clipFraction_ = 0.5;
   bool clipPending_ = false;
+  bool navigated_ = false;  // orbited, panned or zoomed since the last fit
   Vec3 clipLo_ = Vec3::Zero(), clipHi_ = Vec3::Ones();  // bounds the fraction is of
   bool clipDrag_ = false;  // the press was on the plane's handle
   double clipPressFraction_ = 0;
