@@ -45,10 +45,15 @@ StartDialog::StartDialog(std::vector<RecentSession> sessions, QWidget* parent)
     fill(row);
   }
   // One click opens: the list is a choice of what to open, not a selection to act on.
-  connect(list_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+  // Enter on the current row does too; whichever comes first (a click may also activate).
+  auto open = [this](QListWidgetItem* item) {
+    if (!item || result() == QDialog::Accepted) return;
+    setResult(QDialog::Accepted);
     emit openRequested(item->data(Qt::UserRole).toString());
     accept();
-  });
+  };
+  connect(list_, &QListWidget::itemClicked, this, open);
+  connect(list_, &QListWidget::itemActivated, this, open);
   auto* buttons = new QDialogButtonBox(this);
   QPushButton* fresh = buttons->addButton(tr("New unit cube"), QDialogButtonBox::RejectRole);
   fresh->setObjectName("start:new");

@@ -163,6 +163,20 @@ TEST_F(StartViewTest, RecentSessionsShowCountsAndThumbnailsAndOpenWithOneClick) 
   removeProject(named);
 }
 
+TEST_F(StartViewTest, EnterOpensTheCurrentSession) {
+  extrudeCentre();
+  const fs::path previous = session->project()->path();
+  session->newUnitCube();  // the edited cube stays, as an unnamed session
+  window->showRecentSessions(true);
+  auto* dialog = window->findChild<StartDialog*>("start");
+  ASSERT_NE(dialog, nullptr);
+  ASSERT_EQ(dialog->sessions().size(), 1u);
+  dialog->list()->setCurrentRow(0);
+  QTest::keyClick(dialog->list(), Qt::Key_Return);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return fs::equivalent(session->project()->path(), previous); }, 5000));
+  EXPECT_EQ(session->document().mesh().liveHexCount(), 2u);
+}
+
 TEST_F(StartViewTest, NothingToOfferShowsNoDialogAtStart) {
   window->showRecentSessions(true);
   EXPECT_EQ(window->findChild<StartDialog*>("start"), nullptr);
