@@ -133,6 +133,14 @@ void recordSessionSummary(const fs::path& path, const kernel::History& history, 
   cache.setValue(key + "/hexes", qlonglong(hexes));
   const QString png = cacheFolder() + "/" + key + ".png";
   if (thumbnail.isNull() || !scaledThumbnail(thumbnail).save(png, "PNG")) QFile::remove(png);
+  // Summaries of projects that are gone (saved under a name, deleted) go too: the cache
+  // stays the size of what can still be listed.
+  for (const QString& group : cache.childGroups()) {
+    std::error_code ec;
+    if (fs::exists(cache.value(group + "/path").toString().toStdString(), ec) || ec) continue;
+    cache.remove(group);
+    QFile::remove(cacheFolder() + "/" + group + ".png");
+  }
 }
 
 QImage renderThumbnail(Scene& scene, const RenderStyle& style) {

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <memory>
 
+#include <QDir>
 #include <QListWidget>
+#include <QStandardPaths>
 #include <QSettings>
 #include <QTest>
 
@@ -175,6 +177,30 @@ TEST_F(StartViewTest, EnterOpensTheCurrentSession) {
   QTest::keyClick(dialog->list(), Qt::Key_Return);
   ASSERT_TRUE(QTest::qWaitFor([&] { return fs::equivalent(session->project()->path(), previous); }, 5000));
   EXPECT_EQ(session->document().mesh().liveHexCount(), 2u);
+}
+
+TEST_F(StartViewTest, SummariesOfProjectsThatAreGoneAreForgotten) {
+  const fs::path a = testDir() / "summary-a.hexf", b = testDir() / "summary-b.hexf";
+  for (const auto& p : {a, b}) {
+    removeProject(p);
+    Document cube(makeGrid(1, 1, 1), "Unit cube");
+    storage::Project::create(p, cube);
+  }
+  const History history = Document(makeGrid(1, 1, 1), "Unit cube").history();
+  QImage picture(40, 30, QImage::Format_RGB32);
+  picture.fill(Qt::red);
+  recordSessionSummary(a, history, 1, picture);
+  const QString cache = QStandardPaths::writableLocation(QStandardPaths::GenericCacheLocation) + "/hexforge/sessions";
+  const auto pngs = [&] { return QDir(cache).entryList({"*.png"}).size(); };
+  const qsizetype before = pngs();
+  ASSERT_GE(before, 1);
+  removeProject(a);
+  recordSessionSummary(b, history, 1, picture);  // a's summary and picture go, b's come
+  EXPECT_EQ(pngs(), before);
+  const QSettings ini(cache + "/sessions.ini", QSettings::IniFormat);
+  for (const QString& group : ini.childGroups())
+    EXPECT_NE(ini.value(group + "/path").toString(), QString::fromStdString(a.string()));
+  removeProject(b);
 }
 
 TEST_F(StartViewTest, NothingToOfferShowsNoDialogAtStart) {

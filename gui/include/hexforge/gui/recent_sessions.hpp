@@ -48,8 +48,9 @@ inline constexpr int kThumbnailWidth = 160, kThumbnailHeight = 120;
 std::vector<RecentSession> listRecentSessions(std::size_t limit, const std::filesystem::path& exclude = {});
 
 // Remembers the head of `path` as the window leaves it (thumbnail scaled to fit
-// kThumbnailWidth × kThumbnailHeight). Failing to write the cache is not an error: it
-// only costs the next start a thumbnail.
+// kThumbnailWidth × kThumbnailHeight), and forgets the summaries of projects that no
+// longer exist. Failing to write the cache is not an error: it only costs the next start
+// a thumbnail.
 void recordSessionSummary(const std::filesystem::path& path, const kernel::History& history, std::int64_t hexes,
                           const QImage& thumbnail);
 
