@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "hexforge/kernel/operator_arguments.hpp"
+
 namespace hexforge::cli {
 
 namespace {
@@ -12,6 +14,7 @@ const char* typeName(kernel::ParamType t) {
     case kernel::ParamType::Int: return "int";
     case kernel::ParamType::Real: return "real";
     case kernel::ParamType::String: return "string";
+    case kernel::ParamType::Vec3: return "vec3 x,y,z";
   }
   return "?";
 }
@@ -29,7 +32,7 @@ std::string operatorSummaryLine(const kernel::OperatorDeclaration& d) {
 std::string operatorHelp(const kernel::OperatorDeclaration& d, const std::string& plugin) {
   std::string out = d.id + " — " + d.label + "  (plugin " + plugin + ")\n\n  " + d.description + "\n\n";
   out += "Selection: " + kernel::describeSelectionKinds(d.accepts) + (d.selectionRequired ? " (required)" : "") + "\n";
-  if (d.mayInvertElements) out += "May invert elements (recorded in the event).\n";
+  if (d.mayInvertElements) out += "May invert elements when told to (the event records it).\n";
   out += "Parameters:";
   if (d.parameters.empty()) out += " none";
   out += "\n";
@@ -42,8 +45,7 @@ std::string operatorHelp(const kernel::OperatorDeclaration& d, const std::string
       range = " one of";
       for (const auto& c : p.choices) range += " " + c;
     }
-    const auto* s = std::get_if<std::string>(&p.defaultValue);
-    out += "  " + p.name + " (" + typeName(p.type) + range + ", default " + (s ? *s : kernel::toJson(p.defaultValue)) +
+    out += "  " + p.name + " (" + typeName(p.type) + range + ", default " + kernel::formatParameterValue(p.defaultValue) +
            ")  " + p.help + "\n";
   }
   out += "\nExample: hexforge apply PROJECT.hexf " + shortId(d.id);
@@ -52,8 +54,7 @@ std::string operatorHelp(const kernel::OperatorDeclaration& d, const std::string
   else if (d.accepts & kernel::kSelectEdges) out += " edges=0-1";
   else if (d.accepts & kernel::kSelectVertices) out += " vertices=0";
   for (const auto& p : d.parameters) {
-    const auto* s = std::get_if<std::string>(&p.defaultValue);
-    out += " " + p.name + "=" + (s ? *s : kernel::toJson(p.defaultValue));
+    out += " " + p.name + "=" + kernel::formatParameterValue(p.defaultValue);
   }
   return out + "\n";
 }

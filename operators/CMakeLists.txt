@@ -51,6 +51,16 @@ target_link_libraries(hexforge_ops_conform PUBLIC hexforge_ops_common)
 hexforge_add_plugin(conform conform/plugin.cpp)
 target_link_libraries(hexforge_plugin_conform PRIVATE hexforge_ops_conform)
 
+hexforge_operator_library(hexforge_ops_geometry
+  geometry/register.cpp
+  geometry/selected_vertices.cpp
+  geometry/transform.cpp
+)
+target_link_libraries(hexforge_ops_geometry PUBLIC hexforge_ops_common)
+hexforge_add_plugin(geometry geometry/plugin.cpp)
+target_link_libraries(hexforge_plugin_geometry PRIVATE hexforge_ops_geometry)
+
 # All families at once, for tests, fuzzers and benchmarks that link the operators.
 hexforge_operator_library(hexforge_ops_core core/core_operators.cpp)
-target_link_libraries(hexforge_ops_core PUBLIC hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform)
+target_link_libraries(hexforge_ops_core PUBLIC hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform
+                                               hexforge_ops_geometry)

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -105,6 +106,24 @@ void OperatorPanel::rebuild() {
         }
         break;
       }
+      case ParamType::Vec3: {
+        // Three fields in a row: x, y, z, each with the declaration's range.
+        w = new QWidget(form_);
+        w->setProperty("vec3", true);
+        auto* row = new QHBoxLayout(w);
+        row->setContentsMargins(0, 0, 0, 0);
+        const Vec3& v = std::get<Vec3>(value);
+        for (int k = 0; k < 3; ++k) {
+          auto* s = new QDoubleSpinBox(w);
+          s->setObjectName(QString("xyz").mid(k, 1));
+          s->setDecimals(6);
+          s->setRange(lo, hi);
+          s->setValue(v[k]);
+          s->setToolTip(QString("%1 (%2)").arg(QString::fromStdString(p.name), QString("xyz").mid(k, 1)));
+          row->addWidget(s);
+        }
+        break;
+      }
     }
     w->setObjectName(QString::fromStdString("param:" + p.name));
     w->setToolTip(QString::fromStdString(p.help));
@@ -122,7 +141,11 @@ Parameters OperatorPanel::parameters() const {
   if (!op_) return out;
   for (const ParamDeclaration& p : op_->declaration().parameters) {
     QWidget* w = parameterWidget(p.name);
-    if (auto* c = qobject_cast<QCheckBox*>(w)) out[p.name] = c->isChecked();
+    if (w && w->property("vec3").toBool()) {
+      Vec3 v;
+      for (int k = 0; k < 3; ++k) v[k] = w->findChild<QDoubleSpinBox*>(QString("xyz").mid(k, 1))->value();
+      out[p.name] = v;
+    } else if (auto* c = qobject_cast<QCheckBox*>(w)) out[p.name] = c->isChecked();
     else if (auto* s = qobject_cast<QSpinBox*>(w)) out[p.name] = std::int64_t(s->value());
     else if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) out[p.name] = d->value();
     else if (auto* b = qobject_cast<QComboBox*>(w)) out[p.name] = b->currentText().toStdString();

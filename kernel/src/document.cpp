@@ -184,7 +184,7 @@ Document::ApplyResult Document::apply(const Operator& op, const Parameters& para
   static const Progress kNoProgress;
   const Progress& progress = options.progress ? *options.progress : kNoProgress;
 
-  Transaction tx(mesh_, {.mayInvertElements = decl.mayInvertElements, .operationKind = decl.id});
+  Transaction tx(mesh_, {.mayAllowInvertedElements = decl.mayInvertElements, .operationKind = decl.id});
   const OperatorInput input{complete, selection, dag_, progress};
   OperatorResult result;
   try {
@@ -199,7 +199,7 @@ Document::ApplyResult Document::apply(const Operator& op, const Parameters& para
   Delta delta = tx.commit();
   if (delta.empty()) return {kNone, result.label};
   if (options.checkWholeMesh) {
-    const auto problems = checkInvariants(mesh_, {.requirePositiveJacobian = !decl.mayInvertElements});
+    const auto problems = checkInvariants(mesh_, {.requirePositiveJacobian = !tx.invertedElementsAllowed()});
     if (!problems.empty()) {
       mesh_.revert(delta);
       throw InvariantViolation(decl.id + " broke an invariant: " + problems.front());
@@ -215,7 +215,7 @@ Document::ApplyResult Document::apply(const Operator& op, const Parameters& para
   event.selection = selection;
   event.plugin = options.plugin;
   event.timeMs = options.timeMs < 0 ? nowMs() : options.timeMs;
-  event.invertsElements = decl.mayInvertElements;
+  event.invertsElements = tx.invertedElementsAllowed();
   event.delta = std::move(delta);
   const EventId from = head();
   const EventId id = event.id;

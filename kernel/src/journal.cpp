@@ -203,8 +203,7 @@ std::string formatOperatorLine(const std::string& operatorId, const OperatorDecl
     static const OperatorDeclaration none;
     words = formatOperatorArguments(none, {}, selection);
     for (const auto& [name, value] : parameters) {
-      const auto* s = std::get_if<std::string>(&value);
-      words.push_back(name + "=" + (s ? *s : toJson(value)));
+      words.push_back(name + "=" + formatParameterValue(value));
     }
   }
   std::string line = head;

@@ -18,6 +18,7 @@ const char* typeName(ParamType t) {
     case ParamType::Int: return "an integer";
     case ParamType::Real: return "a number";
     case ParamType::String: return "a string";
+    case ParamType::Vec3: return "a vector x,y,z";
   }
   return "?";
 }
@@ -42,6 +43,12 @@ ParamValue coerce(const OperatorDeclaration& decl, const ParamDeclaration& p, co
       break;
     case ParamType::String:
       if (std::holds_alternative<std::string>(v)) return v;
+      break;
+    case ParamType::Vec3:
+      if (const auto* p = std::get_if<Vec3>(&v)) {
+        if (!p->allFinite()) throw KernelError(where + " must have finite components");
+        return v;
+      }
       break;
   }
   throw KernelError(where + " must be " + typeName(p.type) + ", got " + valueText(v));
@@ -74,6 +81,16 @@ Parameters completeParameters(const OperatorDeclaration& decl, const Parameters&
       const double x = p.type == ParamType::Int ? double(std::get<std::int64_t>(v)) : std::get<double>(v);
       if (p.min && x < *p.min) throw KernelError(where + " = " + valueText(v) + " is below its minimum " + valueText(*p.min));
       if (p.max && x > *p.max) throw KernelError(where + " = " + valueText(v) + " is above its maximum " + valueText(*p.max));
+    }
+    if (p.type == ParamType::Vec3) {
+      const Vec3& x = std::get<Vec3>(v);
+      static constexpr const char* kAxis[3] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) {
+        if (p.min && x[k] < *p.min)
+          throw KernelError(where + " = " + valueText(v) + ": its " + kAxis[k] + " is below the minimum " + valueText(*p.min));
+        if (p.max && x[k] > *p.max)
+          throw KernelError(where + " = " + valueText(v) + ": its " + kAxis[k] + " is above the maximum " + valueText(*p.max));
+      }
     }
     if (p.type == ParamType::String && !isValidUtf8(std::get<std::string>(v)))
       throw KernelError(where + " is not valid UTF-8 text");

@@ -37,6 +37,13 @@ std::uint32_t parseId(const std::string& word, const std::string& text) {
   return std::uint32_t(v);
 }
 
+double parseReal(const std::string& text, bool& ok) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  ok = ec == std::errc() && end == text.data() + text.size() && !text.empty() && std::isfinite(v);
+  return v;
+}
+
 ParamValue parseValue(const std::string& word, const ParamDeclaration& p, const std::string& text) {
   switch (p.type) {
     case ParamType::Bool:
@@ -50,22 +57,38 @@ ParamValue parseValue(const std::string& word, const ParamDeclaration& p, const 
       return v;
     }
     case ParamType::Real: {
-      double v = 0;
-      auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec != std::errc() || end != text.data() + text.size() || text.empty() || !std::isfinite(v))
-        bad(word, p.name + " is a finite number");
+      bool ok = false;
+      const double v = parseReal(text, ok);
+      if (!ok) bad(word, p.name + " is a finite number");
       return v;
     }
     case ParamType::String:
       return text;
+    case ParamType::Vec3: {
+      const auto parts = splitList(text);
+      Vec3 v;
+      bool ok = parts.size() == 3;
+      for (std::size_t k = 0; ok && k < 3; ++k) v[int(k)] = parseReal(parts[k], ok);
+      if (!ok) bad(word, p.name + " is a vector of three finite numbers, e.g. " + p.name + "=0.5,0,0");
+      return v;
+    }
   }
   bad(word, "unknown parameter type");
 }
 
-std::string formatValue(const ParamValue& v) {
+}  // namespace
+
+std::string formatParameterValue(const ParamValue& v) {
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
-  return toJson(v);
+  std::string text = toJson(v);
+  // A vector is written x,y,z on a line: the JSON array without its brackets.
+  if (std::holds_alternative<Vec3>(v)) text = text.substr(1, text.size() - 2);
+  return text;
 }
+
+namespace {
+
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 }  // namespace
 
@@ -150,8 +173,13 @@ std::vector<std::string> formatOperatorArguments(const OperatorDeclaration& decl
     // Bits, not ==: -0.0 equals a default 0.0 but need not replay the same.
     const auto* d = std::get_if<double>(&it->second);
     const auto* dd = std::get_if<double>(&def);
-    if (d && dd ? std::bit_cast<std::uint64_t>(*d) == std::bit_cast<std::uint64_t>(*dd) : it->second == def) continue;
-    out.push_back(p.name + "=" + formatValue(it->second));
+    const auto* w = std::get_if<Vec3>(&it->second);
+    const auto* wd = std::get_if<Vec3>(&def);
+    const bool isDefault = d && dd   ? sameBits(*d, *dd)
+                           : w && wd ? sameBits((*w)[0], (*wd)[0]) && sameBits((*w)[1], (*wd)[1]) && sameBits((*w)[2], (*wd)[2])
+                                     : it->second == def;
+    if (isDefault) continue;
+    out.push_back(p.name + "=" + formatParameterValue(it->second));
   }
   return out;
 }

@@ -30,19 +30,30 @@ void appendString(std::string& out, const std::string& s) {
   out += '"';
 }
 
+void appendReal(std::string& out, double d) {
+  // JSON has no NaN/inf: parameters never hold them (completeParameters refuses them).
+  char buf[40];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::isfinite(d) ? d : 0.0);
+  std::string text(buf, end);
+  // Keep the type through a round trip: a double always shows a '.' or an exponent.
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  out += text;
+}
+
 void appendValue(std::string& out, const ParamValue& v) {
   if (const bool* b = std::get_if<bool>(&v)) {
     out += *b ? "true" : "false";
   } else if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) {
     out += std::to_string(*i);
   } else if (const double* d = std::get_if<double>(&v)) {
-    // JSON has no NaN/inf: parameters never hold them (completeParameters refuses them).
-    char buf[40];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::isfinite(*d) ? *d : 0.0);
-    std::string text(buf, end);
-    // Keep the type through a round trip: a double always shows a '.' or an exponent.
-    if (text.find_first_of(".e") == std::string::npos) text += ".0";
-    out += text;
+    appendReal(out, *d);
+  } else if (const Vec3* p = std::get_if<Vec3>(&v)) {
+    out += '[';
+    for (int k = 0; k < 3; ++k) {
+      if (k) out += ',';
+      appendReal(out, (*p)[k]);
+    }
+    out += ']';
   } else {
     appendString(out, std::get<std::string>(v));
   }

@@ -78,13 +78,20 @@ void Transaction::removeHex(HexId h) {
 
 void Transaction::checkTouched() const {
   InvariantOptions opts;
-  opts.requirePositiveJacobian = !options_.mayInvertElements;
+  opts.requirePositiveJacobian = !invertedElementsAllowed();
   opts.rejectCoincidentVertices = options_.rejectCoincidentVertices;
   auto problems = checkDelta(mesh_, delta_, opts);
   if (problems.empty()) return;
   std::string message = problems.front();
   if (problems.size() > 1) message += " (and " + std::to_string(problems.size() - 1) + " more problems)";
   throw InvariantViolation(message);
+}
+
+void Transaction::allowInvertedElements() {
+  requireOpen();
+  if (!options_.mayInvertElements && !options_.mayAllowInvertedElements)
+    throw KernelError("inverted elements are only allowed for an operator whose declaration says mayInvertElements");
+  invertedAllowed_ = true;
 }
 
 void Transaction::addOperation(std::string kind, std::vector<HexId> inputs, std::vector<HexId> outputs) {

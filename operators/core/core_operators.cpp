@@ -5,6 +5,7 @@
 #include <string>
 
 #include "conform/conform_operators.hpp"
+#include "geometry/geometry_operators.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
 
@@ -14,6 +15,7 @@ void registerCoreOperators(kernel::Registry& registry) {
   registerRefineOperators(registry);
   registerTopologyOperators(registry);
   registerConformOperators(registry);
+  registerGeometryOperators(registry);
 }
 
 const kernel::Registry& coreRegistry(const char* version) {

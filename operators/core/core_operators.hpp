@@ -7,7 +7,7 @@
 
 namespace hexforge::operators {
 
-// Registers core-refine, core-topology and core-conform into the plugin `registry` has
+// Registers core-refine, core-topology, core-conform and core-geometry into the plugin `registry` has
 // begun (Registry::beginPlugin).
 void registerCoreOperators(kernel::Registry& registry);
 

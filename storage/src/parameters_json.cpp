@@ -114,7 +114,8 @@ const json& pairAt(const json& j, const std::string& where) {
 
 kernel::Parameters parametersFromJson(std::string_view text) {
   const std::string what = "parameters JSON";
-  const json j = parseScreened(text, what, 1);
+  // Depth 2: a Vec3 is an array of three numbers inside the object.
+  const json j = parseScreened(text, what, 2);
   if (!j.is_object()) fail(what, std::string("expected an object, got ") + typeName(j));
   kernel::Parameters params;
   for (const auto& [key, value] : j.items()) {
@@ -132,8 +133,16 @@ kernel::Parameters parametersFromJson(std::string_view text) {
       params.emplace(key, value.get<double>());
     } else if (value.is_string()) {
       params.emplace(key, value.get<std::string>());
+    } else if (value.is_array()) {
+      if (value.size() != 3) fail(where, "a vector has 3 components, this array has " + std::to_string(value.size()));
+      kernel::Vec3 v;
+      for (int k = 0; k < 3; ++k) {
+        if (!value[k].is_number()) fail(where, std::string("a vector's components are numbers, got ") + typeName(value[k]));
+        v[k] = value[k].get<double>();
+      }
+      params.emplace(key, v);
     } else {
-      fail(where, std::string("expected a boolean, number or string, got ") + typeName(value));
+      fail(where, std::string("expected a boolean, number, string or vector, got ") + typeName(value));
     }
   }
   return params;

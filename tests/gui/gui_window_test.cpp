@@ -433,5 +433,33 @@ TEST_F(GuiTest, ScreenshotAfterAScriptedSessionShowsTheMesh) {
   EXPECT_GT(green / total, 0.05) << green;
 }
 
+TEST_F(GuiTest, TransformPanelHasThreeFieldsPerVectorAndAppliesThem) {
+  const Operator* transform = session->registry().find("core.transform");
+  ASSERT_NE(transform, nullptr);
+  auto* tools = window->findChild<QListWidget*>("tools");
+  ASSERT_NE(tools, nullptr);
+  for (int i = 0; i < tools->count(); ++i)
+    if (tools->item(i)->data(Qt::UserRole).toString() == "core.transform") tools->setCurrentRow(i);
+  OperatorPanel* panel = window->operatorPanel();
+  ASSERT_EQ(panel->currentOperator(), transform);
+  QWidget* by = panel->parameterWidget("by");
+  ASSERT_NE(by, nullptr);
+  const auto fields = by->findChildren<QDoubleSpinBox*>();
+  ASSERT_EQ(fields.size(), 3);
+  auto* z = by->findChild<QDoubleSpinBox*>("z");
+  ASSERT_NE(z, nullptr);
+  EXPECT_DOUBLE_EQ(z->value(), 0.0);
+  EXPECT_DOUBLE_EQ(z->maximum(), 1e6);
+  z->setValue(0.5);
+  session->setHover(std::nullopt);
+  session->setSelection(Selection{.hexes = {0}});
+  QTest::mouseClick(panel->applyButton(), Qt::LeftButton);
+  ASSERT_EQ(session->document().head(), 1u);
+  const Event& e = session->document().history().event(1);
+  EXPECT_EQ(e.operatorId, "core.transform");
+  EXPECT_EQ(std::get<Vec3>(e.parameters.at("by")), Vec3(0, 0, 0.5));
+  EXPECT_EQ(e.delta.moves.size(), 8u);
+}
+
 }  // namespace
 }  // namespace hexforge::gui

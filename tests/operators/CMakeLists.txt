@@ -13,6 +13,8 @@ add_executable(operator_tests
   refinement_templates_test.cpp
   remove_test.cpp
   subdivide2_test.cpp
+  transform_test.cpp
+  vec3_parameters_test.cpp
 )
 target_link_libraries(operator_tests PRIVATE hexforge_ops_core hexforge_storage hexforge_plugins
                       GTest::gtest_main)
@@ -21,6 +23,8 @@ target_compile_definitions(operator_tests PRIVATE
   HEXFORGE_MODELS_DIR="${HEXFORGE_TEST_MODELS}"
   HEXFORGE_REFINE_MODULE="$<TARGET_FILE:hexforge_plugin_refine>"
   HEXFORGE_TOPOLOGY_MODULE="$<TARGET_FILE:hexforge_plugin_topology>"
-  HEXFORGE_CONFORM_MODULE="$<TARGET_FILE:hexforge_plugin_conform>")
-add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology hexforge_plugin_conform)
+  HEXFORGE_CONFORM_MODULE="$<TARGET_FILE:hexforge_plugin_conform>"
+  HEXFORGE_GEOMETRY_MODULE="$<TARGET_FILE:hexforge_plugin_geometry>")
+add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology hexforge_plugin_conform
+                 hexforge_plugin_geometry)
 gtest_discover_tests(operator_tests DISCOVERY_MODE PRE_TEST)

@@ -42,7 +42,7 @@ Document randomHistory(unsigned seed) {
   std::uniform_real_distribution<double> distance(0.05, 2.0);
   for (int step = 0; step < 40; ++step) {
     const Mesh& m = doc.mesh();
-    const int pick = std::uniform_int_distribution<int>(0, 11)(rng);
+    const int pick = std::uniform_int_distribution<int>(0, 13)(rng);
     try {
       if (pick == 0 && m.liveHexCount() < 100) {
         doc.apply(op("subdivide2"), {}, {});
@@ -60,6 +60,14 @@ Document randomHistory(unsigned seed) {
         doc.checkout(EventId(std::uniform_int_distribution<std::size_t>(0, doc.history().size() - 1)(rng)));
       } else if (pick == 11) {
         doc.apply(op("make-conforming"), {}, {});  // refuses when nothing hangs
+      } else {
+        // Vectors with awkward components must replay to the same bits.
+        std::uniform_real_distribution<double> small(-0.2, 0.2);
+        const Vec3 v(small(rng), small(rng), small(rng));
+        const Parameters params = pick == 12 ? Parameters{{"by", v}}
+                                             : Parameters{{"mode", std::string("rotate")}, {"angle", 100 * small(rng)},
+                                                          {"axis", Vec3(v + Vec3(0, 0, 1))}};
+        doc.apply(op("transform"), params, hexes({randomLiveHex(m, rng)}));
       }
     } catch (const KernelError&) {
       // Refused (e.g. an extrusion into existing hexes): the document is unchanged.

@@ -21,13 +21,14 @@ TEST(PluginModules, LoadAndRegisterTheirOperators) {
       {HEXFORGE_REFINE_MODULE, "core-refine", {"core.face-refine", "core.refine3", "core.subdivide2"}},
       {HEXFORGE_TOPOLOGY_MODULE, "core-topology", {"core.extrude", "core.remove"}},
       {HEXFORGE_CONFORM_MODULE, "core-conform", {"core.make-conforming"}},
+      {HEXFORGE_GEOMETRY_MODULE, "core-geometry", {"core.transform"}},
   };
   Registry registry;
   plugins::PluginHost host(registry);
   for (const auto& e : expected) host.loadFrom(e.file);
   for (const auto& s : host.skipped()) ADD_FAILURE() << s.reason;
-  ASSERT_EQ(host.loaded().size(), 3u);
-  for (std::size_t i = 0; i < 3; ++i) {
+  ASSERT_EQ(host.loaded().size(), std::size(expected));
+  for (std::size_t i = 0; i < std::size(expected); ++i) {
     EXPECT_EQ(host.loaded()[i].name, expected[i].plugin);
     EXPECT_EQ(host.loaded()[i].version, "0.1.0");
     EXPECT_EQ(host.loaded()[i].operatorIds, expected[i].ids);

@@ -58,8 +58,10 @@ TEST(ParametersJson, NumbersKeepTheirType) {
 
 TEST(ParametersJson, MalformedParametersAreRefused) {
   EXPECT_EQ(errorOf("[1]"), "parameters JSON: expected an object, got array");
-  EXPECT_EQ(errorOf(R"({"a":null})"), "parameters JSON: \"a\": expected a boolean, number or string, got null");
-  EXPECT_EQ(errorOf(R"({"a":[1]})"), "parameters JSON: nested deeper than 1 levels");
+  EXPECT_EQ(errorOf(R"({"a":null})"), "parameters JSON: \"a\": expected a boolean, number, string or vector, got null");
+  EXPECT_EQ(errorOf(R"({"a":[1]})"), "parameters JSON: \"a\": a vector has 3 components, this array has 1");
+  EXPECT_EQ(errorOf(R"({"a":[1,[2],3]})"), "parameters JSON: nested deeper than 2 levels");
+  EXPECT_EQ(errorOf(R"({"a":[1,true,3]})"), "parameters JSON: \"a\": a vector's components are numbers, got boolean");
   EXPECT_EQ(errorOf(R"({"a":9223372036854775808})"), "parameters JSON: \"a\": integer 9223372036854775808 does not fit in 64 bits");
   EXPECT_EQ(errorOf(R"({"a":123456789012345678901234567890})"),
             "parameters JSON: integer 123456789012345678901234567890 does not fit in 64 bits");

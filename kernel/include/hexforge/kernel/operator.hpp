@@ -16,13 +16,13 @@ namespace hexforge::kernel {
 
 class Dag;
 
-enum class ParamType { Bool, Int, Real, String };
+enum class ParamType { Bool, Int, Real, String, Vec3 };
 
 struct ParamDeclaration {
   std::string name;  // identifier used in journals and on the command line
   ParamType type = ParamType::Real;
   ParamValue defaultValue;             // must hold `type`
-  std::optional<double> min, max;      // inclusive, for Int and Real
+  std::optional<double> min, max;      // inclusive, for Int and Real, and each component of a Vec3
   std::vector<std::string> choices;    // non-empty: a String parameter is one of these
   std::string help;
 };
@@ -47,7 +47,10 @@ struct OperatorDeclaration {
   std::vector<ParamDeclaration> parameters;
   unsigned accepts = kSelectNothing;  // SelectionKind flags
   bool selectionRequired = false;
-  bool mayInvertElements = false;     // e.g. free projection; recorded in the event
+  // The operator may accept inverted elements for a run by calling
+  // Transaction::allowInvertedElements() (free projection; a transform told
+  // allow-inverted=true); only such a run's event records it.
+  bool mayInvertElements = false;
 };
 
 struct OperatorInput {

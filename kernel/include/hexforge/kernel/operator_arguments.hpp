@@ -4,6 +4,7 @@
 // the GUI.
 //
 //   hexes=1,2,3   faces=12:3,13:3   edges=4-5,6-7   vertices=8,9   distance=0.5   axis=z
+//   by=0.1,0,0   (a Vec3 parameter: three numbers)
 
 #include <cstddef>
 #include <stdexcept>
@@ -37,6 +38,9 @@ OperatorArguments parseOperatorArguments(const OperatorDeclaration& declaration,
 // {"faces=12:3,13:3", "distance=0.5"}. Reals print as
 // the shortest text that reads back to the same bits; strings are returned raw (a
 // journal quotes them where needed).
+// One value as the text after `name=`: 0.5, true, 0.1,0.0,0.0; a string raw.
+std::string formatParameterValue(const ParamValue& value);
+
 std::vector<std::string> formatOperatorArguments(const OperatorDeclaration& declaration,
                                                  const Parameters& parameters,
                                                  const Selection& selection);

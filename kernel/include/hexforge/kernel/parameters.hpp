@@ -14,7 +14,9 @@
 
 namespace hexforge::kernel {
 
-using ParamValue = std::variant<bool, std::int64_t, double, std::string>;
+// Vec3: translations, pivots, axes, plane normals and points. Stored as a JSON array of
+// three numbers, written on a command line or journal line as x,y,z.
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, Vec3>;
 using Parameters = std::map<std::string, ParamValue>;
 
 struct Selection {

@@ -17,9 +17,12 @@
 namespace hexforge::kernel {
 
 struct TransactionOptions {
-  // Operators that may legitimately invert elements (free projection) say so; the
-  // orientation check is then skipped and the event must record it.
+  // Inverted elements accepted from the start (raw kernel use: tests of deltas).
   bool mayInvertElements = false;
+  // The operator's declaration says it may invert elements (free projection, a transform
+  // with allow-inverted=true): it may then call allowInvertedElements() for this run, and
+  // only a run that did records it in its event.
+  bool mayAllowInvertedElements = false;
   // Kind of the DAG operation node that commit() adds for changes no explicit
   // addOperation() accounted for (born hexes without producer, removed hexes without
   // consumer). Empty: no automatic node (plain kernel use without a DAG).
@@ -51,6 +54,9 @@ class Transaction {
   // before the transaction, or produced by an earlier node of this transaction),
   // `outputs` hexes born in this transaction and not yet produced by another node.
   void addOperation(std::string kind, std::vector<HexId> inputs, std::vector<HexId> outputs);
+  // Skips the orientation check at commit; KernelError unless the options permit it.
+  void allowInvertedElements();
+  bool invertedElementsAllowed() const { return options_.mayInvertElements || invertedAllowed_; }
 
   // Validates and closes the transaction; throws InvariantViolation after rollback.
   Delta commit();
@@ -70,6 +76,7 @@ class Transaction {
   std::vector<std::uint8_t> produced_;  // per born hex: a node of this transaction produced it
   std::unordered_map<HexId, bool> consumed_;  // hexes some node of this transaction consumed
   bool open_ = true;
+  bool invertedAllowed_ = false;
 };
 
 }  // namespace hexforge::kernel

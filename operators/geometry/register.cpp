@@ -1,0 +1,9 @@
+#include <memory>
+
+#include "geometry/geometry_operators.hpp"
+
+namespace hexforge::operators {
+
+void registerGeometryOperators(kernel::Registry& registry) { registry.addOperator(std::make_unique<Transform>()); }
+
+}  // namespace hexforge::operators
