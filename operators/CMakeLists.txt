@@ -52,9 +52,12 @@ hexforge_add_plugin(conform conform/plugin.cpp)
 target_link_libraries(hexforge_plugin_conform PRIVATE hexforge_ops_conform)
 
 hexforge_operator_library(hexforge_ops_geometry
+  geometry/fit.cpp
+  geometry/least_squares_fits.cpp
   geometry/register.cpp
   geometry/selected_vertices.cpp
   geometry/transform.cpp
+  geometry/vertex_moves.cpp
 )
 target_link_libraries(hexforge_ops_geometry PUBLIC hexforge_ops_common)
 hexforge_add_plugin(geometry geometry/plugin.cpp)

@@ -17,6 +17,14 @@ class Transform : public kernel::Operator {
   std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
 };
 
+// core.fit: the selected vertices onto their least-squares line, plane, circle or sphere.
+class Fit : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+  std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
+};
+
 void registerGeometryOperators(kernel::Registry& registry);
 
 }  // namespace hexforge::operators

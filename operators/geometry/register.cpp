@@ -4,6 +4,9 @@
 
 namespace hexforge::operators {
 
-void registerGeometryOperators(kernel::Registry& registry) { registry.addOperator(std::make_unique<Transform>()); }
+void registerGeometryOperators(kernel::Registry& registry) {
+  registry.addOperator(std::make_unique<Fit>());
+  registry.addOperator(std::make_unique<Transform>());
+}
 
 }  // namespace hexforge::operators

@@ -2,15 +2,13 @@
 #include <cmath>
 #include <numbers>
 #include <string>
-#include <unordered_set>
 
 #include "common/labels.hpp"
 #include "geometry/geometry_operators.hpp"
 #include "geometry/selected_vertices.hpp"
+#include "geometry/vertex_moves.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/mesh.hpp"
-#include "hexforge/kernel/quality.hpp"
-#include "hexforge/kernel/statistics.hpp"
 
 namespace hexforge::operators {
 
@@ -57,28 +55,6 @@ Affine affineFor(const Parameters& p, const Vec3& centroid, std::string& what) {
     what = "×" + vectorText(factor);
   }
   return a;
-}
-
-// A face with vertices hanging on it is one side of a non-conforming interface: moving
-// its corners but not what hangs on it (or the other way round) opens a crack. Moving
-// all of them by one affine map keeps every hanging point on the face.
-void refuseCracks(const Mesh& mesh, const std::unordered_set<VertexId>& moved, const std::vector<HexId>& around) {
-  for (HexId h : around)
-    for (std::uint8_t f = 0; f < 6; ++f) {
-      const FaceRef face{h, f};
-      if (!mesh.isBoundaryFace(face)) continue;
-      const auto q = mesh.faceVertices(face);
-      if (std::none_of(q.begin(), q.end(), [&](VertexId v) { return moved.count(v); })) continue;
-      const auto hanging = verticesHangingOn(mesh, face);
-      if (hanging.empty()) continue;
-      auto isMoved = [&](VertexId v) { return moved.count(v) != 0; };
-      if (std::all_of(q.begin(), q.end(), isMoved) && std::all_of(hanging.begin(), hanging.end(), isMoved)) continue;
-      throw KernelError(std::string(kId) + ": face " + faceName(face) + " has " +
-                        count(hanging.size(), "vertex", "vertices") + " hanging on it (vertex " +
-                        std::to_string(hanging.front()) +
-                        "): moving only part of a non-conforming interface would open a crack. Run make-conforming "
-                        "first, or select both sides of the interface");
-    }
 }
 
 }  // namespace
@@ -156,35 +132,13 @@ OperatorResult Transform::run(const OperatorInput& input, Transaction& tx) const
   std::string what;
   const Affine map = affineFor(p, centroid, what);
 
-  std::unordered_set<VertexId> moved;
-  std::vector<std::pair<VertexId, Vec3>> moves;
-  for (VertexId v : vertices) {
-    const Vec3 to = map(mesh.position(v));
-    if (!to.allFinite()) throw KernelError(std::string(kId) + ": vertex " + std::to_string(v) + " would move to a non-finite position");
-    if (to != mesh.position(v)) moves.emplace_back(v, to), moved.insert(v);
-  }
+  std::vector<VertexMove> moves;
+  for (VertexId v : vertices)
+    if (const Vec3 to = map(mesh.position(v)); to != mesh.position(v)) moves.push_back({v, to});
   if (moves.empty())
     throw KernelError(std::string(kId) + ": this transform moves none of the " + count(vertices.size(), "vertex", "vertices") +
                       " (" + what + "); give by=, angle= or factor= a value that moves them");
-
-  std::vector<HexId> around;
-  for (const auto& [v, to] : moves) mesh.forEachCorner(v, [&](HexId h, int) { around.push_back(h); });
-  std::sort(around.begin(), around.end());
-  around.erase(std::unique(around.begin(), around.end()), around.end());
-  refuseCracks(mesh, moved, around);
-
-  for (const auto& [v, to] : moves) tx.moveVertex(v, to);
-  if (std::get<bool>(p.at("allow-inverted"))) {
-    tx.allowInvertedElements();
-  } else {
-    for (HexId h : around)
-      if (!cornersPositive(mesh.cornerPositions(h))) {
-        char sj[32];
-        std::snprintf(sj, sizeof sj, "%.3g", scaledJacobian(mesh, h));
-        throw KernelError(std::string(kId) + ": the move would invert hex " + std::to_string(h) + " (scaled Jacobian " +
-                          sj + "); move less, or pass allow-inverted=true to accept inverted hexes");
-      }
-  }
+  commitVertexMoves(tx, moves, std::get<bool>(p.at("allow-inverted")), kId);
   const std::string mode = std::get<std::string>(p.at("mode"));
   const std::string verb = mode == "translate" ? "Translate " : mode == "rotate" ? "Rotate " : "Scale ";
   return {verb + count(moves.size(), "vertex", "vertices") + " " + what};

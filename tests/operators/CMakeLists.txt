@@ -13,6 +13,7 @@ add_executable(operator_tests
   refinement_templates_test.cpp
   remove_test.cpp
   subdivide2_test.cpp
+  fit_test.cpp
   transform_test.cpp
   vec3_parameters_test.cpp
 )
