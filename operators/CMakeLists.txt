@@ -56,6 +56,8 @@ hexforge_operator_library(hexforge_ops_geometry
   geometry/least_squares_fits.cpp
   geometry/register.cpp
   geometry/selected_vertices.cpp
+  geometry/smooth.cpp
+  geometry/smoothing_roles.cpp
   geometry/transform.cpp
   geometry/vertex_moves.cpp
 )

@@ -25,6 +25,15 @@ class Fit : public kernel::Operator {
   std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
 };
 
+// core.smooth: Laplacian smoothing that keeps sharp features, non-conforming interfaces
+// and the scaled Jacobian floor.
+class Smooth : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+  std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
+};
+
 void registerGeometryOperators(kernel::Registry& registry);
 
 }  // namespace hexforge::operators

@@ -6,6 +6,7 @@ namespace hexforge::operators {
 
 void registerGeometryOperators(kernel::Registry& registry) {
   registry.addOperator(std::make_unique<Fit>());
+  registry.addOperator(std::make_unique<Smooth>());
   registry.addOperator(std::make_unique<Transform>());
 }
 
