@@ -17,11 +17,14 @@ target_include_directories(hexforge_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(hexforge_gui_core PUBLIC hexforge_kernel hexforge_spatial)
 
 add_library(hexforge_gui STATIC
+  include/hexforge/gui/background_reader.hpp
   include/hexforge/gui/history_panel.hpp
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
   include/hexforge/gui/session.hpp
+  include/hexforge/gui/statistics_panel.hpp
   include/hexforge/gui/viewport.hpp
+  src/background_reader.cpp
   src/main_window.cpp
   src/mesh_renderer.cpp
   src/offscreen_render.cpp
@@ -30,6 +33,7 @@ add_library(hexforge_gui STATIC
   src/history_panel.cpp
   src/run_gui.cpp
   src/session.cpp
+  src/statistics_panel.cpp
   src/viewport.cpp
 )
 set_target_properties(hexforge_gui PROPERTIES AUTOMOC ON)

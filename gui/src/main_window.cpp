@@ -31,6 +31,7 @@
 #include "hexforge/gui/history_panel.hpp"
 #include "hexforge/gui/operator_panel.hpp"
 #include "hexforge/gui/session.hpp"
+#include "hexforge/gui/statistics_panel.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
@@ -51,7 +52,6 @@ namespace {
 // Above this size the summary skips the O(hexes) quality scan on every edit; the
 // Statistics dock computes it on request.
 constexpr std::size_t kLiveSummaryLimit = 300000;
-constexpr std::size_t kLiveStatisticsLimit = 50000;
 }  // namespace
 
 MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent), session_(session) {
@@ -189,20 +189,10 @@ void MainWindow::buildDocks() {
   inspectorDock->setWidget(inspector_);
   addDockWidget(Qt::RightDockWidgetArea, inspectorDock);
 
-  auto* statsBox = new QWidget(this);
-  auto* statsLayout = new QVBoxLayout(statsBox);
-  statistics_ = new QLabel(statsBox);
-  statistics_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  statistics_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  auto* compute = new QAction(tr("Compute statistics"), this);
-  auto* computeButton = new QToolBar(statsBox);
-  computeButton->addAction(compute);
-  connect(compute, &QAction::triggered, this, &MainWindow::refreshStatistics);
-  statsLayout->addWidget(computeButton);
-  statsLayout->addWidget(statistics_, 1);
+  statistics_ = new StatisticsPanel(session_, this);
   auto* statsDock = new QDockWidget(tr("Statistics"), this);
   statsDock->setObjectName("dock:statistics");
-  statsDock->setWidget(statsBox);
+  statsDock->setWidget(statistics_);
   addDockWidget(Qt::RightDockWidgetArea, statsDock);
 
   history_ = new HistoryPanel(session_, this);
@@ -304,8 +294,7 @@ void MainWindow::buildMenus() {
         [this, name] { viewport_->setStandardView(name); });
   }
   auto* ortho = add(view, "view:ortho", tr("&Orthographic"), QKeySequence(Qt::Key_O), [this](bool on) {
-    viewport_->camera().setOrthographic(on);
-    viewport_->update();
+    viewport_->setOrthographic(on);
   });
   ortho->setCheckable(true);
   auto* sj = add(view, "view:sj", tr("Colour by scaled &Jacobian"), QKeySequence(Qt::Key_J),
@@ -439,14 +428,20 @@ void MainWindow::refreshInspector() {
 void MainWindow::refreshSummary() {
   if (session_.busy()) return;
   const Mesh& mesh = session_.document().mesh();
-  std::size_t boundary = 0;
+  // Without a clip the shown quads are the boundary faces (kept from deltas); with one,
+  // count them.
+  std::size_t boundary = session_.scene().surface().quadCount();
+  if (session_.scene().surface().clip().axis >= 0) {
+    boundary = 0;
+    for (HexId h = 0; h < mesh.hexCount(); ++h)
+      if (mesh.isLive(h))
+        for (int f = 0; f < 6; ++f) boundary += mesh.isBoundaryFace({h, std::uint8_t(f)});
+  }
   double minSj = 1;
   const bool scan = mesh.liveHexCount() <= kLiveSummaryLimit;
-  for (HexId h = 0; h < mesh.hexCount(); ++h) {
-    if (!mesh.isLive(h)) continue;
-    for (int f = 0; f < 6; ++f) boundary += mesh.isBoundaryFace({h, std::uint8_t(f)});
-    if (scan) minSj = std::min(minSj, scaledJacobian(mesh, h));
-  }
+  if (scan)
+    for (HexId h = 0; h < mesh.hexCount(); ++h)
+      if (mesh.isLive(h)) minSj = std::min(minSj, scaledJacobian(mesh, h));
   std::vector<VertexId> hanging = scan ? findHangingVertices(mesh) : std::vector<VertexId>{};
   counts_->setText(tr("%1 hexes · %2 boundary faces · %3 hanging vertices · min SJ %4")
                        .arg(mesh.liveHexCount())
@@ -455,34 +450,27 @@ void MainWindow::refreshSummary() {
                        .arg(scan ? QString::number(minSj, 'f', 3) : QString("—")));
   if (scan) history_->rememberQuality(session_.document().head(), hanging.size(), minSj);
   viewport_->setHangingVertices(std::move(hanging));
-  // Small meshes keep the Statistics dock current; big ones compute it on request.
-  if (mesh.liveHexCount() <= kLiveStatisticsLimit) refreshStatistics();
 }
 
 QString MainWindow::statusText() const { return counts_->text(); }
 
-void MainWindow::refreshStatistics() {
-  if (session_.busy()) return;
-  const MeshStatistics s = computeStatistics(session_.document().mesh());
-  QString valences;
-  for (int v : s.edgeValences) valences += QString::number(v) + " ";
-  statistics_->setText(tr("vertices %1\nhexes %2\nboundary faces %3\ngenus %4\nblocks %5\nsingular vertices %6\n"
-                          "singular edges %7\nedge valences %8\nSJ min %9 avg %10\nhanging vertices %11\ninverted %12")
-                           .arg(s.vertices).arg(s.hexes).arg(s.boundaryFaces).arg(s.genus).arg(s.blocks)
-                           .arg(s.singularVertices).arg(s.singularEdges).arg(valences)
-                           .arg(s.sjMin, 0, 'f', 3).arg(s.sjAvg, 0, 'f', 3).arg(s.hangingVertices).arg(s.invertedHexes));
-}
-
 void MainWindow::onBusy(bool busy) {
   refreshActions();
   if (busy) {
-    progress_ = new QProgressDialog(tr("Running operator…"), tr("Cancel"), 0, 1000, this);
+    // Titled by what runs ("Undoing …", "Opening …"); Cancel only where it works (an
+    // operator's checkpoints), a busy indicator where no fraction is reported.
+    const bool cancellable = session_.workerCancellable();
+    progress_ = new QProgressDialog(session_.workerTitle(), cancellable ? tr("Cancel") : QString(), 0,
+                                    cancellable ? 1000 : 0, this);
     progress_->setObjectName("progress");
+    progress_->setWindowTitle(session_.workerTitle());
+    if (!cancellable) progress_->setCancelButton(nullptr);
     progress_->setWindowModality(Qt::WindowModal);
     progress_->setMinimumDuration(300);
     connect(progress_, &QProgressDialog::canceled, &session_, &Session::cancel);
     connect(&session_, &Session::progress, progress_, [this](double f) { progress_->setValue(int(f * 1000)); });
   } else if (progress_) {
+    progress_->setObjectName(QString());  // gone: the next job's dialog is "progress"
     progress_->disconnect();
     progress_->deleteLater();
     progress_ = nullptr;

@@ -17,12 +17,18 @@ uniform mat3 normalMatrix;
 uniform int hoverSlot;
 out vec3 viewNormal;
 out float quality;
+out vec2 quadUv;
 flat out int state;
 void main() {
   gl_Position = mvp * vec4(position, 1.0);
   viewNormal = normalMatrix * normal;
   quality = sj;
-  // Indexed draws: gl_VertexID is the index, 4 per slot.
+  // Indexed draws: gl_VertexID is the index, 4 per slot, corners in order around the
+  // quad: (0,0) (1,0) (1,1) (0,1). The quad's edges are where u or v is 0 or 1, found in
+  // the fragment shader (no line geometry: drawing 4 lines per quad cost more than the
+  // faces under a software renderer).
+  int corner = gl_VertexID & 3;
+  quadUv = vec2(corner == 1 || corner == 2 ? 1.0 : 0.0, corner >= 2 ? 1.0 : 0.0);
   state = int(flags + 0.5) | ((gl_VertexID / 4) == hoverSlot ? 2 : 0);
 }
 )";
@@ -30,9 +36,12 @@ void main() {
 const char* kSurfaceFragment = R"(#version 330 core
 in vec3 viewNormal;
 in float quality;
+in vec2 quadUv;
 flat in int state;
 uniform int colorBySj;
 uniform vec3 baseColor;
+uniform int drawEdges;
+uniform vec3 edgeColor;
 out vec4 fragColor;
 vec3 sjColor(float s) {
   s = clamp(s, 0.0, 1.0);
@@ -47,7 +56,15 @@ void main() {
   // A light slightly above and right of the eye, two-sided: faces seen edge-on and
   // faces facing the viewer stay distinguishable.
   float light = 0.28 + 0.72 * abs(dot(n, normalize(vec3(0.35, 0.45, 1.0))));
-  fragColor = vec4(c * light, 1.0);
+  c *= light;
+  if (drawEdges != 0) {
+    // Distance to the nearest quad edge in pixels (screen-space derivatives of u, v):
+    // a line about one pixel wide, antialiased over the next pixel.
+    vec2 toEdge = min(quadUv, 1.0 - quadUv) / max(fwidth(quadUv), vec2(1e-6));
+    float d = min(toEdge.x, toEdge.y);
+    c = mix(edgeColor, c, smoothstep(0.5, 1.5, d));
+  }
+  fragColor = vec4(c, 1.0);
 }
 )";
 
@@ -98,7 +115,6 @@ void MeshRenderer::initialize() {
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glGenBuffers(1, &triangles_);
-  glGenBuffers(1, &lines_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   const GLsizei stride = kFloatsPerVertex * sizeof(float);
@@ -126,7 +142,6 @@ void MeshRenderer::release() {
   if (!initialized_) return;
   glDeleteBuffers(1, &vbo_);
   glDeleteBuffers(1, &triangles_);
-  glDeleteBuffers(1, &lines_);
   glDeleteBuffers(1, &overlayVbo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteVertexArrays(1, &overlayVao_);
@@ -135,23 +150,19 @@ void MeshRenderer::release() {
   initialized_ = false;
 }
 
-// The index buffers depend only on the slot count: two triangles and four edges per slot.
+// The index buffer depends only on the slot count: two triangles per slot.
 void MeshRenderer::ensureIndices(std::size_t count) {
   if (count <= indexedSlots_) return;
-  std::vector<std::uint32_t> tri(count * 6), lin(count * 8);
+  std::vector<std::uint32_t> tri(count * 6);
   for (std::uint32_t s = 0; s < count; ++s) {
     const std::uint32_t b = s * 4;
     const std::uint32_t t[6] = {b, b + 1, b + 2, b, b + 2, b + 3};
-    const std::uint32_t l[8] = {b, b + 1, b + 1, b + 2, b + 2, b + 3, b + 3, b};
     std::copy(t, t + 6, tri.begin() + s * 6);
-    std::copy(l, l + 8, lin.begin() + s * 8);
   }
   glBindVertexArray(vao_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(tri.size() * 4), tri.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lines_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lin.size() * 4), lin.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   indexedSlots_ = count;
 }
@@ -185,29 +196,32 @@ void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int ho
   const QMatrix4x4 view = toQt(camera.view());
   const QMatrix4x4 mvp = toQt(camera.projection()) * view;
 
-  // Faces pushed back a little so their edges win the depth test.
+  // Faces pushed back a little so that the overlays' segments on them win the depth test.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
+  // Shown quads face outwards (counter-clockwise seen from outside, also the cut faces of
+  // a clip), so the back halves of a closed surface need no shading at all.
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
   surfaceProgram_->bind();
   surfaceProgram_->setUniformValue("mvp", mvp);
   surfaceProgram_->setUniformValue("normalMatrix", view.normalMatrix());
   surfaceProgram_->setUniformValue("hoverSlot", hoverSlot);
   surfaceProgram_->setUniformValue("colorBySj", style.colorBySj ? 1 : 0);
   surfaceProgram_->setUniformValue("baseColor", QVector3D(style.surface.redF(), style.surface.greenF(), style.surface.blueF()));
+  surfaceProgram_->setUniformValue("drawEdges", style.edges ? 1 : 0);
+  surfaceProgram_->setUniformValue("edgeColor", QVector3D(style.edge.redF(), style.edge.greenF(), style.edge.blueF()));
   glBindVertexArray(vao_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles_);
   glDrawElements(GL_TRIANGLES, GLsizei(slots_ * 6), GL_UNSIGNED_INT, nullptr);
   glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(0);
 
   flatProgram_->bind();
   flatProgram_->setUniformValue("mvp", mvp);
   flatProgram_->setUniformValue("depthBias", 0.0f);
-  if (style.edges) {
-    flatProgram_->setUniformValue("color", style.edge);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lines_);
-    glDrawElements(GL_LINES, GLsizei(slots_ * 8), GL_UNSIGNED_INT, nullptr);
-  }
-  glBindVertexArray(0);
 
   // Overlays on the surface pass the depth test against the faces (pushed back by the
   // polygon offset); the hovered element is drawn over everything so it always shows.

@@ -1,5 +1,6 @@
 #include "hexforge/gui/run_gui.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 #include <QApplication>
@@ -34,7 +35,14 @@ int runGui(int argc, char** argv, const std::string& file) {
   MainWindow window(session);
   window.show();
   if (!file.empty()) window.openFile(QString::fromStdString(file));
-  return app.exec();
+  const int code = app.exec();
+  // The session ends like a command: a due checkpoint, the WAL folded into the file. A
+  // failure says what to keep (the events are safe in the WAL).
+  if (const std::string error = session.finish(); !error.empty()) {
+    std::fprintf(stderr, "hexforge: %s\n", error.c_str());
+    return code ? code : 1;
+  }
+  return code;
 }
 
 }  // namespace hexforge::gui

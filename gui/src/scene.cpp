@@ -4,9 +4,31 @@
 
 namespace hexforge::gui {
 
-Scene::Scene(const kernel::Mesh& mesh) : surface_(mesh), bvh_(surface_) { geometry_.reset(surface_); }
+Scene::Scene(const kernel::Mesh& mesh, spatial::Clip clip) : surface_(mesh, clip), bvh_(surface_) {
+  geometry_.reset(surface_);
+}
+
+bool Scene::wantsRebuild(const kernel::Mesh& mesh, const std::vector<const kernel::Delta*>& deltas) {
+  std::size_t touched = 0;
+  for (const kernel::Delta* d : deltas)
+    touched += d->addedVertices.size() + d->moves.size() + d->killedHexes.size() + d->bornHexes.size();
+  return touched * kRebuildFraction > mesh.liveHexCount() + mesh.liveVertexCount();
+}
+
+void Scene::rebuild() {
+  surface_.rebuild();
+  bvh_.reset();
+  geometry_.reset(surface_);
+  flaggedSlots_.clear();
+  reapplySelection();
+  ++rebuilds_;
+}
 
 void Scene::update(const std::vector<const kernel::Delta*>& deltas) {
+  if (wantsRebuild(mesh(), deltas)) {
+    rebuild();
+    return;
+  }
   const std::vector<std::uint32_t> changed = surface_.update(deltas);
   bvh_.update(changed);
   geometry_.update(surface_, changed);

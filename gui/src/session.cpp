@@ -4,10 +4,12 @@
 #include "hexforge/storage/atomic_write.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 
 #include <QCoreApplication>
+#include <QMetaObject>
 #include <QStandardPaths>
 #include <QTimer>
 #include <unistd.h>
@@ -27,16 +29,52 @@ PickKind pickKindFor(const OperatorDeclaration& d) {
   return PickKind::Face;
 }
 
+namespace {
+
+// Elements a delta touches: what replaying it costs the mesh and the scene.
+std::size_t deltaWork(const Delta& d) {
+  return d.addedVertices.size() + d.moves.size() + d.killedHexes.size() + d.bornHexes.size();
+}
+
+std::uintmax_t fileSize(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  return ec ? 0 : size;
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+QString fileName(const std::filesystem::path& path) { return QString::fromStdString(path.filename().string()); }
+
+// Meshes from which closing the old project (its checkpoint) or exporting goes to the worker.
+constexpr std::size_t kBigMeshHexes = 50000;
+
+}  // namespace
+
 Session::Session(QObject* parent) : QObject(parent), host_(std::make_unique<plugins::PluginHost>(registry_)) {
   host_->loadDefault();
   poll_ = new QTimer(this);
   poll_->setInterval(30);
   connect(poll_, &QTimer::timeout, this, &Session::pollWorker);
+  reader_ = new BackgroundReader(this);
+  connect(reader_, &BackgroundReader::becameIdle, this, &Session::runDeferred);
+  idleTimer_ = new QTimer(this);
+  idleTimer_->setSingleShot(true);
+  idleTimer_->setInterval(0);  // "when the event loop has nothing else to do"
+  connect(idleTimer_, &QTimer::timeout, this, &Session::idleWork);
   newUnitCube();
 }
 
 Session::~Session() {
-  waitForWorker();
+  // Changes still waiting for the reader are dropped with the window; the reader's own
+  // jobs end before the document they read goes.
+  deferred_.clear();
+  disconnect(reader_, nullptr, this, nullptr);
+  finish();
+  delete reader_;
+  reader_ = nullptr;
   scene_.reset();
   project_.reset();
   if (document_) document_->unsubscribe(this);
@@ -48,38 +86,96 @@ std::filesystem::path Session::unnamedFolder() {
   return std::filesystem::path(data.toStdString()) / "hexforge" / "unnamed";
 }
 
-std::unique_ptr<storage::Project> Session::createUnnamed(Document& document) {
+std::pair<std::unique_ptr<storage::Project>, std::filesystem::path> Session::createUnnamed(Document& document) {
   const auto folder = unnamedFolder();
   std::filesystem::create_directories(folder);
   // Time + pid: two windows never share a file, and sorting by name sorts by age.
   const auto path = folder / ("unnamed-" + std::to_string(nowMs()) + "-" + std::to_string(::getpid()) + ".hexf");
   auto project = storage::Project::create(path, document);
-  unnamedPath_ = path;
-  return project;
+  return {std::move(project), path};
 }
 
-void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storage::Project> project, bool unnamed) {
+storage::Project* Session::project() {
+  reader_->wait();
+  return project_.get();
+}
+
+std::string Session::finishProject() {
+  if (!project_) return {};
+  try {
+    project_->finish();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return {};
+}
+
+std::string Session::finish() {
   waitForWorker();
+  reader_->wait();
+  return finishProject();
+}
+
+void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storage::Project> project, bool unnamed,
+                      std::filesystem::path unnamedPath, std::unique_ptr<Scene> scene) {
+  waitForWorker();
+  reader_->wait();  // its jobs read the old document
   scene_.reset();
   project_.reset();
   if (document_) document_->unsubscribe(this);
   document_ = std::move(document);
   project_ = std::move(project);
   unnamed_ = unnamed;
-  if (!unnamed) unnamedPath_.clear();
+  unnamedPath_ = unnamed ? std::move(unnamedPath) : std::filesystem::path();
+  ++serial_;
   document_->subscribe(this);
-  scene_ = std::make_unique<Scene>(document_->mesh());
+  scene_ = scene ? std::move(scene) : std::make_unique<Scene>(document_->mesh());
   selection_ = {};
   hover_.reset();
   pending_.clear();
   emit documentReplaced();
   emit selectionChanged();
+  emit statisticsChanged();
+  scheduleIdleWork();
+}
+
+void Session::replaceWith(bool big, const QString& title, std::function<Replacement()> make) {
+  if (busy()) throw std::runtime_error(title.toStdString() + ": wait until the running operator ends (or cancel it)");
+  reader_->wait();
+  if (!big) {
+    if (const std::string error = finishProject(); !error.empty()) emit message(QString::fromStdString(error), true);
+    Replacement r = make();
+    replace(std::move(r.document), std::move(r.project), r.unnamed, std::move(r.unnamedPath), std::move(r.scene));
+    if (r.after) r.after();
+    return;
+  }
+  workerProgress_.reset();
+  startWorker(title, [this, make = std::move(make)] {
+    // The worker owns the document now: the old project's checkpoint is written here, not
+    // when it is destroyed on the GUI thread.
+    const std::string finishError = finishProject();
+    auto r = std::make_shared<Replacement>(make());
+    // The new scene (surface, vertex data, BVH) is built here too, on the new mesh.
+    r->scene = std::make_unique<Scene>(r->document->mesh());
+    r->scene->bvh().commit();
+    std::string label = finishError.empty() ? std::string("Done") : finishError;
+    return WorkerResult{label, [this, r] {
+                          replace(std::move(r->document), std::move(r->project), r->unnamed, std::move(r->unnamedPath),
+                                  std::move(r->scene));
+                          if (r->after) r->after();
+                        }};
+  });
 }
 
 void Session::newUnitCube() {
-  auto document = std::make_unique<Document>(makeGrid(1, 1, 1), "Unit cube");
-  auto project = createUnnamed(*document);
-  replace(std::move(document), std::move(project), true);
+  const bool big = document_ && document_->mesh().liveHexCount() >= kBigMeshHexes;
+  replaceWith(big, tr("Closing the project …"), [] {
+    Replacement r;
+    r.document = std::make_unique<Document>(makeGrid(1, 1, 1), "Unit cube");
+    std::tie(r.project, r.unnamedPath) = createUnnamed(*r.document);
+    r.unnamed = true;
+    return r;
+  });
 }
 
 void Session::openProject(const std::filesystem::path& path) {
@@ -87,8 +183,13 @@ void Session::openProject(const std::filesystem::path& path) {
   // for its own writer lock).
   std::error_code ec;
   if (project_ && std::filesystem::equivalent(path, project_->path(), ec)) return;
-  auto opened = storage::Project::open(path);
-  replace(std::move(opened.document), std::move(opened.project), false);
+  replaceWith(fileSize(path) >= fileThreshold_, tr("Opening %1 …").arg(fileName(path)), [path] {
+    auto opened = storage::Project::open(path);
+    Replacement r;
+    r.document = std::move(opened.document);
+    r.project = std::move(opened.project);
+    return r;
+  });
 }
 
 void Session::requireIdle(const char* what) const {
@@ -100,35 +201,59 @@ void Session::saveProjectAs(const std::filesystem::path& path) {
   requireIdle("Save As");
   if (path.extension() != storage::kProjectExtension)
     throw std::invalid_argument("project files end in .hexf: " + path.string());
-  // An existing file is replaced only once the copy is complete: copy beside it, then
-  // rename over it, then drop the replaced file's journal files.
-  std::filesystem::path scratch = path;
-  scratch += ".saving.hexf";
-  std::error_code ignored;
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(scratch.string() + suffix, ignored);
-  project_->saveAs(scratch);  // closes the copy: its journal is checkpointed into it
-  std::filesystem::rename(scratch, path);
-  // The replaced file's WAL and shared-memory files would be read as the new file's.
-  for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
+  // Its content will live under the new name; nothing left to recover (removed once the
+  // old project is closed, when the replacement is installed).
   const auto oldUnnamed = unnamed_ ? unnamedPath_ : std::filesystem::path();
-  openProject(path);
-  // Its content now lives under the new name; nothing left to recover.
-  if (!oldUnnamed.empty()) {
+  auto removeOld = [oldUnnamed] {
+    if (oldUnnamed.empty()) return;
     std::error_code ignored;
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(oldUnnamed.string() + suffix, ignored);
-  }
+  };
+  storage::Project* current = project_.get();
+  const bool big = fileSize(current->path()) >= fileThreshold_;
+  replaceWith(big, tr("Saving as %1 …").arg(fileName(path)), [path, current, removeOld] {
+    // An existing file is replaced only once the copy is complete: copy beside it, then
+    // rename over it, then drop the replaced file's journal files.
+    std::filesystem::path scratch = path;
+    scratch += ".saving.hexf";
+    std::error_code ignored;
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(scratch.string() + suffix, ignored);
+    current->saveAs(scratch);  // closes the copy: its journal is checkpointed into it
+    std::filesystem::rename(scratch, path);
+    // The replaced file's WAL and shared-memory files would be read as the new file's.
+    for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
+    auto opened = storage::Project::open(path);
+    Replacement r;
+    r.document = std::move(opened.document);
+    r.project = std::move(opened.project);
+    r.after = removeOld;
+    return r;
+  });
 }
 
 void Session::importMesh(const std::filesystem::path& path) {
-  auto loaded = storage::loadMesh(path);
-  auto document = std::make_unique<Document>(storage::compactSoup(loaded.mesh), "Import " + path.filename().string());
-  auto project = createUnnamed(*document);
-  replace(std::move(document), std::move(project), true);
+  replaceWith(fileSize(path) >= fileThreshold_, tr("Importing %1 …").arg(fileName(path)), [path] {
+    auto loaded = storage::loadMesh(path);
+    Replacement r;
+    r.document = std::make_unique<Document>(storage::compactSoup(loaded.mesh), "Import " + path.filename().string());
+    std::tie(r.project, r.unnamedPath) = createUnnamed(*r.document);
+    r.unnamed = true;
+    return r;
+  });
 }
 
-void Session::exportMesh(const std::filesystem::path& path) const {
+void Session::exportMesh(const std::filesystem::path& path) {
   requireIdle("Export");
-  storage::saveMesh(path, document_->mesh(), {.overwrite = true});
+  reader_->wait();
+  if (document_->mesh().liveHexCount() < kBigMeshHexes) {
+    storage::saveMesh(path, document_->mesh(), {.overwrite = true});
+    return;
+  }
+  workerProgress_.reset();
+  startWorker(tr("Exporting %1 …").arg(fileName(path)), [this, path] {
+    storage::saveMesh(path, document_->mesh(), {.overwrite = true});
+    return WorkerResult{"Exported " + path.filename().string(), {}};
+  });
 }
 
 void Session::exportJournal(const std::filesystem::path& path) const {
@@ -227,24 +352,74 @@ bool Session::applyById(const std::string& id, std::string* error) {
   return apply(*op, {}, error);
 }
 
+bool Session::whenReaderIdle(std::function<void()> change) {
+  if (reader_->idle() && deferred_.empty()) {
+    change();
+    return true;
+  }
+  deferred_.push_back(std::move(change));
+  return true;
+}
+
+void Session::runDeferred() {
+  // In order; one that starts the worker leaves the rest for when it ends.
+  while (!deferred_.empty() && !busy() && reader_->idle()) {
+    auto change = std::move(deferred_.front());
+    deferred_.erase(deferred_.begin());
+    change();
+  }
+}
+
 bool Session::apply(const Operator& op, const Parameters& parameters, std::string* error) {
   if (busy()) {
     if (error) *error = "another operator is still running";
     return false;
   }
+  // The selection is taken now: what is under the cursor when the key is pressed.
   const Selection selection = selectionFor(op.declaration());
+  if (!reader_->idle() || !deferred_.empty()) {
+    deferred_.push_back([this, &op, parameters, selection] { applyWith(op, parameters, selection, nullptr); });
+    return true;
+  }
+  return applyWith(op, parameters, selection, error);
+}
+
+bool Session::applyWith(const Operator& op, const Parameters& parameters, const Selection& selection, std::string* error) {
+  if (busy()) {
+    const std::string text = "another operator is still running";
+    if (error) *error = text;
+    emit message(QString::fromStdString(text), true);
+    return false;
+  }
   const ApplyOptions base{.plugin = registry_.pluginOf(op)};
-  if (document_->mesh().liveHexCount() >= asyncThreshold_) {
+  // By the work it will do, not by the mesh it starts from: a local edit of a million
+  // hexes stays here, the 3×3×3 refinement of 36K hexes goes to the worker.
+  bool onWorker = false;
+  try {
+    const auto estimate = document_->estimate(op, parameters, selection);
+    onWorker = estimate ? estimate->newHexes + estimate->newVertices >= asyncThreshold_
+                        : document_->mesh().liveHexCount() >= asyncThreshold_;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    emit message(QString::fromStdString(e.what()), true);
+    return false;
+  }
+  if (onWorker) {
     workerProgress_ = std::make_unique<Progress>([this](double f, std::string_view) { workerFraction_ = f; });
     ApplyOptions options = base;
     options.progress = workerProgress_.get();
-    startWorker([this, &op, parameters, selection, options] {
-      return document_->apply(op, parameters, selection, options).label;
-    });
+    startWorker(tr("Running %1 …").arg(QString::fromStdString(op.declaration().label)),
+                [this, &op, parameters, selection, options] {
+                  return WorkerResult{document_->apply(op, parameters, selection, options).label, {}};
+                });
     return true;
   }
   try {
+    stages_ = {};
+    const auto t0 = std::chrono::steady_clock::now();
     const auto result = document_->apply(op, parameters, selection, base);
+    stages_.operatorMs = msSince(t0);  // the catch-up ran inside, through didChange
+    stages_.operatorMs -= stages_.sceneMs + stages_.bvhMs + stages_.notifyMs;
     if (result.event == kNone) emit message(QString::fromStdString("Nothing changed: " + result.label), false);
     else emit message(QString::fromStdString(result.label), false);
   } catch (const std::exception& e) {
@@ -255,34 +430,72 @@ bool Session::apply(const Operator& op, const Parameters& parameters, std::strin
   return true;
 }
 
-void Session::startWorker(std::function<std::string()> job) {
+void Session::startWorker(QString title, std::function<WorkerResult()> job) {
   workerError_.clear();
   workerLabel_.clear();
+  workerThen_ = nullptr;
+  workerTitle_ = std::move(title);
   workerFraction_ = 0;
   workerDone_ = false;
   workerRunning_ = true;
-  worker_ = std::thread([this, job = std::move(job)] {
+  const spatial::Clip clip = scene_->surface().clip();
+  stages_ = {};
+  stages_.onWorker = true;
+  worker_ = std::thread([this, job = std::move(job), clip] {
     try {
-      workerLabel_ = job();
+      const auto t0 = std::chrono::steady_clock::now();
+      WorkerResult result = job();
+      stages_.operatorMs = msSince(t0);
+      workerLabel_ = std::move(result.label);
+      workerThen_ = std::move(result.then);
+      // A change touching much of the mesh: the scene is rebuilt here rather than
+      // patched on the GUI thread (Scene::wantsRebuild).
+      std::vector<const Delta*> deltas;
+      for (const auto& [id, forward] : pending_) deltas.push_back(&document_->history().event(id).delta);
+      if (!deltas.empty() && Scene::wantsRebuild(document_->mesh(), deltas)) {
+        const auto t1 = std::chrono::steady_clock::now();
+        rebuiltScene_ = std::make_unique<Scene>(document_->mesh(), clip);
+        stages_.sceneMs = msSince(t1);
+        const auto t2 = std::chrono::steady_clock::now();
+        rebuiltScene_->bvh().commit();
+        stages_.bvhMs = msSince(t2);
+      }
     } catch (const std::exception& e) {
       workerError_ = e.what();
     }
     workerDone_ = true;
+    // At once, not at the next poll: the result shows as soon as it exists.
+    QMetaObject::invokeMethod(this, [this] { pollWorker(); }, Qt::QueuedConnection);
   });
   emit busyChanged(true);
   poll_->start();
 }
 
 void Session::pollWorker() {
+  if (!workerRunning_) return;
   emit progress(workerFraction_.load(), QString());
   if (!workerDone_) return;
   poll_->stop();
   worker_.join();
   workerRunning_ = false;
-  catchUp();
+  // A scene rebuilt on the worker already shows the new state (a clip moved meanwhile is
+  // applied by the viewport after busyChanged).
+  const bool rebuilt = rebuiltScene_ != nullptr;
+  if (rebuilt) scene_ = std::move(rebuiltScene_);
+  catchUp(rebuilt);
+  if (auto then = std::move(workerThen_)) {
+    workerThen_ = nullptr;
+    try {
+      then();
+    } catch (const std::exception& e) {
+      workerError_ = e.what();
+    }
+  }
   emit busyChanged(false);
   if (!workerError_.empty()) emit message(QString::fromStdString(workerError_), true);
   else emit message(QString::fromStdString(workerLabel_), false);
+  scheduleIdleWork();
+  runDeferred();
 }
 
 void Session::waitForWorker() {
@@ -295,33 +508,59 @@ void Session::cancel() {
   if (busy() && workerProgress_) workerProgress_->cancel();
 }
 
-// Head moves on a big mesh go to the worker too: undoing a global refinement of a
-// million hexes takes about as long as doing it. They cannot be cancelled.
-void Session::moveHead(std::function<void()> move, const char* what) {
-  if (document_->mesh().liveHexCount() < asyncThreshold_) {
+std::size_t Session::routeWork(EventId target) const {
+  const Route route = document_->history().routeTo(target);
+  std::size_t work = 0;
+  for (EventId e : route.revert) work += deltaWork(document_->history().event(e).delta);
+  for (EventId e : route.apply) work += deltaWork(document_->history().event(e).delta);
+  return work;
+}
+
+// Head moves go to the worker by the deltas they replay: undoing a global refinement of
+// a million hexes takes about as long as doing it. They cannot be cancelled.
+void Session::moveHead(std::function<void()> move, EventId target, const QString& title, const char* done) {
+  if (routeWork(target) < asyncThreshold_) {
+    stages_ = {};
+    const auto t0 = std::chrono::steady_clock::now();
     move();
+    stages_.operatorMs = msSince(t0) - (stages_.sceneMs + stages_.bvhMs + stages_.notifyMs);
     return;
   }
   workerProgress_.reset();
-  startWorker([move = std::move(move), what] {
+  startWorker(title, [move = std::move(move), done] {
     move();
-    return std::string(what);
+    return WorkerResult{done, {}};
   });
 }
 
+// Each decides its target when it runs: deferred moves follow each other.
 void Session::undo() {
   if (!canUndo()) return;
-  moveHead([this] { document_->undo(); }, "Undone");
+  whenReaderIdle([this] {
+    if (!canUndo()) return;
+    const Event& e = document_->history().event(document_->head());
+    moveHead([this] { document_->undo(); }, e.parent, tr("Undoing “%1” …").arg(QString::fromStdString(e.label)),
+             "Undone");
+  });
 }
 
 void Session::redo() {
   if (!canRedo()) return;
-  moveHead([this] { document_->redo(); }, "Redone");
+  whenReaderIdle([this] {
+    if (!canRedo()) return;
+    const EventId target = document_->history().redoTarget(document_->head());
+    moveHead([this] { document_->redo(); }, target,
+             tr("Redoing “%1” …").arg(QString::fromStdString(document_->history().event(target).label)), "Redone");
+  });
 }
 
 void Session::checkout(EventId event) {
   if (busy() || event == document_->head()) return;
-  moveHead([this, event] { document_->checkout(event); }, "Checked out");
+  whenReaderIdle([this, event] {
+    if (busy() || event == document_->head()) return;
+    moveHead([this, event] { document_->checkout(event); }, event, tr("Checking out event %1 …").arg(event),
+             "Checked out");
+  });
 }
 
 void Session::didChange(const Change& change) {
@@ -329,18 +568,65 @@ void Session::didChange(const Change& change) {
   if (!busy()) catchUp();  // on a worker thread the GUI thread catches up when it ends
 }
 
-void Session::catchUp() {
+void Session::catchUp(bool sceneRebuilt) {
   if (pending_.empty()) return;
   std::vector<const Delta*> deltas;
   for (const auto& [id, forward] : pending_) deltas.push_back(&document_->history().event(id).delta);
   pending_.clear();
   selection_ = {};  // its elements may be gone or changed
   hover_.reset();
-  scene_->update(deltas);
+  if (!sceneRebuilt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    scene_->update(deltas);
+    stages_.sceneMs = msSince(t0);
+    // Now rather than lazily in the re-pick below: the same cost, measured apart.
+    const auto t1 = std::chrono::steady_clock::now();
+    scene_->bvh().commit();
+    stages_.bvhMs = msSince(t1);
+  }
+  const auto t2 = std::chrono::steady_clock::now();
   scene_->setSelectedFaces({}, {});
   emit selectionChanged();
   emit hoverChanged();
   emit meshChanged();
+  emit statisticsChanged();  // out of date now, unless head came back to a computed state
+  stages_.notifyMs = msSince(t2);
+  scheduleIdleWork();
+}
+
+// ---- background reading -----------------------------------------------------------
+
+void Session::scheduleIdleWork() { idleTimer_->start(); }
+
+void Session::idleWork() {
+  if (busy() || !project_) return;  // the worker's end schedules it again
+  storage::Project* project = project_.get();
+  const EventId head = document_->head();
+  reader_->post([this, project, head]() -> BackgroundReader::Continuation {
+    try {
+      if (!project->writeCheckpointIfDue()) return {};
+    } catch (const std::exception& e) {
+      return [this, text = std::string(e.what())] { emit message(QString::fromStdString(text), true); };
+    }
+    return [this, head] { emit checkpointWritten(head); };
+  });
+}
+
+void Session::computeStatistics() {
+  if (busy() || computingStatistics_) return;
+  computingStatistics_ = true;
+  emit statisticsChanged();
+  const Mesh* mesh = &document_->mesh();
+  const auto key = stateKey();
+  reader_->post([this, mesh, key]() -> BackgroundReader::Continuation {
+    auto stats = std::make_shared<MeshStatistics>(kernel::computeStatistics(*mesh));
+    return [this, stats, key] {
+      computingStatistics_ = false;
+      statistics_ = std::move(*stats);
+      statisticsKey_ = key;
+      emit statisticsChanged();
+    };
+  });
 }
 
 }  // namespace hexforge::gui

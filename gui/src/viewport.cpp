@@ -1,10 +1,13 @@
 #include "hexforge/gui/viewport.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <QLinearGradient>
 #include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
 
@@ -18,12 +21,16 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
   setMinimumSize(200, 150);
   camera_.setStandardView("iso");
   connect(&session_, &Session::documentReplaced, this, &Viewport::onDocumentReplaced);
-  connect(&session_, &Session::meshChanged, this, qOverload<>(&QWidget::update));
+  connect(&session_, &Session::meshChanged, this, [this] {
+    repick();  // the faces under the cursor changed
+    update();
+  });
   connect(&session_, &Session::selectionChanged, this, qOverload<>(&QWidget::update));
   connect(&session_, &Session::hoverChanged, this, qOverload<>(&QWidget::update));
   // A clip moved while the worker owned the mesh is applied once it is done.
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     if (!busy && clipPending_) setClip(clipAxis_, clipFraction_);
+    if (!busy) repick();
   });
   fitAll();
 }
@@ -41,6 +48,21 @@ void Viewport::onDocumentReplaced() {
   update();
 }
 
+void Viewport::repick() {
+  if (cursor_ && !session_.busy()) {
+    hoverAt(*cursor_);
+  } else {
+    session_.setHover(std::nullopt);
+    emit hintChanged(QString());
+  }
+}
+
+void Viewport::setOrthographic(bool on) {
+  camera_.setOrthographic(on);
+  repick();
+  update();
+}
+
 void Viewport::setStandardView(const char* name) {
   camera_.setStandardView(name);
   fitAll();
@@ -52,6 +74,7 @@ void Viewport::fitAll() {
   session_.scene().bounds(lo, hi);
   camera_.setViewport(std::max(width(), 1), std::max(height(), 1));
   camera_.fit(lo, hi);
+  repick();
   update();
 }
 
@@ -78,13 +101,16 @@ void Viewport::setClip(int axis, double fraction) {
     clip.offset = lo[axis] + fraction * (hi[axis] - lo[axis]);
   }
   session_.scene().setClip(clip);
-  session_.setHover(std::nullopt);
+  repick();
   update();
 }
 
 void Viewport::initializeGL() { renderer_.initialize(); }
 
-void Viewport::resizeGL(int w, int h) { camera_.setViewport(w, h); }
+void Viewport::resizeGL(int w, int h) {
+  camera_.setViewport(w, h);
+  repick();
+}
 
 std::vector<Overlay> Viewport::overlays() const {
   std::vector<Overlay> out;
@@ -121,6 +147,7 @@ std::vector<Overlay> Viewport::overlays() const {
 }
 
 void Viewport::paintGL() {
+  const auto t0 = std::chrono::steady_clock::now();
   camera_.setViewport(width(), height());
   // The widget renders at device pixels; the camera works in logical ones.
   Camera deviceCamera = camera_;
@@ -138,6 +165,9 @@ void Viewport::paintGL() {
       painter.drawRect(*rubberBand_);
     }
   }
+  if (finishFrames_) context()->functions()->glFinish();
+  lastFrameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++framesPainted_;
 }
 
 void Viewport::drawLegend(QPainter& p) {
@@ -236,6 +266,7 @@ void Viewport::rectangleSelect(const QRect& rect, RectangleMode mode) {
 }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
+  cursor_ = e->position();
   pressPos_ = lastPos_ = e->position().toPoint();
   pressButton_ = e->button();
   pressModifiers_ = e->modifiers();
@@ -244,6 +275,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   const QPoint pos = e->position().toPoint();
+  cursor_ = e->position();
   if (e->buttons() == Qt::NoButton) {
     hoverAt(e->position());
     return;
@@ -278,6 +310,8 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
     clickAt(e->position(), pressModifiers_ & Qt::ControlModifier);
   }
   pressButton_ = Qt::NoButton;
+  cursor_ = e->position();
+  if (dragged_) repick();  // the camera or the plane moved under a still cursor
   update();
 }
 
@@ -285,9 +319,15 @@ void Viewport::wheelEvent(QWheelEvent* e) {
   const double steps = e->angleDelta().y() / 120.0;
   camera_.setViewport(width(), height());
   camera_.zoomAt(e->position().x(), e->position().y(), std::pow(0.85, steps));
+  cursor_ = e->position();
+  repick();
   update();
 }
 
-void Viewport::leaveEvent(QEvent*) { session_.setHover(std::nullopt); }
+void Viewport::leaveEvent(QEvent*) {
+  cursor_.reset();
+  session_.setHover(std::nullopt);
+  emit hintChanged(QString());
+}
 
 }  // namespace hexforge::gui

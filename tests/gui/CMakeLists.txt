@@ -1,7 +1,7 @@
 # spatial/ (no display needed) and the GUI: the window tests need an X server for
 # OpenGL, so ctest wraps them in `xvfb-run -a` (24-bit screen: xvfb-run's default 8-bit
 # one has no usable GL visual); `hexforge render` is tested with no display at all.
-add_executable(spatial_tests spatial_test.cpp camera_test.cpp)
+add_executable(spatial_tests spatial_test.cpp camera_test.cpp scene_rebuild_test.cpp)
 target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_gui_core hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
 gtest_discover_tests(spatial_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
 
@@ -18,7 +18,8 @@ hexforge_add_plugin(gui-test-acme ${CMAKE_SOURCE_DIR}/plugins/examples/twist/twi
 target_compile_definitions(hexforge_plugin_gui-test-acme PRIVATE ACME_TWIST_VERSION="1.0.0")
 
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
-add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp)
+add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp hover_repick_test.cpp
+                         worker_test.cpp statistics_panel_test.cpp checkpoint_test.cpp)
 target_include_directories(gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
 target_compile_definitions(gui_tests PRIVATE HEXFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

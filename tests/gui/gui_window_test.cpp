@@ -21,12 +21,14 @@
 #include <QImage>
 #include <QPushButton>
 #include <QSlider>
+#include <QSignalSpy>
 #include <QTest>
 
 #include "hexforge/gui/history_panel.hpp"
 #include "hexforge/gui/main_window.hpp"
 #include "hexforge/gui/operator_panel.hpp"
 #include "hexforge/gui/session.hpp"
+#include "hexforge/gui/statistics_panel.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -335,25 +337,29 @@ TEST_F(GuiTest, OperatorPanelOfTheThirdPartyTwistPluginShowsItsParameters) {
 TEST_F(GuiTest, LongOperatorRunsOnAWorkerAndTheSceneCatchesUp) {
   session->setAsyncThreshold(1);  // every operator on the worker
   session->setHover(std::nullopt);
-  ASSERT_TRUE(session->applyById("core.subdivide2"));
-  session->waitForWorker();
-  EXPECT_FALSE(session->busy());
+  // Each step shows it ran on the worker: busy went true, then false.
+  auto onTheWorker = [&](auto&& action) {
+    QSignalSpy busy(session.get(), &Session::busyChanged);
+    action();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return busy.count() == 2; }, 60000));
+    EXPECT_TRUE(busy.at(0).at(0).toBool());
+    EXPECT_FALSE(busy.at(1).at(0).toBool());
+  };
+  onTheWorker([&] { ASSERT_TRUE(session->applyById("core.subdivide2")); });
   EXPECT_EQ(hexes(), 8u);
   EXPECT_EQ(session->scene().surface().quadCount(), 24u);
   // Undo and redo on the worker as well, the scene following each.
-  key(Qt::Key_Z, Qt::ControlModifier);
-  EXPECT_TRUE(session->busy() || hexes() == 1u);
-  session->waitForWorker();
+  onTheWorker([&] { key(Qt::Key_Z, Qt::ControlModifier); });
   EXPECT_EQ(hexes(), 1u);
   EXPECT_EQ(session->scene().surface().quadCount(), 6u);
   EXPECT_TRUE(window->action("edit:redo")->isEnabled());
-  key(Qt::Key_Y, Qt::ControlModifier);
-  session->waitForWorker();
+  onTheWorker([&] { key(Qt::Key_Y, Qt::ControlModifier); });
   EXPECT_EQ(hexes(), 8u);
   EXPECT_EQ(session->scene().surface().quadCount(), 24u);
 }
 
 TEST_F(GuiTest, CancellingALongOperatorRollsItBack) {
+  session->setAsyncThreshold(SIZE_MAX);  // the set-up on the GUI thread
   session->setHover(std::nullopt);
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(session->applyById("core.subdivide2"));  // 8^5 = 32768 hexes
   ASSERT_EQ(hexes(), 32768u);
@@ -407,10 +413,10 @@ TEST_F(GuiTest, ScreenshotAfterAScriptedSessionShowsTheMesh) {
   window->refreshSummary();
   QCoreApplication::processEvents();
   EXPECT_TRUE(window->statusText().startsWith("28 hexes")) << window->statusText().toStdString();
-  const auto* stats = window->findChild<QDockWidget*>("dock:statistics");
-  ASSERT_NE(stats, nullptr);
-  const QString statsText = stats->findChild<QLabel*>()->text();
-  EXPECT_TRUE(statsText.contains("hexes 28")) << statsText.toStdString();
+  // The Statistics dock follows small meshes by itself (computed on the reader).
+  ASSERT_NE(window->findChild<QDockWidget*>("dock:statistics"), nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window->statisticsPanel()->text().contains("hexes 28"); }, 10000));
+  const QString statsText = window->statisticsPanel()->text();
   EXPECT_TRUE(statsText.contains("hanging vertices 12")) << statsText.toStdString();
   const QImage shot = window->grab().toImage();
   ASSERT_FALSE(shot.isNull());

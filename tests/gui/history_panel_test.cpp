@@ -47,6 +47,7 @@ class HistoryPanelTest : public WindowFixture {
     // Left of the label text: on the row, away from a run badge.
     QTest::mouseClick(panel()->viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(r.left() + 40, r.center().y()));
     QCoreApplication::processEvents();
+    settle();  // a checkout asked while the background reader runs is deferred until it ends
   }
   const Mesh& mesh() const { return session->document().mesh(); }
   EventId head() const { return session->document().head(); }
@@ -153,6 +154,7 @@ TEST_F(HistoryPanelTest, RedoAlongBranchAndExportOfAStateThatIsNotHead) {
   QAction* redo = menu->findChild<QAction*>("history:redo-branch");
   ASSERT_NE(redo, nullptr);
   redo->trigger();
+  settle();
   EXPECT_EQ(head(), 3u);
   delete menu;
 
@@ -257,6 +259,7 @@ TEST_F(HistoryPanelTest, WidgetUpdateAfterOneEventInA10000EventProject) {
     storage::Project::create(path, doc);
   }
   window->openFile(QString::fromStdString(path.string()));
+  settle();  // the idle-time checkpoint of the opened project: the edits below act at once
   ASSERT_EQ(panel()->layout().size(), 10001u);
   // Never head in this session: its quality is unknown, its hex count is not.
   EXPECT_TRUE(panel()->toolTipFor(5000).contains("not measured"));

@@ -22,6 +22,7 @@ namespace hexforge::gui {
 class HistoryPanel;
 class OperatorPanel;
 class Session;
+class StatisticsPanel;
 class Viewport;
 
 // The HexBox tutorials' keys, bound by operator id; an operator no plugin provides
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   Viewport* viewport() const { return viewport_; }
   OperatorPanel* operatorPanel() const { return panel_; }
   HistoryPanel* historyPanel() const { return history_; }
+  StatisticsPanel* statisticsPanel() const { return statistics_; }
   // The action of an operator (Mesh menu), or nullptr.
   QAction* operatorAction(const std::string& id) const;
   QAction* action(const QString& objectName) const;
@@ -55,7 +57,6 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void refreshHistory();
   void refreshInspector();
-  void refreshStatistics();
   void refreshActions();
   void addRecent(const QString& path);
   void refreshRecentMenu();
@@ -69,7 +70,7 @@ class MainWindow : public QMainWindow {
   QListWidget* tools_ = nullptr;
   HistoryPanel* history_ = nullptr;
   QLabel* inspector_ = nullptr;
-  QLabel* statistics_ = nullptr;
+  StatisticsPanel* statistics_ = nullptr;
   QLabel* counts_ = nullptr;
   QLabel* hint_ = nullptr;
   QMenu* recentMenu_ = nullptr;

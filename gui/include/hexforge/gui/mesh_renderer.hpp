@@ -1,6 +1,6 @@
 #pragma once
 // Draws a Scene with OpenGL 3.3 core: shaded quads (flat normals, optional colour by
-// scaled Jacobian), their edges, the hovered face, selected faces, and overlays of
+// scaled Jacobian), their edges (in the fragment shader), the hovered face, selected faces, and overlays of
 // points and segments (hovered edge / vertex, selected vertices and edges, hanging
 // vertices). Used by the viewport widget and by the offscreen `hexforge render`; needs
 // a current QOpenGLContext for every call.
@@ -49,10 +49,10 @@ class MeshRenderer : protected QOpenGLExtraFunctions {
   void ensureIndices(std::size_t count);
 
   std::unique_ptr<QOpenGLShaderProgram> surfaceProgram_, flatProgram_;
-  unsigned vao_ = 0, vbo_ = 0, triangles_ = 0, lines_ = 0;
+  unsigned vao_ = 0, vbo_ = 0, triangles_ = 0;
   unsigned overlayVao_ = 0, overlayVbo_ = 0;
   std::size_t slots_ = 0;         // slots in the vertex buffer
-  std::size_t indexedSlots_ = 0;  // slots the index buffers cover
+  std::size_t indexedSlots_ = 0;  // slots the index buffer covers
   bool initialized_ = false;
 };
 

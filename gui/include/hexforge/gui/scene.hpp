@@ -16,7 +16,15 @@ using Vec3 = kernel::Vec3;
 
 class Scene {
  public:
-  explicit Scene(const kernel::Mesh& mesh);
+  explicit Scene(const kernel::Mesh& mesh, spatial::Clip clip = {});
+
+  // A change touching more than 1/kRebuildFraction of the mesh is shown by rebuilding
+  // the surface, vertex data and BVH wholesale: patching element by element costs far
+  // more then (1M-hex global refinement: 13.5 s patched, 0.22 s rebuilt).
+  static constexpr std::size_t kRebuildFraction = 32;
+  static bool wantsRebuild(const kernel::Mesh& mesh, const std::vector<const kernel::Delta*>& deltas);
+  // Wholesale rebuilds so far (construction excluded): tests and benchmarks.
+  std::size_t rebuilds() const { return rebuilds_; }
 
   const kernel::Mesh& mesh() const { return surface_.mesh(); }
   const spatial::BoundarySurface& surface() const { return surface_; }
@@ -38,6 +46,7 @@ class Scene {
 
  private:
   void reapplySelection();
+  void rebuild();
 
   spatial::BoundarySurface surface_;
   spatial::SurfaceBvh bvh_;
@@ -45,6 +54,7 @@ class Scene {
   std::vector<kernel::FaceRef> selectedFaces_;
   std::vector<kernel::HexId> selectedHexes_;
   std::vector<std::uint32_t> flaggedSlots_;
+  std::size_t rebuilds_ = 0;
 };
 
 }  // namespace hexforge::gui

@@ -4,10 +4,14 @@
 // its docks and the viewport talk to the kernel only through this object, which in
 // turn uses only the document API and its change notifications (DESIGN.md, gui/).
 //
-// Long operators (and head moves on big meshes) run on a worker thread (see apply()):
-// while one runs the document
-// belongs to it, so busy() is true and nothing may read the mesh; its change
-// notification is recorded and the Scene catches up on the GUI thread afterwards.
+// Big work runs on a worker thread, decided by the work itself (see apply(), moveHead(),
+// the project functions): while it runs the document belongs to it, so busy() is true
+// and nothing may read the mesh; its change notification is recorded and the Scene
+// catches up (or is rebuilt on the worker, for a change touching much of the mesh).
+//
+// Read-only background jobs (the idle checkpoint, statistics) run on a second thread
+// (BackgroundReader) while the GUI keeps reading; changes asked for meanwhile are
+// deferred until it is idle (never refused, never waiting in the event loop).
 
 #include <atomic>
 #include <filesystem>
@@ -21,7 +25,9 @@
 #include <QObject>
 #include <QString>
 
+#include "hexforge/gui/background_reader.hpp"
 #include "hexforge/gui/scene.hpp"
+#include "hexforge/kernel/statistics.hpp"
 #include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/registry.hpp"
 #include "hexforge/plugins/host.hpp"
@@ -49,17 +55,26 @@ class Session : public QObject, public kernel::DocumentObserver {
   const kernel::Document& document() const { return *document_; }
   Scene& scene() { return *scene_; }
   const storage::Project* project() const { return project_.get(); }
-  storage::Project* project() { return project_.get(); }  // bookmarks (the history panel)
+  // For writing to the project (bookmarks: the history panel): first waits for a
+  // background checkpoint, which uses the same SQLite connection.
+  storage::Project* project();
   bool unnamed() const { return unnamed_; }
   // Folder of unnamed projects: $HEXFORGE_UNNAMED_DIR, else the per-user data folder.
   static std::filesystem::path unnamedFolder();
 
   // ---- projects (errors: std::exception with a message for the user) ----
+  // Big files (fileWorkThreshold() bytes) and big meshes are opened, imported, saved
+  // and exported on the worker ("Opening …", "Importing …" …); then these return at once
+  // and the result (or the error, as message()) follows when busy() ends.
   void newUnitCube();
   void openProject(const std::filesystem::path& path);
   void saveProjectAs(const std::filesystem::path& path);
   void importMesh(const std::filesystem::path& path);  // a new unnamed project rooted at the mesh
-  void exportMesh(const std::filesystem::path& path) const;
+  void exportMesh(const std::filesystem::path& path);
+  // Ends the session with the project: waits for the threads, writes a due checkpoint
+  // and folds the WAL into the file (Project::finish). Returns the error to show, or "".
+  // Called on quit; the destructor does it too.
+  std::string finish();
   // Throws (a message for the user) while an operator runs on the worker.
   void requireIdle(const char* what) const;
   // The journal of the root→head path (docs/journal.md), with the project's bookmarks.
@@ -83,16 +98,49 @@ class Session : public QObject, public kernel::DocumentObserver {
   // Runs `op`. The selection is the current one (only the kinds the operator accepts)
   // or, when that is empty, the hovered element as the operator wants it (context
   // picking). Returns false with `error` set when the operator refused (nothing
-  // changed). Runs on a worker thread with a progress dialog when the mesh has at least
-  // asyncThreshold() live hexes; then returns true at once and finished() follows.
+  // changed). Runs on a worker thread with a progress dialog when the work is big: the
+  // operator's estimate (new hexes + new vertices) reaches asyncThreshold(); when the
+  // operator cannot estimate, when the mesh has that many live hexes. Then returns true
+  // at once and busyChanged(false) follows. Asked while a background reader runs, the
+  // run is deferred until it ends (returns true).
   bool apply(const kernel::Operator& op, const kernel::Parameters& parameters, std::string* error = nullptr);
   bool applyById(const std::string& id, std::string* error = nullptr);
   kernel::Selection selectionFor(const kernel::OperatorDeclaration& declaration) const;
   bool busy() const { return workerRunning_.load(); }
+  // What the worker is doing ("Undoing 1 event …"), and whether it can be cancelled.
+  const QString& workerTitle() const { return workerTitle_; }
+  bool workerCancellable() const { return workerProgress_ != nullptr; }
   void cancel();  // asks a running worker to stop (its change is rolled back)
-  void setAsyncThreshold(std::size_t hexes) { asyncThreshold_ = hexes; }
+  // Elements of work (estimated new hexes + vertices; delta elements of a head move) from
+  // which the work goes to the worker.
+  void setAsyncThreshold(std::size_t elements) { asyncThreshold_ = elements; }
   std::size_t asyncThreshold() const { return asyncThreshold_; }
+  // File size (open, import, Save As) from which those run on the worker.
+  void setFileWorkThreshold(std::uintmax_t bytes) { fileThreshold_ = bytes; }
   void waitForWorker();  // for tests and shutdown
+  // Work on the mesh that a head move along this route costs (delta elements).
+  std::size_t routeWork(kernel::EventId target) const;
+
+  // Where the last change's time went (milliseconds; the end-to-end benchmark reads it):
+  // the operator or head move, the Scene update or rebuild, the BVH recommit, and the
+  // change notification (every panel's update and the hover re-pick), and whether the
+  // first two ran on the worker.
+  struct StageTimes {
+    double operatorMs = 0, sceneMs = 0, bvhMs = 0, notifyMs = 0;
+    bool onWorker = false;
+  };
+  const StageTimes& lastStages() const { return stages_; }
+
+  // ---- background reading ----
+  BackgroundReader& reader() { return *reader_; }
+  // Changes (operators, undo, redo, checkout) waiting for the reader to be idle.
+  std::size_t deferredCount() const { return deferred_.size(); }
+  // Computes the statistics of head on the reader; statisticsReady() follows.
+  void computeStatistics();
+  // The last computed statistics, and whether they are those of the current state.
+  const std::optional<kernel::MeshStatistics>& statistics() const { return statistics_; }
+  bool statisticsCurrent() const { return statistics_ && statisticsKey_ == stateKey(); }
+  bool computingStatistics() const { return computingStatistics_; }
 
   bool canUndo() const { return !busy() && document_->canUndo(); }
   bool canRedo() const { return !busy() && document_->canRedo(); }
@@ -111,15 +159,43 @@ class Session : public QObject, public kernel::DocumentObserver {
   void busyChanged(bool busy);
   void progress(double fraction, const QString& message);
   void message(const QString& text, bool error);
+  void statisticsChanged();                    // computed, started, or made out of date
+  void checkpointWritten(kernel::EventId event);  // by the idle-time checkpoint
 
  private:
-  void replace(std::unique_ptr<kernel::Document> document, std::unique_ptr<storage::Project> project, bool unnamed);
-  std::unique_ptr<storage::Project> createUnnamed(kernel::Document& document);
-  void catchUp();
+  // What a worker job hands back to the GUI thread: the message, and what to do there.
+  struct WorkerResult {
+    std::string label;
+    std::function<void()> then;
+  };
+  void replace(std::unique_ptr<kernel::Document> document, std::unique_ptr<storage::Project> project, bool unnamed,
+               std::filesystem::path unnamedPath = {}, std::unique_ptr<Scene> scene = nullptr);
+  static std::pair<std::unique_ptr<storage::Project>, std::filesystem::path> createUnnamed(kernel::Document& document);
+  void catchUp(bool sceneRebuilt = false);
   void pollWorker();
-  // Runs `job` (returning the label to show) on the worker thread.
-  void startWorker(std::function<std::string()> job);
-  void moveHead(std::function<void()> move, const char* what);
+  bool applyWith(const kernel::Operator& op, const kernel::Parameters& parameters, const kernel::Selection& selection,
+                 std::string* error);
+  // Runs `job` on the worker thread with `title` in the progress dialog.
+  void startWorker(QString title, std::function<WorkerResult()> job);
+  void moveHead(std::function<void()> move, kernel::EventId target, const QString& title, const char* done);
+  // Runs `change` now, or once the reader is idle; returns false if it was refused now.
+  bool whenReaderIdle(std::function<void()> change);
+  void runDeferred();
+  // Replaces the document by `make()`'s, on the worker when `big`; the old project is
+  // finished first (its due checkpoint, the WAL folded) where the work runs.
+  struct Replacement {
+    std::unique_ptr<kernel::Document> document;
+    std::unique_ptr<storage::Project> project;
+    bool unnamed = false;
+    std::filesystem::path unnamedPath;
+    std::unique_ptr<Scene> scene;
+    std::function<void()> after;  // on the GUI thread once installed
+  };
+  void replaceWith(bool big, const QString& title, std::function<Replacement()> make);
+  std::string finishProject();  // a due checkpoint and the WAL folded; the error, or ""
+  void scheduleIdleWork();
+  void idleWork();
+  std::pair<std::uint64_t, kernel::EventId> stateKey() const { return {serial_, document_->head()}; }
 
   kernel::Registry registry_;
   std::unique_ptr<plugins::PluginHost> host_;
@@ -140,8 +216,21 @@ class Session : public QObject, public kernel::DocumentObserver {
   std::atomic<double> workerFraction_{0};
   std::unique_ptr<kernel::Progress> workerProgress_;
   std::string workerError_, workerLabel_;
+  QString workerTitle_;
+  std::function<void()> workerThen_;
+  std::unique_ptr<Scene> rebuiltScene_;
+  StageTimes stages_;  // made by the worker for a change touching much of the mesh
   QTimer* poll_ = nullptr;
-  std::size_t asyncThreshold_ = 100000;
+  std::size_t asyncThreshold_ = 20000;
+  std::uintmax_t fileThreshold_ = 4u << 20;
+
+  BackgroundReader* reader_ = nullptr;
+  std::vector<std::function<void()>> deferred_;
+  QTimer* idleTimer_ = nullptr;
+  std::uint64_t serial_ = 0;  // one per document: states of different documents differ
+  std::optional<kernel::MeshStatistics> statistics_;
+  std::pair<std::uint64_t, kernel::EventId> statisticsKey_{0, kernel::kNone};
+  bool computingStatistics_ = false;
 };
 
 }  // namespace hexforge::gui

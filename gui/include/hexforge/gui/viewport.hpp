@@ -36,12 +36,18 @@ class Viewport : public QOpenGLWidget {
   RenderStyle& style() { return style_; }
   void setStandardView(const char* name);  // and fit
   void fitAll();
+  void setOrthographic(bool on);
   void setColorBySj(bool on);
   void setHangingVertices(std::vector<kernel::VertexId> vertices);
 
   // What lies under a widget pixel (logical coordinates).
   std::optional<spatial::SurfaceHit> pickAt(QPointF pixel) const;
   void hoverAt(QPointF pixel);  // as a mouse move does
+  // Picks again at the cursor's last position in the viewport (none once it left): after
+  // every change of the camera, the view, the mesh or the size, so that a shortcut acts
+  // on what is under the cursor now, not on what was there at the last mouse move.
+  void repick();
+  const std::optional<QPointF>& cursor() const { return cursor_; }
   void clickAt(QPointF pixel, bool toggle);
 
   // Vertices whose projection lies in `rect`: visible ones only, or all ("through").
@@ -49,6 +55,12 @@ class Viewport : public QOpenGLWidget {
   void rectangleSelect(const QRect& rect, RectangleMode mode);
   void setSelectThrough(bool on) { through_ = on; }
   bool selectThrough() const { return through_; }
+
+  // Benchmarks: glFinish at the end of each paintGL, so that a frame's time is the time
+  // until the picture exists; framesPainted() counts paintGL calls.
+  void setFinishFrames(bool on) { finishFrames_ = on; }
+  std::size_t framesPainted() const { return framesPainted_; }
+  double lastFrameMs() const { return lastFrameMs_; }
 
   // Clip: axis -1 off, else keep hexes whose centroid is below `fraction` of the bounds.
   void setClip(int axis, double fraction);
@@ -88,6 +100,10 @@ class Viewport : public QOpenGLWidget {
   Qt::MouseButton pressButton_ = Qt::NoButton;
   Qt::KeyboardModifiers pressModifiers_;
   bool dragged_ = false;
+  std::optional<QPointF> cursor_;
+  bool finishFrames_ = false;
+  std::size_t framesPainted_ = 0;
+  double lastFrameMs_ = 0;  // last position of the mouse over the viewport
   std::optional<QRect> rubberBand_;
 };
 

@@ -1,0 +1,177 @@
+// End-to-end timings inside the real window (issue 11): a key event → the operator (or
+// head move) → Scene, BVH, panels and history → the next frame finished (glFinish after
+// paintGL), split by stage. Run under a display: `xvfb-run -a -s "-screen 0 1600x1200x24"
+// build/bin/hexforge-gui-bench`. Each case prints `<name>` (key to finished frame) and
+// `<name>.<stage>` lines: operator, scene, bvh, notify (every slot of the change
+// notification: hover re-pick, history panel, status and statistics docks), frame.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+#include <QApplication>
+#include <QTest>
+
+#include "harness.hpp"
+#include "hexforge/gui/main_window.hpp"
+#include "hexforge/gui/session.hpp"
+#include "hexforge/gui/viewport.hpp"
+#include "hexforge/kernel/grid.hpp"
+#include "hexforge/storage/mesh_files.hpp"
+
+namespace hexforge::bench {
+namespace {
+
+using namespace hexforge::gui;
+using Clock = std::chrono::steady_clock;
+
+double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+// A window on an imported n³ grid (the import itself runs on the worker).
+struct Window {
+  std::unique_ptr<Session> session;
+  std::unique_ptr<MainWindow> window;
+  std::filesystem::path meshFile;
+
+  explicit Window(int n) {
+    meshFile = std::filesystem::temp_directory_path() /
+               ("hexforge-gui-bench-" + std::to_string(n) + "-" + std::to_string(::getpid()) + ".mesh");
+    storage::saveMesh(meshFile, kernel::Mesh::fromSoup(kernel::makeGrid(n, n, n)), {.overwrite = true});
+    session = std::make_unique<Session>();
+    window = std::make_unique<MainWindow>(*session);
+    window->resize(1280, 800);
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get())) throw std::runtime_error("the window was never exposed");
+    viewport()->setFinishFrames(true);
+    session->importMesh(meshFile);
+    if (!QTest::qWaitFor([&] { return !session->busy(); }, 600000)) throw std::runtime_error("import never ended");
+    viewport()->setStandardView("iso");
+    waitForFrame(Clock::now());
+  }
+  ~Window() {
+    window.reset();
+    session.reset();
+    std::error_code ignored;
+    std::filesystem::remove(meshFile, ignored);
+  }
+  Viewport* viewport() const { return window->viewport(); }
+  QPoint centre() const { return QPoint(viewport()->width() / 2, viewport()->height() / 2); }
+  void hoverCentre() {
+    QTest::mouseMove(viewport(), centre() + QPoint(5, 3));
+    QTest::mouseMove(viewport(), centre());
+    QCoreApplication::processEvents();
+    if (!session->hover()) throw std::runtime_error("nothing under the cursor at the centre of the view");
+  }
+  // Processes events until a frame painted after `since` is finished; returns when.
+  Clock::time_point waitForFrame(Clock::time_point since) {
+    const std::size_t before = viewport()->framesPainted();
+    viewport()->update();
+    if (!QTest::qWaitFor([&] { return viewport()->framesPainted() > before && !session->busy(); }, 600000))
+      throw std::runtime_error("no frame was painted");
+    (void)since;
+    return Clock::now();
+  }
+  // Until the background reader (idle checkpoint) and deferred changes are done: the
+  // next key then acts at once (what a user pausing between keys sees).
+  void settle() {
+    if (!QTest::qWaitFor([&] { return session->reader().idle() && session->deferredCount() == 0 && !session->busy(); },
+                         600000))
+      throw std::runtime_error("the session never became idle");
+  }
+};
+
+struct StageResults {
+  std::string name;
+  std::size_t size;
+  Result total, op, scene, bvh, notify, frame;
+  StageResults(std::string n, std::size_t hexes)
+      : name(std::move(n)), size(hexes), total{name, hexes, "ms", {}}, op{name + ".operator", hexes, "ms", {}},
+        scene{name + ".scene", hexes, "ms", {}}, bvh{name + ".bvh", hexes, "ms", {}},
+        notify{name + ".notify", hexes, "ms", {}}, frame{name + ".frame", hexes, "ms", {}} {}
+  void add(double totalMs, const Session::StageTimes& s, double frameMs) {
+    total.samples.push_back(totalMs);
+    op.samples.push_back(s.operatorMs);
+    scene.samples.push_back(s.sceneMs);
+    bvh.samples.push_back(s.bvhMs);
+    notify.samples.push_back(s.notifyMs);
+    frame.samples.push_back(frameMs);
+  }
+  std::vector<Result> all() const { return {total, op, scene, bvh, notify, frame}; }
+};
+
+// One timed step: the key (or action) at t0, until the next finished frame.
+template <class Action>
+void timeStep(Window& w, StageResults& out, Action&& action) {
+  w.settle();
+  const auto t0 = Clock::now();
+  action();
+  const auto t1 = w.waitForFrame(t0);
+  out.add(msBetween(t0, t1), w.session->lastStages(), w.viewport()->lastFrameMs());
+}
+
+int gridEdge(const Context& ctx) { return ctx.quick ? 12 : 100; }
+
+// H on the hovered hex of the 1M grid, then Ctrl+Z: each key until its frame is done.
+Register localRefine("gui.e2e.local_refine", [](const Context& ctx) {
+  Window w(gridEdge(ctx));
+  const std::size_t hexes = w.session->document().mesh().liveHexCount();
+  StageResults refine("gui.e2e.local_refine", hexes), undo("gui.e2e.undo", hexes), redo("gui.e2e.redo", hexes);
+  const int runs = ctx.quick ? 2 : 9;
+  w.hoverCentre();
+  for (int i = 0; i < runs; ++i) {
+    timeStep(w, refine, [&] { QTest::keyClick(w.viewport(), Qt::Key_H); });
+    if (w.session->document().mesh().liveHexCount() != hexes + 26) throw std::runtime_error("H did not refine one hex");
+    timeStep(w, undo, [&] { QTest::keyClick(w.viewport(), Qt::Key_Z, Qt::ControlModifier); });
+    timeStep(w, redo, [&] { QTest::keyClick(w.viewport(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier); });
+    timeStep(w, undo, [&] { QTest::keyClick(w.viewport(), Qt::Key_Z, Qt::ControlModifier); });
+    if (w.session->document().mesh().liveHexCount() != hexes) throw std::runtime_error("undo did not restore the grid");
+  }
+  std::vector<Result> out = refine.all();
+  for (auto* r : {&undo, &redo})
+    for (auto& x : r->all()) out.push_back(x);
+  return out;
+});
+
+// Orbiting: one frame of the whole boundary after a camera move (no mesh change).
+Register orbitFrame("gui.e2e.orbit_frame", [](const Context& ctx) {
+  Window w(gridEdge(ctx));
+  Result r{"gui.e2e.orbit_frame", w.session->document().mesh().liveHexCount(), "ms", {}};
+  for (int i = 0; i < (ctx.quick ? 3 : 15); ++i) {
+    w.viewport()->camera().orbit(6, 2);
+    const auto t0 = Clock::now();
+    w.waitForFrame(t0);
+    r.samples.push_back(w.viewport()->lastFrameMs());
+  }
+  return std::vector<Result>{r};
+});
+
+// Refine 3×3×3 of every hex of a 33³ grid (35,937 → 970,299 hexes: the issue's
+// 36,477 → 984,879), from the panel's Apply with nothing selected; its undo and redo.
+// On the worker; the window stays live; the time is until the frame of the result.
+Register globalRefine("gui.e2e.global_refine", [](const Context& ctx) {
+  Window w(ctx.quick ? 5 : 33);
+  const std::size_t hexes = w.session->document().mesh().liveHexCount();
+  const kernel::Operator* refine = w.session->registry().find("core.refine3");
+  if (!refine) throw std::runtime_error("core.refine3 is not loaded (HEXFORGE_PLUGIN_PATH)");
+  StageResults apply("gui.e2e.global_refine", hexes), undo("gui.e2e.global_undo", hexes),
+      redo("gui.e2e.global_redo", hexes);
+  w.session->setHover(std::nullopt);
+  for (int i = 0; i < (ctx.quick ? 1 : 3); ++i) {
+    w.session->clearSelection();
+    w.session->setHover(std::nullopt);
+    timeStep(w, apply, [&] { w.session->apply(*refine, {}); });
+    if (w.session->document().mesh().liveHexCount() != hexes * 27) throw std::runtime_error("refine3 did not refine all");
+    timeStep(w, undo, [&] { w.session->undo(); });
+    timeStep(w, redo, [&] { w.session->redo(); });
+    timeStep(w, undo, [&] { w.session->undo(); });
+  }
+  std::vector<Result> out = apply.all();
+  for (auto* r : {&undo, &redo})
+    for (auto& x : r->all()) out.push_back(x);
+  return out;
+});
+
+}  // namespace
+}  // namespace hexforge::bench
