@@ -258,6 +258,7 @@ void Session::exportMesh(const std::filesystem::path& path) {
 
 void Session::exportJournal(const std::filesystem::path& path) const {
   requireIdle("Export journal");
+  reader_->wait();  // the bookmarks come from the connection a checkpoint may be writing on
   const kernel::JournalOptions options{kernel::journalRootLine(document_->history().event(0)),
                                        project_ ? project_->bookmarks() : std::vector<std::pair<EventId, std::string>>{},
                                        false};

@@ -147,7 +147,7 @@ std::vector<Overlay> Viewport::overlays() const {
 }
 
 void Viewport::paintGL() {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = lastFrameStart_ = std::chrono::steady_clock::now();
   camera_.setViewport(width(), height());
   // The widget renders at device pixels; the camera works in logical ones.
   Camera deviceCamera = camera_;

@@ -8,6 +8,7 @@
 // (Ctrl+click add/remove), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract),
 // Alt+drag up/down moves the clipping plane.
 
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,7 @@ class Viewport : public QOpenGLWidget {
   void setFinishFrames(bool on) { finishFrames_ = on; }
   std::size_t framesPainted() const { return framesPainted_; }
   double lastFrameMs() const { return lastFrameMs_; }
+  std::chrono::steady_clock::time_point lastFrameStart() const { return lastFrameStart_; }
 
   // Clip: axis -1 off, else keep hexes whose centroid is below `fraction` of the bounds.
   void setClip(int axis, double fraction);
@@ -103,7 +105,8 @@ class Viewport : public QOpenGLWidget {
   std::optional<QPointF> cursor_;
   bool finishFrames_ = false;
   std::size_t framesPainted_ = 0;
-  double lastFrameMs_ = 0;  // last position of the mouse over the viewport
+  double lastFrameMs_ = 0;
+  std::chrono::steady_clock::time_point lastFrameStart_;  // last position of the mouse over the viewport
   std::optional<QRect> rubberBand_;
 };
 
