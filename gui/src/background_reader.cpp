@@ -64,7 +64,15 @@ void BackgroundReader::drain() {
   for (auto& then : ready)
     if (then) then();
   outstanding_ -= ready.size();
-  if (outstanding_ == 0) emit becameIdle();
+  // From the event loop, never from inside wait(): the Session runs deferred changes on
+  // it, which must not happen in the middle of whatever called wait().
+  if (outstanding_ == 0)
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+          if (idle()) emit becameIdle();
+        },
+        Qt::QueuedConnection);
 }
 
 void BackgroundReader::wait() {

@@ -118,6 +118,9 @@ std::string Session::finish() {
 
 void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storage::Project> project, bool unnamed,
                       std::filesystem::path unnamedPath, std::unique_ptr<Scene> scene) {
+  // Changes still deferred were asked for on the old document: its selections name its
+  // elements, not the new one's.
+  deferred_.clear();
   waitForWorker();
   reader_->wait();  // its jobs read the old document
   scene_.reset();

@@ -35,7 +35,8 @@ class BackgroundReader : public QObject {
   // Nothing queued, running or waiting for its continuation.
   bool idle() const { return outstanding_ == 0; }
   // Blocks until every posted job ran, then runs their continuations (before a
-  // document is replaced or closed: the jobs read it).
+  // document is replaced or closed: the jobs read it). becameIdle() follows from the
+  // event loop, not from inside this call.
   void wait();
   // Jobs started since construction (tests: shows a job really ran on this thread).
   std::size_t jobsRun() const;
