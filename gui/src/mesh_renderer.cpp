@@ -58,11 +58,15 @@ void main() {
   float light = 0.28 + 0.72 * abs(dot(n, normalize(vec3(0.35, 0.45, 1.0))));
   c *= light;
   if (drawEdges != 0) {
-    // Distance to the nearest quad edge in pixels (screen-space derivatives of u, v):
-    // a line about one pixel wide, antialiased over the next pixel.
-    vec2 toEdge = min(quadUv, 1.0 - quadUv) / max(fwidth(quadUv), vec2(1e-6));
+    // Distance to the nearest quad edge in pixels (screen-space derivatives of u, v).
+    // Each of the two quads along an edge draws its half: about one pixel together.
+    vec2 perPixel = max(fwidth(quadUv), vec2(1e-6));
+    vec2 toEdge = min(quadUv, 1.0 - quadUv) / perPixel;
     float d = min(toEdge.x, toEdge.y);
-    c = mix(edgeColor, c, smoothstep(0.5, 1.5, d));
+    // Quads only a few pixels wide would be all edge: the lines fade out from 6 px
+    // down to 2 px (zoom in to see them).
+    float strength = clamp((1.0 / max(perPixel.x, perPixel.y) - 2.0) / 4.0, 0.0, 1.0);
+    c = mix(c, edgeColor, strength * (1.0 - smoothstep(0.0, 1.0, d)));
   }
   fragColor = vec4(c, 1.0);
 }
