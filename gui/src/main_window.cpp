@@ -472,6 +472,13 @@ void MainWindow::onBusy(bool busy) {
   } else if (progress_) {
     progress_->setObjectName(QString());  // gone: the next job's dialog is "progress"
     progress_->disconnect();
+    if (progress_->isVisible()) {
+      // The modal dialog had the focus. A window manager usually hands it back; bare X
+      // does not, and the shortcuts (E, H, Ctrl+Z …) need the active window.
+      progress_->hide();
+      activateWindow();
+      viewport_->setFocus();
+    }
     progress_->deleteLater();
     progress_ = nullptr;
     refreshHistory();

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 
+#include <QApplication>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -132,6 +133,25 @@ TEST_F(WorkerTest, BigFilesAreImportedSavedAndOpenedOnTheWorker) {
     EXPECT_EQ(hexes(), 688u);
     EXPECT_FALSE(session->unnamed());
   }
+}
+
+TEST_F(WorkerTest, ShortcutsWorkAgainOnceTheProgressDialogCloses) {
+  session->setAsyncThreshold(1);
+  session->setHover(std::nullopt);
+  settle();
+  QSignalSpy busy(session.get(), &Session::busyChanged);
+  ASSERT_TRUE(session->applyById("core.subdivide2"));
+  ASSERT_NE(dialog(), nullptr);
+  // As after its 300 ms: the modal dialog is on screen and has the focus.
+  dialog()->show();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(dialog()));
+  expectRanOnTheWorker(busy);
+  // Without a window manager nothing gives the focus back; the window takes it.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return QApplication::activeWindow() == window.get(); }, 10000));
+  session->setAsyncThreshold(SIZE_MAX);
+  hoverCentre();
+  key(Qt::Key_E);
+  EXPECT_EQ(hexes(), 9u) << "E reached the window's shortcuts";
 }
 
 }  // namespace
