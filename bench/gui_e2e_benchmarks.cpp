@@ -84,11 +84,7 @@ struct Window {
     });
     session->importMesh(meshFile);
     runUntil([&] { return !session->busy(); }, "the import");
-    // The import's progress dialog (modal) took the focus; without a window manager
-    // nothing gives it back, and the shortcuts need the active window.
-    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
-    window->activateWindow();
-    viewport()->setFocus();
+    // The import's progress dialog (modal) had the focus; the window takes it back.
     if (!QTest::qWaitForWindowActive(window.get())) throw std::runtime_error("the window is not active again");
     viewport()->setStandardView("iso");
     waitForFrame(Clock::now());
