@@ -32,7 +32,13 @@ std::uint32_t BoundarySurface::slotOf(FaceRef f) const {
 std::size_t BoundarySurface::rebuild() {
   slotFace_.clear();
   freeSlots_.clear();
-  faceSlot_.assign(mesh_.hexCount() * 6, kNone);
+  // Room for an eighth more hexes: the first edits after opening a big mesh then extend
+  // the table in place instead of copying and filling one twice its size (tens of ms at
+  // 1M hexes, on the keystroke).
+  const std::size_t entries = mesh_.hexCount() * 6;
+  faceSlot_.clear();
+  faceSlot_.reserve(entries + entries / 8 + 6);
+  faceSlot_.assign(entries, kNone);
   for (HexId h = 0; h < mesh_.hexCount(); ++h) {
     if (!kept(h)) continue;
     for (int f = 0; f < 6; ++f) {
@@ -54,7 +60,9 @@ void BoundarySurface::setClip(Clip clip) {
 
 void BoundarySurface::addSlot(FaceRef f, std::vector<std::uint32_t>& changed) {
   const std::size_t key = kernel::packFace(f.hex, f.face);
-  if (faceSlot_.size() <= key) faceSlot_.resize(std::max(faceSlot_.size() * 2, key + 6), kNone);
+  // Grows by an eighth (still amortised O(1) per face): doubling would fill millions of
+  // entries on one edit of a big mesh.
+  if (faceSlot_.size() <= key) faceSlot_.resize(std::max(faceSlot_.size() + faceSlot_.size() / 8, key + 6), kNone);
   std::uint32_t slot;
   if (!freeSlots_.empty()) {
     slot = freeSlots_.back();
