@@ -142,7 +142,7 @@ void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storag
   scheduleIdleWork();
 }
 
-void Session::replaceWith(bool big, const QString& title, std::function<Replacement()> make) {
+void Session::replaceWith(bool big, const QString& title, const QString& done, std::function<Replacement()> make) {
   if (busy()) throw std::runtime_error(title.toStdString() + ": wait until the running operator ends (or cancel it)");
   reader_->wait();
   if (!big) {
@@ -153,7 +153,7 @@ void Session::replaceWith(bool big, const QString& title, std::function<Replacem
     return;
   }
   workerProgress_.reset();
-  startWorker(title, [this, make = std::move(make)] {
+  startWorker(title, [this, make = std::move(make), done = done.toStdString()] {
     // The worker owns the document now: the old project's checkpoint is written here, not
     // when it is destroyed on the GUI thread.
     const std::string finishError = finishProject();
@@ -161,7 +161,7 @@ void Session::replaceWith(bool big, const QString& title, std::function<Replacem
     // The new scene (surface, vertex data, BVH) is built here too, on the new mesh.
     r->scene = std::make_unique<Scene>(r->document->mesh());
     r->scene->bvh().commit();
-    std::string label = finishError.empty() ? std::string("Done") : finishError;
+    std::string label = finishError.empty() ? done : finishError;
     return WorkerResult{label, [this, r] {
                           replace(std::move(r->document), std::move(r->project), r->unnamed, std::move(r->unnamedPath),
                                   std::move(r->scene));
@@ -172,7 +172,7 @@ void Session::replaceWith(bool big, const QString& title, std::function<Replacem
 
 void Session::newUnitCube() {
   const bool big = document_ && document_->mesh().liveHexCount() >= kBigMeshHexes;
-  replaceWith(big, tr("Closing the project …"), [] {
+  replaceWith(big, tr("Closing the project …"), tr("New project: the unit cube"), [] {
     Replacement r;
     r.document = std::make_unique<Document>(makeGrid(1, 1, 1), "Unit cube");
     std::tie(r.project, r.unnamedPath) = createUnnamed(*r.document);
@@ -186,7 +186,8 @@ void Session::openProject(const std::filesystem::path& path) {
   // for its own writer lock).
   std::error_code ec;
   if (project_ && std::filesystem::equivalent(path, project_->path(), ec)) return;
-  replaceWith(fileSize(path) >= fileThreshold_, tr("Opening %1 …").arg(fileName(path)), [path] {
+  replaceWith(fileSize(path) >= fileThreshold_, tr("Opening %1 …").arg(fileName(path)),
+              tr("Opened %1").arg(fileName(path)), [path] {
     auto opened = storage::Project::open(path);
     Replacement r;
     r.document = std::move(opened.document);
@@ -214,7 +215,8 @@ void Session::saveProjectAs(const std::filesystem::path& path) {
   };
   storage::Project* current = project_.get();
   const bool big = fileSize(current->path()) >= fileThreshold_;
-  replaceWith(big, tr("Saving as %1 …").arg(fileName(path)), [path, current, removeOld] {
+  replaceWith(big, tr("Saving as %1 …").arg(fileName(path)), tr("Saved as %1").arg(fileName(path)),
+              [path, current, removeOld] {
     // An existing file is replaced only once the copy is complete: copy beside it, then
     // rename over it, then drop the replaced file's journal files.
     std::filesystem::path scratch = path;
@@ -235,7 +237,8 @@ void Session::saveProjectAs(const std::filesystem::path& path) {
 }
 
 void Session::importMesh(const std::filesystem::path& path) {
-  replaceWith(fileSize(path) >= fileThreshold_, tr("Importing %1 …").arg(fileName(path)), [path] {
+  replaceWith(fileSize(path) >= fileThreshold_, tr("Importing %1 …").arg(fileName(path)),
+              tr("Imported %1").arg(fileName(path)), [path] {
     auto loaded = storage::loadMesh(path);
     Replacement r;
     r.document = std::make_unique<Document>(storage::compactSoup(loaded.mesh), "Import " + path.filename().string());

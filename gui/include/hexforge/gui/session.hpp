@@ -191,7 +191,7 @@ class Session : public QObject, public kernel::DocumentObserver {
     std::unique_ptr<Scene> scene;
     std::function<void()> after;  // on the GUI thread once installed
   };
-  void replaceWith(bool big, const QString& title, std::function<Replacement()> make);
+  void replaceWith(bool big, const QString& title, const QString& done, std::function<Replacement()> make);
   std::string finishProject();  // a due checkpoint and the WAL folded; the error, or ""
   void scheduleIdleWork();
   void idleWork();
