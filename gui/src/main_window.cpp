@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPalette>
+#include <QPointer>
 #include <QProgressDialog>
 #include <QSettings>
 #include <QSignalBlocker>
@@ -62,7 +63,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   summaryTimer_ = new QTimer(this);
   summaryTimer_->setSingleShot(true);
   summaryTimer_->setInterval(120);
-  connect(summaryTimer_, &QTimer::timeout, this, &MainWindow::refreshSummary);
+  connect(summaryTimer_, &QTimer::timeout, this, [this] { refreshSummary(false); });
 
   buildActions();
   buildDocks();
@@ -81,6 +82,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   };
   connect(&session_, &Session::meshChanged, this, onMesh);
   connect(&session_, &Session::documentReplaced, this, [this, onMesh] {
+    ++documentSerial_;
     onMesh();
     const auto* p = session_.project();
     setWindowTitle(QString("Hexforge — %1").arg(session_.unnamed() ? tr("unnamed project")
@@ -425,7 +427,7 @@ void MainWindow::refreshInspector() {
   inspector_->setText(text);
 }
 
-void MainWindow::refreshSummary() {
+void MainWindow::refreshSummary(bool now) {
   if (session_.busy()) return;
   const Mesh& mesh = session_.document().mesh();
   // Without a clip the shown quads are the boundary faces (kept from deltas); with one,
@@ -437,19 +439,48 @@ void MainWindow::refreshSummary() {
       if (mesh.isLive(h))
         for (int f = 0; f < 6; ++f) boundary += mesh.isBoundaryFace({h, std::uint8_t(f)});
   }
-  double minSj = 1;
   const bool scan = mesh.liveHexCount() <= kLiveSummaryLimit;
-  if (scan)
-    for (HexId h = 0; h < mesh.hexCount(); ++h)
-      if (mesh.isLive(h)) minSj = std::min(minSj, scaledJacobian(mesh, h));
-  std::vector<VertexId> hanging = scan ? findHangingVertices(mesh) : std::vector<VertexId>{};
-  counts_->setText(tr("%1 hexes · %2 boundary faces · %3 hanging vertices · min SJ %4")
-                       .arg(mesh.liveHexCount())
-                       .arg(boundary)
-                       .arg(scan ? QString::number(hanging.size()) : QString("—"))
-                       .arg(scan ? QString::number(minSj, 'f', 3) : QString("—")));
-  if (scan) history_->rememberQuality(session_.document().head(), hanging.size(), minSj);
-  viewport_->setHangingVertices(std::move(hanging));
+  const QString counts = tr("%1 hexes · %2 boundary faces").arg(mesh.liveHexCount()).arg(boundary);
+  if (!scan) {
+    counts_->setText(counts + tr(" · — hanging vertices · min SJ —"));
+    viewport_->setHangingVertices({});
+    return;
+  }
+  // The quality scan (O(hexes)): here when asked for now, else on the background reader,
+  // shown if the state is still the one scanned.
+  struct Quality {
+    std::vector<VertexId> hanging;
+    double minSj = 1;
+  };
+  auto measure = [](const Mesh& m) {
+    Quality q;
+    for (HexId h = 0; h < m.hexCount(); ++h)
+      if (m.isLive(h)) q.minSj = std::min(q.minSj, scaledJacobian(m, h));
+    q.hanging = findHangingVertices(m);
+    return q;
+  };
+  auto show = [this, counts](Quality q, EventId head) {
+    counts_->setText(counts + tr(" · %1 hanging vertices · min SJ %2").arg(q.hanging.size()).arg(q.minSj, 0, 'f', 3));
+    history_->rememberQuality(head, q.hanging.size(), q.minSj);
+    viewport_->setHangingVertices(std::move(q.hanging));
+  };
+  const EventId head = session_.document().head();
+  if (now) {
+    show(measure(mesh), head);
+    return;
+  }
+  counts_->setText(counts + tr(" · … hanging vertices · min SJ …"));
+  const std::uint64_t serial = documentSerial_;
+  const Mesh* scanned = &mesh;
+  QPointer<MainWindow> self(this);
+  session_.reader().post([=, this]() -> BackgroundReader::Continuation {
+    auto q = std::make_shared<Quality>(measure(*scanned));
+    return [=, this] {
+      // The window may be gone, the document replaced or head moved meanwhile.
+      if (!self || documentSerial_ != serial || session_.busy() || session_.document().head() != head) return;
+      show(std::move(*q), head);
+    };
+  });
 }
 
 QString MainWindow::statusText() const { return counts_->text(); }

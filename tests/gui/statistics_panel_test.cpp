@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <future>
 
 #include <QPushButton>
 #include <QSignalSpy>
@@ -74,6 +75,27 @@ TEST_F(StatisticsPanelTest, GenusIsUndefinedWithTheReasonWhileVerticesHang) {
   EXPECT_TRUE(text().contains("hanging")) << text().toStdString();
   key(Qt::Key_Q);  // conforming again: a genus again
   ASSERT_TRUE(QTest::qWaitFor([&] { return text().contains("genus 0\n"); }, 10000));
+}
+
+TEST_F(StatisticsPanelTest, TheStatusBarQualityScanRunsOnTheReader) {
+  hoverCentre();
+  key(Qt::Key_H);
+  // The reader held by a job: the scan after the change waits behind it, the GUI does not.
+  std::promise<void> release, started;
+  std::shared_future<void> released = release.get_future().share();
+  session->reader().post([released, &started]() -> BackgroundReader::Continuation {
+    started.set_value();
+    released.wait();
+    return {};
+  });
+  started.get_future().wait();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window->statusText().contains("… hanging vertices"); }, 10000))
+      << window->statusText().toStdString();
+  EXPECT_TRUE(window->statusText().startsWith("27 hexes · 54 boundary faces")) << window->statusText().toStdString();
+  release.set_value();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return window->statusText() == "27 hexes · 54 boundary faces · 0 hanging vertices · min SJ 1.000"; }, 10000))
+      << window->statusText().toStdString();
 }
 
 }  // namespace

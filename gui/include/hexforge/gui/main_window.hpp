@@ -4,6 +4,7 @@
 // event tree); menus File / Edit / Select / Mesh / View / Help; a toolbar with the clipping
 // plane; a status bar with counts and the current hint.
 
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -49,7 +50,9 @@ class MainWindow : public QMainWindow {
   void setDarkTheme(bool dark);
   void openFile(const QString& path);  // .hexf opens, a mesh file imports
   QString statusText() const;          // the counts in the status bar
-  void refreshSummary();                // recompute now (normally coalesced by a timer)
+  // The status-bar counts and quality: `now` computes the quality scan here (tests);
+  // otherwise (after each change, coalesced by a timer) on the background reader.
+  void refreshSummary(bool now = true);
 
  private:
   void buildActions();
@@ -76,6 +79,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QSlider* clipSlider_ = nullptr;
   QTimer* summaryTimer_ = nullptr;
+  std::uint64_t documentSerial_ = 0;  // a scan of a replaced document is not shown
   QProgressDialog* progress_ = nullptr;
   std::map<std::string, QAction*> operatorActions_;
   QAction* undo_ = nullptr;
