@@ -1,10 +1,13 @@
 #include "hexforge/gui/viewport.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <QLinearGradient>
 #include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
 
@@ -18,12 +21,16 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
   setMinimumSize(200, 150);
   camera_.setStandardView("iso");
   connect(&session_, &Session::documentReplaced, this, &Viewport::onDocumentReplaced);
-  connect(&session_, &Session::meshChanged, this, qOverload<>(&QWidget::update));
+  connect(&session_, &Session::meshChanged, this, [this] {
+    repick();  // the faces under the cursor changed
+    update();
+  });
   connect(&session_, &Session::selectionChanged, this, qOverload<>(&QWidget::update));
   connect(&session_, &Session::hoverChanged, this, qOverload<>(&QWidget::update));
   // A clip moved while the worker owned the mesh is applied once it is done.
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     if (!busy && clipPending_) setClip(clipAxis_, clipFraction_);
+    if (!busy) repick();
   });
   fitAll();
 }
@@ -41,6 +48,21 @@ void Viewport::onDocumentReplaced() {
   update();
 }
 
+void Viewport::repick() {
+  if (cursor_ && !session_.busy()) {
+    hoverAt(*cursor_);
+  } else {
+    session_.setHover(std::nullopt);
+    emit hintChanged(QString());
+  }
+}
+
+void Viewport::setOrthographic(bool on) {
+  camera_.setOrthographic(on);
+  repick();
+  update();
+}
+
 void Viewport::setStandardView(const char* name) {
   camera_.setStandardView(name);
   fitAll();
@@ -53,6 +75,7 @@ void Viewport::fitAll() {
   camera_.setViewport(std::max(width(), 1), std::max(height(), 1));
   camera_.fit(lo, hi);
   navigated_ = false;
+  repick();
   update();
 }
 
@@ -96,7 +119,7 @@ void Viewport::setClip(int axis, double fraction) {
     clip.offset = clipOffset();
   }
   session_.scene().setClip(clip);
-  session_.setHover(std::nullopt);
+  repick();
   update();
 }
 
@@ -108,6 +131,7 @@ void Viewport::resizeGL(int w, int h) {
   // before the widget has its real size (the start showed the cube too large), and a
   // narrower window would cut a fitted mesh.
   if (!navigated_) fitAll();
+  repick();
 }
 
 std::vector<Overlay> Viewport::overlays() const {
@@ -145,6 +169,7 @@ std::vector<Overlay> Viewport::overlays() const {
 }
 
 void Viewport::paintGL() {
+  const auto t0 = lastFrameStart_ = std::chrono::steady_clock::now();
   camera_.setViewport(width(), height());
   // The widget renders at device pixels; the camera works in logical ones.
   Camera deviceCamera = camera_;
@@ -163,6 +188,9 @@ void Viewport::paintGL() {
       painter.drawRect(*rubberBand_);
     }
   }
+  if (finishFrames_) context()->functions()->glFinish();
+  lastFrameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++framesPainted_;
 }
 
 void Viewport::drawLegend(QPainter& p) {
@@ -333,6 +361,7 @@ bool nearHandle(const std::optional<QPointF>& handle, QPointF pos) {
 }  // namespace
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
+  cursor_ = e->position();
   pressPos_ = lastPos_ = e->position().toPoint();
   pressButton_ = e->button();
   pressModifiers_ = e->modifiers();
@@ -347,6 +376,7 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   const QPoint pos = e->position().toPoint();
+  cursor_ = e->position();
   if (e->buttons() == Qt::NoButton) {
     hoverAt(e->position());
     if (nearHandle(clipHandlePosition(), e->position())) setCursor(Qt::SizeAllCursor);
@@ -394,6 +424,8 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
   }
   pressButton_ = Qt::NoButton;
   clipDrag_ = false;
+  cursor_ = e->position();
+  if (dragged_) repick();  // the camera or the plane moved under a still cursor
   update();
 }
 
@@ -402,11 +434,14 @@ void Viewport::wheelEvent(QWheelEvent* e) {
   camera_.setViewport(width(), height());
   camera_.zoomAt(e->position().x(), e->position().y(), std::pow(0.85, steps));
   navigated_ = true;
+  cursor_ = e->position();
+  repick();
   update();
 }
 
 void Viewport::leaveEvent(QEvent*) {
   // Nothing is under the cursor any more: neither the highlight nor its hint stays.
+  cursor_.reset();
   session_.setHover(std::nullopt);
   emit hintChanged(QString());
 }

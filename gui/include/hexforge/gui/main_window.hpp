@@ -4,6 +4,7 @@
 // event tree); menus File / Edit / Select / Mesh / View / Help; a toolbar with the clipping
 // plane; a status bar with counts and the current hint.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ class ElidedLabel;
 class HistoryPanel;
 class OperatorPanel;
 class Session;
+class StatisticsPanel;
 class Viewport;
 
 // The HexBox tutorials' keys, bound by operator id; an operator no plugin provides
@@ -41,6 +43,7 @@ class MainWindow : public QMainWindow {
   Viewport* viewport() const { return viewport_; }
   OperatorPanel* operatorPanel() const { return panel_; }
   HistoryPanel* historyPanel() const { return history_; }
+  StatisticsPanel* statisticsPanel() const { return statistics_; }
   // The action of an operator (Mesh menu), or nullptr.
   QAction* operatorAction(const std::string& id) const;
   QAction* action(const QString& objectName) const;
@@ -50,7 +53,9 @@ class MainWindow : public QMainWindow {
   void setDarkTheme(bool dark);
   void openFile(const QString& path);  // .hexf opens, a mesh file imports
   QString statusText() const;          // the counts in the status bar
-  void refreshSummary();                // recompute now (normally coalesced by a timer)
+  // The status-bar counts and quality: `now` computes the quality scan here (tests);
+  // otherwise (after each change, coalesced by a timer) on the background reader.
+  void refreshSummary(bool now = true);
   // The recent sessions (StartDialog). `atStart`: only when there is one to offer.
   void showRecentSessions(bool atStart = false);
   // Status-bar message, beside the counts (never over them); elided to its room.
@@ -70,7 +75,6 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void refreshHistory();
   void refreshInspector();
-  void refreshStatistics();
   void refreshActions();
   void addRecent(const QString& path);
   void refreshRecentMenu();
@@ -91,7 +95,7 @@ class MainWindow : public QMainWindow {
   QListWidget* tools_ = nullptr;
   HistoryPanel* history_ = nullptr;
   QLabel* inspector_ = nullptr;
-  QLabel* statistics_ = nullptr;
+  StatisticsPanel* statistics_ = nullptr;
   QLabel* counts_ = nullptr;
   ElidedLabel* hint_ = nullptr;
   ElidedLabel* message_ = nullptr;
@@ -105,6 +109,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QSlider* clipSlider_ = nullptr;
   QTimer* summaryTimer_ = nullptr;
+  std::uint64_t documentSerial_ = 0;  // a scan of a replaced document is not shown
   QProgressDialog* progress_ = nullptr;
   std::map<std::string, QAction*> operatorActions_;
   QAction* undo_ = nullptr;
