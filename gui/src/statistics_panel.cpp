@@ -3,6 +3,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -11,21 +12,33 @@
 namespace hexforge::gui {
 
 StatisticsPanel::StatisticsPanel(Session& session, QWidget* parent) : QWidget(parent), session_(session) {
+  // The panel shares the right-hand column with the inspector and the history: its
+  // minimum size bounds how narrow that column and how short this dock can be made, so
+  // it must stay small. The state wraps beside the button (a no-wrap label would ask
+  // for its whole text's width); the figures (eleven lines, longer with an undefined
+  // genus) wrap in a scroll area instead of asking for their whole height.
   auto* layout = new QVBoxLayout(this);
   auto* row = new QHBoxLayout;
   state_ = new QLabel(this);
   state_->setObjectName("statistics:state");
+  state_->setWordWrap(true);
   compute_ = new QPushButton(tr("Compute"), this);
   compute_->setObjectName("statistics:compute");
   row->addWidget(state_, 1);
-  row->addWidget(compute_);
+  row->addWidget(compute_, 0, Qt::AlignTop);
   layout->addLayout(row);
-  figures_ = new QLabel(this);
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("statistics:scroll");
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // the figures wrap instead
+  figures_ = new QLabel;
   figures_->setObjectName("statistics:figures");
   figures_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   figures_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   figures_->setWordWrap(true);
-  layout->addWidget(figures_, 1);
+  scroll->setWidget(figures_);
+  layout->addWidget(scroll, 1);
   connect(compute_, &QPushButton::clicked, &session_, &Session::computeStatistics);
   // The automatic computation waits for the event loop to be idle, like the checkpoint:
   // a burst of changes asks for it once, after the last.

@@ -104,7 +104,9 @@ class MainWindow : public QMainWindow {
   QDockWidget* toolsDock_ = nullptr;
   std::vector<QDockWidget*> rightDocks_;  // inspector, statistics, history (top to bottom)
   double toolsShare_ = 270.0 / 1200, rightShare_ = 250.0 / 1200;  // of the window's width
-  std::vector<double> rightHeights_ = {200, 180, 300};              // relative
+  // Relative; at the default size the Statistics dock shows its eleven lines whole (its
+  // figures scroll when it is given less) and the inspector the hover's eight.
+  std::vector<double> rightHeights_ = {170, 220, 290};
   QTimer* dockTimer_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSlider* clipSlider_ = nullptr;
