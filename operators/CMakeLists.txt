@@ -31,6 +31,7 @@ hexforge_operator_library(hexforge_ops_topology
   topology/extrude.cpp
   topology/extrude_checks.cpp
   topology/extrude_plan.cpp
+  topology/loop_cut.cpp
   topology/register.cpp
   topology/remove.cpp
 )

@@ -6,6 +6,7 @@ namespace hexforge::operators {
 
 void registerTopologyOperators(kernel::Registry& registry) {
   registry.addOperator(std::make_unique<Extrude>());
+  registry.addOperator(std::make_unique<LoopCut>());
   registry.addOperator(std::make_unique<Remove>());
 }
 

@@ -24,6 +24,14 @@ class Extrude : public kernel::Operator {
   std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
 };
 
+// core.loop-cut: splits the sheet of hexes a selected edge crosses in two.
+class LoopCut : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+  std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
+};
+
 void registerTopologyOperators(kernel::Registry& registry);
 
 }  // namespace hexforge::operators

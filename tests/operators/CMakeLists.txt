@@ -14,6 +14,7 @@ add_executable(operator_tests
   remove_test.cpp
   subdivide2_test.cpp
   fit_test.cpp
+  loop_cut_test.cpp
   smooth_test.cpp
   transform_test.cpp
   vec3_parameters_test.cpp

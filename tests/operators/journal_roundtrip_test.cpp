@@ -42,7 +42,7 @@ Document randomHistory(unsigned seed) {
   std::uniform_real_distribution<double> distance(0.05, 2.0);
   for (int step = 0; step < 40; ++step) {
     const Mesh& m = doc.mesh();
-    const int pick = std::uniform_int_distribution<int>(0, 13)(rng);
+    const int pick = std::uniform_int_distribution<int>(0, 14)(rng);
     try {
       if (pick == 0 && m.liveHexCount() < 100) {
         doc.apply(op("subdivide2"), {}, {});
@@ -60,7 +60,13 @@ Document randomHistory(unsigned seed) {
         doc.checkout(EventId(std::uniform_int_distribution<std::size_t>(0, doc.history().size() - 1)(rng)));
       } else if (pick == 11) {
         doc.apply(op("make-conforming"), {}, {});  // refuses when nothing hangs
-      } else {
+      } else if (pick == 14 && m.liveHexCount() < 300) {
+        const HexId h = randomLiveHex(m, rng);
+        const auto& e = hex::kEdgeCorners[std::uniform_int_distribution<int>(0, 11)(rng)];
+        std::uniform_real_distribution<double> ratio(0.1, 0.9);
+        doc.apply(op("loop-cut"), {{"ratio", ratio(rng)}},
+                  Selection{.edges = {{m.vertices(h)[e[0]], m.vertices(h)[e[1]]}}});
+      } else if (pick >= 12) {
         // Vectors with awkward components must replay to the same bits.
         std::uniform_real_distribution<double> small(-0.2, 0.2);
         const Vec3 v(small(rng), small(rng), small(rng));

@@ -1,0 +1,94 @@
+// core.loop-cut: the sheet an edge crosses, split at a ratio measured from the edge's
+// first vertex; exact counts, positions, conformity, undo; refusals.
+
+#include <gtest/gtest.h>
+
+#include "operator_test_support.hpp"
+#include "refine/refine_operators.hpp"
+#include "topology/topology_operators.hpp"
+
+namespace hexforge::operators::test {
+namespace {
+
+const LoopCut kLoopCut;
+
+VertexId vertexAt(const Mesh& m, const Vec3& p) {
+  for (VertexId v = 0; v < m.vertexCount(); ++v)
+    if (m.position(v) == p) return v;
+  ADD_FAILURE() << "no vertex at " << p.transpose();
+  return 0;
+}
+
+Selection edge(VertexId a, VertexId b) { return Selection{.edges = {{a, b}}}; }
+
+TEST(LoopCut, SplitsTheWholeSheetOfAGridAtTheRatioFromTheFirstVertex) {
+  Document doc(makeGrid(3, 3, 3), "grid", 0);
+  const Mesh before = doc.mesh();
+  const Mesh& m = doc.mesh();
+  // The edge from x = 2 to x = 1 on the bottom: its sheet is the 9 hexes with x in [1, 2].
+  const VertexId a = vertexAt(m, {2, 0, 0}), b = vertexAt(m, {1, 0, 0});
+  const auto r = applyChecked(doc, kLoopCut, {{"ratio", 0.25}}, edge(a, b));
+  EXPECT_EQ(r.label, "Loop cut: 9 hexes split at 0.25");
+  EXPECT_EQ(m.liveHexCount(), 27u - 9 + 18);
+  EXPECT_EQ(m.vertexCount(), 64u + 16);
+  for (VertexId v = 64; v < m.vertexCount(); ++v) EXPECT_EQ(m.position(v).x(), 1.75) << v;  // 2 + 0.25 × (1 − 2)
+  const auto s = computeStatistics(m);
+  EXPECT_EQ(s.hangingVertices, 0u);
+  EXPECT_EQ(s.genus, 0);
+  EXPECT_NEAR(s.sjMin, 1.0, 1e-12);
+  EXPECT_NEAR(meshVolume(m), 27.0, 1e-12);
+  doc.undo();
+  EXPECT_TRUE(doc.mesh() == before);
+}
+
+TEST(LoopCut, EveryAxisOfARotatedHexSplitsIntoPositiveChildren) {
+  // One hex, each of its 12 edges: 3 directions × 4 edges, both children positive.
+  for (int e = 0; e < 12; ++e) {
+    Document doc(shearedGrid(1, 1, 1), "hex", 0);
+    const double volume = meshVolume(doc.mesh());
+    const auto& c = hex::kEdgeCorners[e];
+    const auto& v = doc.mesh().vertices(0);
+    applyChecked(doc, kLoopCut, {{"ratio", 0.3}}, edge(v[c[0]], v[c[1]]));
+    EXPECT_EQ(doc.mesh().liveHexCount(), 2u) << e;
+    EXPECT_NEAR(meshVolume(doc.mesh()), volume, 1e-12) << e;
+  }
+}
+
+TEST(LoopCut, ARingsSheetGoesAllTheWayRound) {
+  // A 3×3×1 ring (the centre removed): a radial edge's sheet is a sheet across the ring's
+  // one side; an edge along the ring's circumference goes round the hole and back.
+  Document doc(makeGrid(3, 3, 1), "grid", 0);
+  doc.apply(Remove(), {}, hexes({4}), kChecked);
+  const Mesh& m = doc.mesh();
+  applyChecked(doc, kLoopCut, {}, edge(vertexAt(m, {0, 0, 0}), vertexAt(m, {0, 0, 1})));  // vertical: every hex
+  EXPECT_EQ(m.liveHexCount(), 16u);
+  EXPECT_EQ(computeStatistics(m).genus, 1);
+  EXPECT_EQ(computeStatistics(m).hangingVertices, 0u);
+}
+
+TEST(LoopCut, RefusalsSayWhyAndChangeNothing) {
+  Document doc = Document::withUnitCube();
+  applyChecked(doc, Subdivide2(), {}, {});
+  applyChecked(doc, Refine3(), {}, hexes({1}));
+  const Mesh before = doc.mesh();
+  auto why = [&](const Selection& s) -> std::string {
+    try {
+      doc.apply(kLoopCut, {}, s, kChecked);
+    } catch (const KernelError& e) {
+      EXPECT_TRUE(doc.mesh() == before);
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted";
+    return {};
+  };
+  const Mesh& m = doc.mesh();
+  // The far octant: its x-sheet holds the coarse neighbour of the refined octant at the origin.
+  const VertexId o = vertexAt(m, {1, 1, 1}), x = vertexAt(m, {0.5, 1, 1}), y = vertexAt(m, {1, 0.5, 1});
+  std::string w = why(Selection{.edges = {{o, x}, {o, y}}});
+  EXPECT_NE(w.find("select one edge"), std::string::npos) << w;
+  w = why(edge(o, x));
+  EXPECT_NE(w.find("run make-conforming first"), std::string::npos) << w;
+}
+
+}  // namespace
+}  // namespace hexforge::operators::test
