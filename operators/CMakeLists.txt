@@ -32,6 +32,7 @@ hexforge_operator_library(hexforge_ops_topology
   topology/extrude_checks.cpp
   topology/extrude_plan.cpp
   topology/loop_cut.cpp
+  topology/pad.cpp
   topology/register.cpp
   topology/remove.cpp
 )

@@ -32,6 +32,14 @@ class LoopCut : public kernel::Operator {
   std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
 };
 
+// core.pad: pillowing, a layer of hexes under boundary faces.
+class Pad : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+  std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
+};
+
 void registerTopologyOperators(kernel::Registry& registry);
 
 }  // namespace hexforge::operators

@@ -15,6 +15,7 @@ add_executable(operator_tests
   subdivide2_test.cpp
   fit_test.cpp
   loop_cut_test.cpp
+  pad_test.cpp
   smooth_test.cpp
   transform_test.cpp
   vec3_parameters_test.cpp

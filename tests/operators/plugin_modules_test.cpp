@@ -19,7 +19,7 @@ struct Expected {
 TEST(PluginModules, LoadAndRegisterTheirOperators) {
   const Expected expected[] = {
       {HEXFORGE_REFINE_MODULE, "core-refine", {"core.face-refine", "core.refine3", "core.subdivide2"}},
-      {HEXFORGE_TOPOLOGY_MODULE, "core-topology", {"core.extrude", "core.loop-cut", "core.remove"}},
+      {HEXFORGE_TOPOLOGY_MODULE, "core-topology", {"core.extrude", "core.loop-cut", "core.pad", "core.remove"}},
       {HEXFORGE_CONFORM_MODULE, "core-conform", {"core.make-conforming"}},
       {HEXFORGE_GEOMETRY_MODULE, "core-geometry", {"core.fit", "core.smooth", "core.transform"}},
   };

@@ -1,0 +1,89 @@
+// core.pad: pillowing a cube, one face of it, and a notched block; the surface stays, the
+// boundary edges get valence 2, the volume is kept; refusals.
+
+#include <gtest/gtest.h>
+
+#include "operator_test_support.hpp"
+#include "refine/refine_operators.hpp"
+#include "topology/topology_operators.hpp"
+
+namespace hexforge::operators::test {
+namespace {
+
+const Pad kPad;
+
+TEST(Pad, ACubeGetsACoreAndSixPillowsAndNoValenceOneEdge) {
+  Document doc = Document::withUnitCube();
+  const Mesh before = doc.mesh();
+  EXPECT_EQ(computeStatistics(before).singularBoundaryEdges, 12u);
+  const auto r = applyChecked(doc, kPad, {}, {});
+  EXPECT_EQ(r.label, "Pad 6 faces");
+  const Mesh& m = doc.mesh();
+  EXPECT_EQ(m.liveHexCount(), 7u);
+  EXPECT_EQ(m.vertexCount(), 16u);
+  for (VertexId v = 0; v < 8; ++v) EXPECT_EQ(m.position(v), before.position(v));  // the surface stays
+  for (VertexId v = 8; v < 16; ++v)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(std::abs(m.position(v)[k] - 0.5), 0.25, 1e-12) << v;  // every face plane moved in by 0.25
+  const auto s = computeStatistics(m);
+  EXPECT_EQ(s.singularBoundaryEdges, 0u);
+  EXPECT_EQ(s.genus, 0);
+  EXPECT_EQ(s.hangingVertices, 0u);
+  EXPECT_GT(s.sjMin, 0.0);
+  EXPECT_NEAR(meshVolume(m), 1.0, 1e-12);
+  doc.undo();
+  EXPECT_TRUE(doc.mesh() == before);
+}
+
+TEST(Pad, OneFaceGetsALayerFlushWithTheSidesAround) {
+  Document doc(makeGrid(2, 2, 1), "grid", 0);
+  std::vector<FaceRef> top;
+  for (FaceRef f : doc.mesh().boundaryFaces())
+    if (faceNormal(doc.mesh(), f).z() > 0.5) top.push_back(f);
+  ASSERT_EQ(top.size(), 4u);
+  applyChecked(doc, kPad, {{"thickness", 0.2}}, faces(top));
+  const Mesh& m = doc.mesh();
+  EXPECT_EQ(m.liveHexCount(), 8u);
+  EXPECT_EQ(m.vertexCount(), 18u + 9);
+  for (VertexId v = 18; v < m.vertexCount(); ++v) EXPECT_NEAR(m.position(v).z(), 0.8, 1e-12) << v;
+  const auto s = computeStatistics(m);
+  EXPECT_NEAR(s.sjMin, 1.0, 1e-12);  // every hex still a box: the layer's sides lie in the block's sides
+  EXPECT_EQ(s.hangingVertices, 0u);
+  EXPECT_NEAR(meshVolume(m), 4.0, 1e-12);
+}
+
+TEST(Pad, ANotchedBlockLosesItsValenceThreeEdge) {
+  Document doc(makeGrid(2, 2, 1), "grid", 0);
+  doc.apply(Remove(), {}, hexes({3}), kChecked);
+  EXPECT_GT(computeStatistics(doc.mesh()).singularBoundaryEdges, 0u);
+  applyChecked(doc, kPad, {}, {});
+  const auto s = computeStatistics(doc.mesh());
+  EXPECT_EQ(s.singularBoundaryEdges, 0u);
+  EXPECT_GT(s.sjMin, 0.0);
+  EXPECT_NEAR(meshVolume(doc.mesh()), 3.0, 1e-12);
+}
+
+TEST(Pad, RefusalsSayWhyAndChangeNothing) {
+  Document doc = Document::withUnitCube();
+  applyChecked(doc, Subdivide2(), {}, {});
+  applyChecked(doc, Refine3(), {}, hexes({1}));
+  const Mesh before = doc.mesh();
+  try {
+    doc.apply(kPad, {}, {}, kChecked);
+    ADD_FAILURE() << "padded a non-conforming mesh";
+  } catch (const KernelError& e) {
+    EXPECT_NE(std::string(e.what()).find("run make-conforming first"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(doc.mesh() == before);
+  Document cube = Document::withUnitCube();
+  try {
+    cube.apply(kPad, {{"thickness", 0.6}}, {}, kChecked);  // past the middle: the core turns inside out
+    ADD_FAILURE() << "accepted a layer thicker than half the cube";
+  } catch (const KernelError& e) {
+    EXPECT_NE(std::string(e.what()).find("use a smaller thickness"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(cube.history().size(), 1u);
+}
+
+}  // namespace
+}  // namespace hexforge::operators::test
