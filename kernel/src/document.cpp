@@ -24,9 +24,16 @@ const char* toString(ChangeKind kind) {
     case ChangeKind::Undone: return "undone";
     case ChangeKind::Redone: return "redone";
     case ChangeKind::CheckedOut: return "checked-out";
+    case ChangeKind::Previewed: return "previewed";
+    case ChangeKind::PreviewReverted: return "preview-reverted";
   }
   return "?";
 }
+
+struct Document::Preview {
+  ApplyOptions options;  // without its progress, which belongs to the preview() call
+  Event event;           // what confirmPreview() records
+};
 
 Document::Document(Document&&) noexcept = default;
 Document& Document::operator=(Document&&) noexcept = default;
@@ -176,14 +183,11 @@ std::optional<WorkEstimate> Document::estimate(const Operator& op, const Paramet
   }
 }
 
-Document::ApplyResult Document::apply(const Operator& op, const Parameters& parameters, const Selection& selection,
-                                      const ApplyOptions& options) {
+Document::Run Document::run(const Operator& op, const Parameters& complete, const Selection& selection,
+                           const ApplyOptions& options) {
   const OperatorDeclaration& decl = op.declaration();
-  const Parameters complete = completeParameters(decl, parameters);
-  validateSelection(decl, selection, mesh_);
   static const Progress kNoProgress;
   const Progress& progress = options.progress ? *options.progress : kNoProgress;
-
   Transaction tx(mesh_, {.mayAllowInvertedElements = decl.mayInvertElements, .operationKind = decl.id});
   const OperatorInput input{complete, selection, dag_, progress};
   OperatorResult result;
@@ -196,27 +200,34 @@ Document::ApplyResult Document::apply(const Operator& op, const Parameters& para
     throw KernelError(decl.id + " (" + options.plugin + ") failed with something that is not an exception; the mesh is unchanged");
   }
   progress.checkpoint();
-  Delta delta = tx.commit();
-  if (delta.empty()) return {kNone, result.label};
-  if (options.checkWholeMesh) {
-    const auto problems = checkInvariants(mesh_, {.requirePositiveJacobian = !tx.invertedElementsAllowed()});
+  Run r{.delta = tx.commit(), .label = std::move(result.label), .invertsElements = tx.invertedElementsAllowed()};
+  if (!r.delta.empty() && options.checkWholeMesh) {
+    const auto problems = checkInvariants(mesh_, {.requirePositiveJacobian = !r.invertsElements});
     if (!problems.empty()) {
-      mesh_.revert(delta);
+      mesh_.revert(r.delta);
       throw InvariantViolation(decl.id + " broke an invariant: " + problems.front());
     }
   }
+  return r;
+}
 
+Event Document::eventFor(const OperatorDeclaration& decl, const Parameters& complete, const Selection& selection,
+                         const ApplyOptions& options, Run run) const {
   Event event;
   event.id = EventId(history_.size());
   event.parent = head();
   event.operatorId = decl.id;
-  event.label = toValidUtf8(result.label.empty() ? decl.label : result.label);
+  event.label = toValidUtf8(run.label.empty() ? decl.label : run.label);
   event.parameters = complete;
   event.selection = selection;
   event.plugin = options.plugin;
   event.timeMs = options.timeMs < 0 ? nowMs() : options.timeMs;
-  event.invertsElements = tx.invertedElementsAllowed();
-  event.delta = std::move(delta);
+  event.invertsElements = run.invertsElements;
+  event.delta = std::move(run.delta);
+  return event;
+}
+
+Document::ApplyResult Document::record(Event event) {
   const EventId from = head();
   const EventId id = event.id;
   try {
@@ -241,16 +252,74 @@ Document::ApplyResult Document::apply(const Operator& op, const Parameters& para
   return {id, stored.label};
 }
 
+Document::ApplyResult Document::apply(const Operator& op, const Parameters& parameters, const Selection& selection,
+                                      const ApplyOptions& options) {
+  refuseWhilePreviewing("apply");
+  const OperatorDeclaration& decl = op.declaration();
+  const Parameters complete = completeParameters(decl, parameters);
+  validateSelection(decl, selection, mesh_);
+  Run r = run(op, complete, selection, options);
+  if (r.delta.empty()) return {kNone, r.label};
+  return record(eventFor(decl, complete, selection, options, std::move(r)));
+}
+
+// ---- previews -----------------------------------------------------------------------
+
+const Event* Document::previewEvent() const { return preview_ ? &preview_->event : nullptr; }
+
+std::string Document::preview(const Operator& op, const Parameters& parameters, const Selection& selection,
+                              const ApplyOptions& options) {
+  cancelPreview();
+  const OperatorDeclaration& decl = op.declaration();
+  const Parameters complete = completeParameters(decl, parameters);
+  validateSelection(decl, selection, mesh_);
+  Run r = run(op, complete, selection, options);
+  const std::string label = r.label.empty() ? decl.label : r.label;
+  if (r.delta.empty()) return label;
+  auto p = std::make_unique<Preview>();
+  p->options = options;
+  p->options.progress = nullptr;
+  p->event = eventFor(decl, complete, selection, options, std::move(r));
+  preview_ = std::move(p);
+  notifyDid(Change{ChangeKind::Previewed, head(), head(), {{&preview_->event, true}}});
+  return preview_->event.label;
+}
+
+void Document::cancelPreview() {
+  if (!preview_) return;
+  mesh_.revert(preview_->event.delta);
+  const std::unique_ptr<Preview> gone = std::move(preview_);  // observers see it reverted, then it goes
+  notifyDid(Change{ChangeKind::PreviewReverted, head(), head(), {{&gone->event, false}}});
+}
+
+Document::ApplyResult Document::confirmPreview() {
+  if (!preview_) throw KernelError("no preview to confirm: nothing is being previewed");
+  Event event = preview_->event;  // the delta, copied: cancelPreview() hands the preview's to the observers
+  const ApplyOptions options = preview_->options;
+  cancelPreview();
+  mesh_.apply(event.delta);
+  event.timeMs = options.timeMs < 0 ? nowMs() : options.timeMs;  // when it was confirmed
+  return record(std::move(event));
+}
+
+void Document::refuseWhilePreviewing(const char* what) const {
+  if (preview_)
+    throw KernelError(std::string("cannot ") + what + " while a preview of " + preview_->event.operatorId +
+                      " is open: confirm it or cancel it first");
+}
+
 bool Document::canUndo() const { return history_.event(head()).parent != kNone; }
 bool Document::canRedo() const { return history_.redoTarget(head()) != kNone; }
 
 void Document::undo() {
+  refuseWhilePreviewing("undo");
   const EventId parent = history_.event(head()).parent;
   if (parent == kNone) throw KernelError("nothing to undo: this is the initial state");
   moveHead(parent, ChangeKind::Undone);
 }
 
 void Document::redo(std::optional<EventId> child) {
+  refuseWhilePreviewing("redo");
   EventId target = history_.redoTarget(head());
   if (child) {
     if (!history_.contains(*child) || history_.event(*child).parent != head())
@@ -263,6 +332,7 @@ void Document::redo(std::optional<EventId> child) {
 }
 
 void Document::checkout(EventId target) {
+  refuseWhilePreviewing("check out");
   if (!history_.contains(target))
     throw KernelError("no event " + std::to_string(target) + " (events are 0.." + std::to_string(history_.size() - 1) +
                       ")");

@@ -2,6 +2,7 @@
 // The `kind` column of head_moves. Stored strings are part of the file format, so they
 // are spelled here rather than taken from kernel::toString (a display name).
 
+#include <stdexcept>
 #include <string_view>
 
 #include "hexforge/kernel/document.hpp"
@@ -22,8 +23,10 @@ inline const char* of(kernel::ChangeKind kind) {
     case kernel::ChangeKind::Undone: return kUndone;
     case kernel::ChangeKind::Redone: return kRedone;
     case kernel::ChangeKind::CheckedOut: return kCheckedOut;
+    case kernel::ChangeKind::Previewed:
+    case kernel::ChangeKind::PreviewReverted: break;  // never written: willCommit never sees a preview
   }
-  return kCheckedOut;
+  throw std::logic_error("a preview has no head move");
 }
 
 inline bool known(std::string_view kind) {

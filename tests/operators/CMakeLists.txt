@@ -16,6 +16,7 @@ add_executable(operator_tests
   fit_test.cpp
   loop_cut_test.cpp
   pad_test.cpp
+  preview_test.cpp
   smooth_test.cpp
   transform_test.cpp
   vec3_parameters_test.cpp

@@ -5,7 +5,10 @@
 //
 // Observers see each change twice: willCommit() before it becomes final (the project
 // file writes it there; throwing vetoes the change, which the document then undoes, so
-// nothing is ever on screen that is not on disk) and didChange() after.
+// nothing is ever on screen that is not on disk) and didChange() after. A preview (an
+// operator run shown but not recorded, see preview()) is never final: observers see it
+// and its reversal through didChange() alone, as ChangeKind::Previewed and
+// PreviewReverted, and nothing writes it.
 
 #include <memory>
 #include <optional>
@@ -21,11 +24,11 @@
 
 namespace hexforge::kernel {
 
-enum class ChangeKind { Applied, Undone, Redone, CheckedOut };
+enum class ChangeKind { Applied, Undone, Redone, CheckedOut, Previewed, PreviewReverted };
 const char* toString(ChangeKind kind);
 
 struct ChangeStep {
-  const Event* event;
+  const Event* event;  // for a preview: an event that is not (yet) in the history
   bool forward;  // true: its delta was applied; false: reverted
 };
 
@@ -96,6 +99,25 @@ class Document {
   std::optional<WorkEstimate> estimate(const Operator& op, const Parameters& parameters,
                                        const Selection& selection) const;
 
+  // ---- previews: what an interactive tool shows while the user drags or types ----
+  // Runs `op` as apply() would (same checks, same transaction, same refusals) but keeps
+  // the result tentative: the mesh shows it, observers get a Previewed change, nothing
+  // is in the history or the project. Another preview() first reverts the current one,
+  // so a tool can follow the mouse by calling it with new parameters. Returns the label.
+  // While a preview is open, apply/undo/redo/checkout refuse (confirm or cancel first).
+  std::string preview(const Operator& op, const Parameters& parameters, const Selection& selection,
+                      const ApplyOptions& options = {});
+  bool previewing() const { return preview_ != nullptr; }
+  // The open preview as the event it would become (id, parameters, label, delta).
+  const Event* previewEvent() const;
+  // The last preview becomes exactly one event, as apply() with its parameters would have
+  // made it (observers see the preview reverted, then the event applied). Throws when no
+  // preview is open; if the event is refused (a veto), the preview is gone and the
+  // document is at head, unchanged.
+  ApplyResult confirmPreview();
+  // Reverts the open preview, bit for bit; nothing when none is open.
+  void cancelPreview();
+
   bool canUndo() const;
   bool canRedo() const;
   void undo();                                        // throws KernelError at the root
@@ -112,11 +134,25 @@ class Document {
   void revertEvent(const Event& e);
   void notifyWill(const Change& change);
   void notifyDid(const Change& change);
+  void refuseWhilePreviewing(const char* what) const;
+  struct Run {
+    Delta delta;
+    std::string label;
+    bool invertsElements = false;
+  };
+  // The operator's transaction, validated and committed into the mesh (not the DAG).
+  Run run(const Operator& op, const Parameters& complete, const Selection& selection, const ApplyOptions& options);
+  Event eventFor(const OperatorDeclaration& decl, const Parameters& complete, const Selection& selection,
+                 const ApplyOptions& options, Run run) const;
+  // The event's delta is already in the mesh: the DAG, the history, the observers.
+  ApplyResult record(Event event);
+  struct Preview;
 
   Mesh mesh_;
   Dag dag_;
   History history_;
   std::vector<DocumentObserver*> observers_;
+  std::unique_ptr<Preview> preview_;
 };
 
 std::int64_t nowMs();
