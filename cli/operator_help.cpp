@@ -32,6 +32,7 @@ std::string operatorSummaryLine(const kernel::OperatorDeclaration& d) {
 std::string operatorHelp(const kernel::OperatorDeclaration& d, const std::string& plugin) {
   std::string out = d.id + " — " + d.label + "  (plugin " + plugin + ")\n\n  " + d.description + "\n\n";
   out += "Selection: " + kernel::describeSelectionKinds(d.accepts) + (d.selectionRequired ? " (required)" : "") + "\n";
+  if (!d.shortcut.empty()) out += "GUI key: " + d.shortcut + "\n";
   if (d.mayInvertElements) out += "May invert elements when told to (the event records it).\n";
   out += "Parameters:";
   if (d.parameters.empty()) out += " none";

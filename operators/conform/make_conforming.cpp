@@ -47,15 +47,18 @@ using HexList = std::vector<HexId>;
 
 const OperatorDeclaration& MakeConforming::declaration() const {
   static const OperatorDeclaration d{
-      kKind,
-      "Make conforming",
-      "Removes every hanging vertex left by Refine 3×3×3 and Face refine since the last Make conforming: hexes next "
-      "to one refined edge or one refined face get a transition template (5 or 13 hexes), a hex facing a face-refined "
-      "hex is face-refined too, and hexes no template fits (two refined faces, a concave corner, more than one level "
-      "of difference) are refined 3×3×3 and their neighbours decided again. One step in the history.",
-      {},
-      kSelectNothing,
-      false};
+      .id = kKind,
+      .label = "Make conforming",
+      .description =
+          "Removes every hanging vertex left by Refine 3×3×3 and Face refine since the last Make conforming: hexes "
+          "next to one refined edge or one refined face get a transition template (5 or 13 hexes), a hex facing a "
+          "face-refined hex is face-refined too, and hexes no template fits (two refined faces, a concave corner, "
+          "more than one level of difference) are refined 3×3×3 and their neighbours decided again. One step in the "
+          "history.",
+      .accepts = kSelectNothing,
+      .selectionRequired = false,
+      .shortcut = "Q",
+  };
   return d;
 }
 

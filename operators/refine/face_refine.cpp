@@ -12,15 +12,17 @@ using namespace kernel;
 
 const OperatorDeclaration& FaceRefine::declaration() const {
   static const OperatorDeclaration d{
-      "core.face-refine",
-      "Face refine",
-      "Splits the hex behind each selected face into 6 hexes so that the face becomes 5 quads (one central, four "
-      "lateral): the central quad is extruded a third of the way into the hex. This changes the singular structure "
-      "locally. The other faces of the hex stay whole; on an interior face the neighbour gets 4 hanging vertices "
-      "unless its side is selected too.",
-      {},
-      kSelectFaces,
-      true};
+      .id = "core.face-refine",
+      .label = "Face refine",
+      .description =
+          "Splits the hex behind each selected face into 6 hexes so that the face becomes 5 quads (one central, four "
+          "lateral): the central quad is extruded a third of the way into the hex. This changes the singular "
+          "structure locally. The other faces of the hex stay whole; on an interior face the neighbour gets 4 "
+          "hanging vertices unless its side is selected too.",
+      .accepts = kSelectFaces,
+      .selectionRequired = true,
+      .shortcut = "F",
+  };
   return d;
 }
 

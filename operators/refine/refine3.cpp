@@ -9,14 +9,16 @@ using namespace kernel;
 
 const OperatorDeclaration& Refine3::declaration() const {
   static const OperatorDeclaration d{
-      "core.refine3",
-      "Refine 3×3×3",
-      "Local refinement: splits the selected hexes (every hex when nothing is selected) into 3×3×3 hexes. Selected "
-      "neighbours share their new vertices; next to hexes that stay coarse the new vertices hang (Make conforming "
-      "removes them).",
-      {},
-      kSelectHexes,
-      false};
+      .id = "core.refine3",
+      .label = "Refine 3×3×3",
+      .description =
+          "Local refinement: splits the selected hexes (every hex when nothing is selected) into 3×3×3 hexes. "
+          "Selected neighbours share their new vertices; next to hexes that stay coarse the new vertices hang (Make "
+          "conforming removes them).",
+      .accepts = kSelectHexes,
+      .selectionRequired = false,
+      .shortcut = "H",
+  };
   return d;
 }
 

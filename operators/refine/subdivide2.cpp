@@ -9,13 +9,16 @@ using namespace kernel;
 
 const OperatorDeclaration& Subdivide2::declaration() const {
   static const OperatorDeclaration d{
-      "core.subdivide2",
-      "Subdivide 2×2×2",
-      "Global refinement: splits every hex into 2×2×2 hexes. New vertices sit at edge, face and cell midpoints "
-      "(trilinear interpolation of the hex corners); neighbours share them, so a conforming mesh stays conforming.",
-      {},
-      kSelectNothing,
-      false};
+      .id = "core.subdivide2",
+      .label = "Subdivide 2×2×2",
+      .description =
+          "Global refinement: splits every hex into 2×2×2 hexes. New vertices sit at edge, face and cell midpoints "
+          "(trilinear interpolation of the hex corners); neighbours share them, so a conforming mesh stays "
+          "conforming.",
+      .accepts = kSelectNothing,
+      .selectionRequired = false,
+      .shortcut = "Ctrl+0",
+  };
   return d;
 }
 

@@ -51,15 +51,22 @@ std::vector<VertexId> verticesAroundPlan(const Mesh& mesh, const ExtrudePlan& pl
 
 const OperatorDeclaration& Extrude::declaration() const {
   static const OperatorDeclaration d{
-      "core.extrude",
-      "Extrude",
-      "Adds hexes on the selected boundary faces. One face: a hex along its normal. Two faces around a concave edge, "
-      "or three around a concave corner: one hex filling the notch. Faces meeting at convex edges: one hex each. A "
-      "near-flat patch: one layer of hexes sharing their new vertices.",
-      {{"distance", ParamType::Real, 0.0, 0.0, 1e6, {},
-        "thickness of the new hexes; 0 = the faces' average edge length (fills ignore it)"}},
-      kSelectBoundaryFaces,
-      true};
+      .id = "core.extrude",
+      .label = "Extrude",
+      .description =
+          "Adds hexes on the selected boundary faces. One face: a hex along its normal. Two faces around a concave "
+          "edge, or three around a concave corner: one hex filling the notch. Faces meeting at convex edges: one hex "
+          "each. A near-flat patch: one layer of hexes sharing their new vertices.",
+      .parameters = {{.name = "distance",
+                      .type = ParamType::Real,
+                      .defaultValue = 0.0,
+                      .min = 0.0,
+                      .max = 1e6,
+                      .help = "thickness of the new hexes; 0 = the faces' average edge length (fills ignore it)"}},
+      .accepts = kSelectBoundaryFaces,
+      .selectionRequired = true,
+      .shortcut = "E",
+  };
   return d;
 }
 

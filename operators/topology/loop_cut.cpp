@@ -137,6 +137,7 @@ const OperatorDeclaration& LoopCut::declaration() const {
                       .help = "where each edge of the sheet is cut, from the selected edge's first vertex's side"}},
       .accepts = kSelectEdges,
       .selectionRequired = true,
+      .shortcut = "Ctrl+R",
   };
   return d;
 }

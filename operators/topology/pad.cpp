@@ -70,6 +70,7 @@ const OperatorDeclaration& Pad::declaration() const {
                       .help = "layer thickness; 0 = a quarter of the padded faces' mean edge length"}},
       .accepts = kSelectBoundaryFaces,
       .selectionRequired = false,
+      .shortcut = "P",
   };
   return d;
 }

@@ -11,13 +11,15 @@ using namespace kernel;
 
 const OperatorDeclaration& Remove::declaration() const {
   static const OperatorDeclaration d{
-      "core.remove",
-      "Remove",
-      "Removes the selected hexes; with vertices or edges selected, every hex incident to them. The result may have "
-      "holes, cavities or several components; at least one hex must remain.",
-      {},
-      kSelectHexes | kSelectEdges | kSelectVertices,
-      true};
+      .id = "core.remove",
+      .label = "Remove",
+      .description =
+          "Removes the selected hexes; with vertices or edges selected, every hex incident to them. The result may "
+          "have holes, cavities or several components; at least one hex must remain.",
+      .accepts = kSelectHexes | kSelectEdges | kSelectVertices,
+      .selectionRequired = true,
+      .shortcut = "Del",
+  };
   return d;
 }
 

@@ -51,6 +51,9 @@ struct OperatorDeclaration {
   // Transaction::allowInvertedElements() (free projection; a transform told
   // allow-inverted=true); only such a run's event records it.
   bool mayInvertElements = false;
+  // The key the GUI binds to it by default ("E", "Ctrl+0", Qt's key-sequence text); empty:
+  // none. Two operators claiming one key: the GUI binds the first by id and says so.
+  std::string shortcut;
 };
 
 struct OperatorInput {
