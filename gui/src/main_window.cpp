@@ -1,6 +1,7 @@
 #include "hexforge/gui/main_window.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 
@@ -47,11 +48,25 @@ namespace hexforge::gui {
 
 using namespace hexforge::kernel;
 
-const std::map<std::string, QString>& operatorShortcuts() {
-  static const std::map<std::string, QString> keys = {
-      {"core.extrude", "E"},         {"core.refine3", "H"},      {"core.face-refine", "F"},
-      {"core.make-conforming", "Q"}, {"core.subdivide2", "Ctrl+0"}, {"core.remove", "Del"},
-  };
+std::map<std::string, QString> operatorShortcuts(const Registry& registry, std::vector<std::string>* conflicts) {
+  std::vector<const Operator*> ops = registry.operators();
+  std::sort(ops.begin(), ops.end(), [](const Operator* a, const Operator* b) { return a->declaration().id < b->declaration().id; });
+  std::map<std::string, QString> keys;
+  std::map<QString, std::string> taken;  // normalized key -> operator
+  for (const Operator* op : ops) {
+    const auto& d = op->declaration();
+    if (d.shortcut.empty()) continue;
+    const QString key = QKeySequence(QString::fromStdString(d.shortcut)).toString();
+    if (key.isEmpty()) {
+      if (conflicts) conflicts->push_back(d.id + ": its shortcut '" + d.shortcut + "' is not a key");
+      continue;
+    }
+    if (auto [it, fresh] = taken.try_emplace(key, d.id); !fresh) {
+      if (conflicts) conflicts->push_back(d.id + ": " + key.toStdString() + " is already " + it->second + "'s");
+      continue;
+    }
+    keys[d.id] = key;
+  }
   return keys;
 }
 
@@ -141,16 +156,16 @@ QAction* MainWindow::operatorAction(const std::string& id) const {
 QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
 
 void MainWindow::buildActions() {
-  std::vector<std::string> ids;
+  std::vector<std::string> ids, conflicts;
   for (const Operator* op : session_.registry().operators()) ids.push_back(op->declaration().id);
-  for (const auto& [id, key] : operatorShortcuts())
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
   std::sort(ids.begin(), ids.end());
+  shortcuts_ = operatorShortcuts(session_.registry(), &conflicts);
+  for (const std::string& c : conflicts) std::fprintf(stderr, "hexforge: shortcut not bound: %s\n", c.c_str());
   for (const std::string& id : ids) {
     const Operator* op = session_.registry().find(id);
     auto* a = new QAction(op ? QString::fromStdString(op->declaration().label) : QString::fromStdString(id), this);
     a->setObjectName(QString::fromStdString("op:" + id));
-    if (auto it = operatorShortcuts().find(id); it != operatorShortcuts().end()) a->setShortcut(QKeySequence(it->second));
+    if (auto it = shortcuts_.find(id); it != shortcuts_.end()) a->setShortcut(QKeySequence(it->second));
     a->setToolTip(op ? QString::fromStdString(op->declaration().description) : tr("No plugin provides %1").arg(QString::fromStdString(id)));
     a->setEnabled(op != nullptr);
     connect(a, &QAction::triggered, this, [this, id] { runOperator(id); });
@@ -191,7 +206,7 @@ void MainWindow::buildDocks() {
   for (const Operator* op : session_.registry().operators()) {
     const auto& d = op->declaration();
     QString text = QString::fromStdString(d.label);
-    if (auto it = operatorShortcuts().find(d.id); it != operatorShortcuts().end()) text += "   [" + it->second + "]";
+    if (auto it = shortcuts_.find(d.id); it != shortcuts_.end()) text += "   [" + it->second + "]";
     auto* item = new QListWidgetItem(text, tools_);
     item->setData(Qt::UserRole, QString::fromStdString(d.id));
     item->setToolTip(QString::fromStdString(d.id + ": " + d.description));

@@ -35,6 +35,7 @@ OperatorPanel::OperatorPanel(Session& session, QWidget* parent) : QWidget(parent
   needs_->setWordWrap(true);
   form_ = new QWidget(this);
   formLayout_ = new QFormLayout(form_);
+  formLayout_->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a vector's three fields go under its name
   formLayout_->setContentsMargins(0, 0, 0, 0);
   apply_ = new QPushButton(tr("Apply"), this);
   apply_->setObjectName("apply");
@@ -135,7 +136,11 @@ void OperatorPanel::rebuild() {
         for (int k = 0; k < 3; ++k) {
           auto* s = new QDoubleSpinBox(w);
           s->setObjectName(QString("xyz").mid(k, 1));
-          s->setDecimals(6);
+          // Three to a row in a narrow dock: no arrows (wheel and keys still step), fewer
+          // decimals, and the row under its label (the form wraps long rows).
+          s->setButtonSymbols(QAbstractSpinBox::NoButtons);
+          s->setDecimals(4);
+          s->setMinimumWidth(s->fontMetrics().horizontalAdvance("-0.0000") + 8);
           s->setRange(lo, hi);
           s->setValue(v[k]);
           s->setToolTip(QString("%1 (%2)").arg(QString::fromStdString(p.name), QString("xyz").mid(k, 1)));

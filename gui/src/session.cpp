@@ -588,6 +588,17 @@ void Session::checkout(EventId event) {
 }
 
 void Session::didChange(const Change& change) {
+  if (change.kind == ChangeKind::Previewed || change.kind == ChangeKind::PreviewReverted) {
+    // A preview's event is not in the history and goes with the preview: the scene
+    // catches up now, from the delta in hand (previews run on the GUI thread).
+    catchUp();
+    const std::vector<const Delta*> deltas{&change.steps.front().event->delta};
+    scene_->update(deltas);
+    scene_->bvh().commit();
+    setSelection(liveSubset(selection_, document_->mesh()));
+    emit meshChanged();
+    return;
+  }
   for (const auto& step : change.steps) pending_.emplace_back(step.event->id, step.forward);
   if (!busy()) catchUp();  // on a worker thread the GUI thread catches up when it ends
 }
@@ -597,7 +608,9 @@ void Session::catchUp(bool sceneRebuilt) {
   std::vector<const Delta*> deltas;
   for (const auto& [id, forward] : pending_) deltas.push_back(&document_->history().event(id).delta);
   pending_.clear();
-  selection_ = {};  // its elements may be gone or changed
+  // What is still there stays selected (an undo does not lose the selection made before
+  // it); what the change removed or buried inside the mesh goes.
+  selection_ = liveSubset(selection_, document_->mesh());
   hover_.reset();
   if (!sceneRebuilt) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -609,7 +622,7 @@ void Session::catchUp(bool sceneRebuilt) {
     stages_.bvhMs = msSince(t1);
   }
   const auto t2 = std::chrono::steady_clock::now();
-  scene_->setSelectedFaces({}, {});
+  scene_->setSelectedFaces(selection_.faces, selection_.hexes);
   emit selectionChanged();
   emit hoverChanged();
   emit meshChanged();

@@ -112,6 +112,20 @@ Parameters completeParameters(const OperatorDeclaration& decl, const Parameters&
   return out;
 }
 
+Selection liveSubset(const Selection& s, const Mesh& mesh, bool boundaryFaces) {
+  Selection out;
+  for (HexId h : s.hexes)
+    if (mesh.hasHex(h) && mesh.isLive(h)) out.hexes.push_back(h);
+  for (const FaceRef& f : s.faces)
+    if (mesh.hasHex(f.hex) && mesh.isLive(f.hex) && f.face <= 5 && (!boundaryFaces || mesh.isBoundaryFace(f)))
+      out.faces.push_back(f);
+  for (const auto& [u, v] : s.edges)
+    if (u < mesh.vertexCount() && v < mesh.vertexCount() && !mesh.hexesAroundEdge(u, v).empty()) out.edges.push_back({u, v});
+  for (VertexId v : s.vertices)
+    if (v < mesh.vertexCount() && mesh.isVertexLive(v)) out.vertices.push_back(v);
+  return out;
+}
+
 void validateSelection(const OperatorDeclaration& decl, const Selection& s, const Mesh& mesh) {
   const unsigned a = decl.accepts;
   auto refuse = [&](std::size_t n, const char* what) {

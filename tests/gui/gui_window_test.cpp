@@ -705,5 +705,51 @@ TEST_F(GuiTest, TransformPanelHasThreeFieldsPerVectorAndAppliesThem) {
   EXPECT_EQ(e.delta.moves.size(), 8u);
 }
 
+// Two operators that ask for one key: the first by id gets it, the other is reported.
+class KeyedOperator : public Operator {
+ public:
+  KeyedOperator(std::string id, std::string key) : d_{.id = std::move(id), .label = "Keyed", .shortcut = std::move(key)} {}
+  const OperatorDeclaration& declaration() const override { return d_; }
+  OperatorResult run(const OperatorInput&, Transaction&) const override { return {}; }
+
+ private:
+  OperatorDeclaration d_;
+};
+
+TEST(OperatorShortcuts, ComeFromTheDeclarationsAndAClashIsReported) {
+  Registry registry;
+  registry.beginPlugin("test", "1");
+  registry.addOperator(std::make_unique<KeyedOperator>("acme.b", "Ctrl+K"));
+  registry.addOperator(std::make_unique<KeyedOperator>("acme.a", "ctrl+k"));
+  registry.addOperator(std::make_unique<KeyedOperator>("acme.c", "G"));
+  registry.addOperator(std::make_unique<KeyedOperator>("acme.d", ""));
+  registry.commitPlugin();
+  std::vector<std::string> clashes;
+  const auto keys = operatorShortcuts(registry, &clashes);
+  EXPECT_EQ(keys.size(), 2u);
+  EXPECT_EQ(keys.at("acme.a"), "Ctrl+K");
+  EXPECT_EQ(keys.at("acme.c"), "G");
+  ASSERT_EQ(clashes.size(), 1u);
+  EXPECT_NE(clashes[0].find("acme.b: Ctrl+K is already acme.a's"), std::string::npos) << clashes[0];
+}
+
+TEST_F(GuiTest, CoreOperatorsAreBoundToTheKeysTheirDeclarationsAskFor) {
+  EXPECT_EQ(window->operatorAction("core.extrude")->shortcut(), QKeySequence("E"));
+  EXPECT_EQ(window->operatorAction("core.loop-cut")->shortcut(), QKeySequence("Ctrl+R"));
+  EXPECT_EQ(window->operatorAction("core.pad")->shortcut(), QKeySequence("P"));
+  EXPECT_TRUE(window->operatorAction("core.transform")->shortcut().isEmpty());
+}
+
+TEST_F(GuiTest, WhatIsStillThereStaysSelectedAcrossChangesAndUndo) {
+  session->setSelection(Selection{.hexes = {0}, .vertices = {0, 6}});
+  key(Qt::Key_0, Qt::ControlModifier);  // subdivide: hex 0 is replaced, its corners stay
+  ASSERT_EQ(session->document().mesh().liveHexCount(), 8u);
+  EXPECT_TRUE(session->selection().hexes.empty());
+  EXPECT_EQ(session->selection().vertices, (std::vector<VertexId>{0, 6}));
+  key(Qt::Key_Z, Qt::ControlModifier);
+  ASSERT_EQ(session->document().mesh().liveHexCount(), 1u);
+  EXPECT_EQ(session->selection().vertices, (std::vector<VertexId>{0, 6}));
+}
+
 }  // namespace
 }  // namespace hexforge::gui

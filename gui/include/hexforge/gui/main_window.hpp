@@ -11,6 +11,8 @@
 
 #include <QMainWindow>
 
+#include "hexforge/kernel/registry.hpp"
+
 class QAction;
 class QDockWidget;
 class QLabel;
@@ -29,9 +31,10 @@ class Session;
 class StatisticsPanel;
 class Viewport;
 
-// The HexBox tutorials' keys, bound by operator id; an operator no plugin provides
-// keeps its key, disabled.
-const std::map<std::string, QString>& operatorShortcuts();
+// Operator id -> the key the window binds to it: each operator's declared shortcut
+// (OperatorDeclaration::shortcut), the first by id when two claim one key; `conflicts`
+// gets a line per key left unbound for an operator.
+std::map<std::string, QString> operatorShortcuts(const kernel::Registry& registry, std::vector<std::string>* conflicts = nullptr);
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -114,6 +117,7 @@ class MainWindow : public QMainWindow {
   std::uint64_t documentSerial_ = 0;  // a scan of a replaced document is not shown
   QProgressDialog* progress_ = nullptr;
   std::map<std::string, QAction*> operatorActions_;
+  std::map<std::string, QString> shortcuts_;  // operator id -> bound key
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;
   QAction* redoAlt_ = nullptr;

@@ -102,4 +102,9 @@ Parameters completeParameters(const OperatorDeclaration& declaration, const Para
 // and names live elements (faces: boundary faces of live hexes) of `mesh`.
 void validateSelection(const OperatorDeclaration& declaration, const Selection& selection, const Mesh& mesh);
 
+// What of `selection` still names something in `mesh` after a change (a preview, an
+// undo, a checkout): live hexes and vertices, existing edges, faces of live hexes that
+// are still on the boundary if they were (`boundaryFaces`). Order kept.
+Selection liveSubset(const Selection& selection, const Mesh& mesh, bool boundaryFaces = true);
+
 }  // namespace hexforge::kernel
