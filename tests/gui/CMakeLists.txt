@@ -16,6 +16,7 @@ set(gui_fixture_plugins "${CMAKE_CURRENT_BINARY_DIR}/plugins")
 hexforge_add_plugin(gui-test-acme ${CMAKE_SOURCE_DIR}/plugins/examples/twist/twist.cpp
                     OUTPUT_DIRECTORY "${gui_fixture_plugins}" NO_INSTALL)
 target_compile_definitions(hexforge_plugin_gui-test-acme PRIVATE ACME_TWIST_VERSION="1.0.0")
+hexforge_add_plugin(gui-test-wait wait_for_cancel_plugin.cpp OUTPUT_DIRECTORY "${gui_fixture_plugins}" NO_INSTALL)
 
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
 add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp start_view_test.cpp
@@ -24,7 +25,8 @@ add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_tes
 target_include_directories(gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
 target_compile_definitions(gui_tests PRIVATE HEXFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(gui_tests hexforge_plugin_gui-test-acme hexforge_plugin_refine hexforge_plugin_topology)
+add_dependencies(gui_tests hexforge_plugin_gui-test-acme hexforge_plugin_gui-test-wait hexforge_plugin_refine
+                 hexforge_plugin_topology)
 
 # Every test of gui_tests is registered by discovery (no hand-kept list), each run in its
 # own Xvfb: xvfb-run wraps discovery and the tests through the target's emulator property.

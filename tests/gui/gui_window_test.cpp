@@ -597,23 +597,21 @@ TEST_F(GuiTest, LongOperatorRunsOnAWorkerAndTheSceneCatchesUp) {
 }
 
 TEST_F(GuiTest, CancellingALongOperatorRollsItBack) {
-  session->setAsyncThreshold(SIZE_MAX);  // the set-up on the GUI thread
-  session->setHover(std::nullopt);
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(session->applyById("core.subdivide2"));  // 8^5 = 32768 hexes
-  ASSERT_EQ(hexes(), 32768u);
+  // guitest.wait-for-cancel moves a vertex and then runs until it is cancelled: the
+  // cancel can only arrive while it runs.
+  const Mesh before = session->document().mesh();
   const EventId head = session->document().head();
-  session->setAsyncThreshold(1);
-  ASSERT_TRUE(session->applyById("core.subdivide2"));  // → 262144 on the worker
-  ASSERT_TRUE(session->busy());
+  QSignalSpy busy(session.get(), &Session::busyChanged);
+  ASSERT_TRUE(session->applyById("guitest.wait-for-cancel"));
+  ASSERT_TRUE(session->busy());  // on the worker: its estimate says a million hexes
+  ASSERT_GE(busy.count(), 1);
   EXPECT_FALSE(window->operatorAction("core.extrude")->isEnabled());  // nothing else may run
-  // Cancelled before its first checkpoint (the worker first reserves room for 262K
-  // hexes, far longer than this call takes to arrive).
   session->cancel();
   session->waitForWorker();
-  EXPECT_FALSE(session->busy());
-  EXPECT_EQ(hexes(), 32768u);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !session->busy(); }, 60000));
+  EXPECT_TRUE(session->document().mesh() == before);  // the moved vertex is back, bit for bit
   EXPECT_EQ(session->document().head(), head);
-  EXPECT_EQ(session->scene().surface().quadCount(), 6u * 32 * 32);
+  EXPECT_EQ(session->document().history().size(), 1u);
   EXPECT_TRUE(window->operatorAction("core.extrude")->isEnabled());
 }
 

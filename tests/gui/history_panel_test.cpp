@@ -180,13 +180,18 @@ TEST_F(HistoryPanelTest, BookmarksNamedInThePanelSurviveReopen) {
   QAction* name = menu->findChild<QAction*>("history:name");
   ASSERT_NE(name, nullptr);
   bool filled = false;
-  QTimer::singleShot(50, [&] {
+  // Fills the dialog once it is up, however long it takes to appear (no fixed delay).
+  QTimer poll;
+  poll.setInterval(5);
+  QObject::connect(&poll, &QTimer::timeout, [&] {
     if (auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget())) {
+      poll.stop();
       dialog->setTextValue("three boxes");
       dialog->accept();
       filled = true;
     }
   });
+  poll.start();
   name->trigger();
   delete menu;
   ASSERT_TRUE(filled);
