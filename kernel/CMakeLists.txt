@@ -5,6 +5,7 @@ add_library(hexforge_kernel SHARED
   src/delta.cpp
   src/document.cpp
   src/grid.cpp
+  src/growth_limit.cpp
   src/history.cpp
   src/interfaces.cpp
   src/invariants.cpp

@@ -1,11 +1,10 @@
-#include <unistd.h>
-
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 #include "commands/commands.hpp"
+#include "hexforge/kernel/growth_limit.hpp"
 #include "hexforge/kernel/text.hpp"
 #include "hexforge/kernel/operator_arguments.hpp"
 #include "hexforge/storage/project.hpp"
@@ -15,38 +14,10 @@ namespace hexforge::cli {
 
 namespace {
 
-constexpr std::size_t kMaxNewHexes = 10'000'000;
-
-std::size_t freeMemoryBytes() {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  std::size_t kb = 0;
-  while (meminfo >> key >> kb) {
-    if (key == "MemAvailable:") return kb * 1024;
-    meminfo.ignore(256, '\n');
-  }
-  return std::size_t(::sysconf(_SC_AVPHYS_PAGES)) * std::size_t(::sysconf(_SC_PAGESIZE));
-}
-
-std::string grouped(std::size_t n) {
-  std::string digits = std::to_string(n), out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return out;
-}
-
 // Growth the user did not ask for in so many words: refined 19,683 hexes make 531,441.
 void refuseHugeGrowth(const std::string& id, const kernel::WorkEstimate& e) {
-  const std::size_t bytes = e.bytes(), free = freeMemoryBytes();
-  char gb[32], freeGb[32];
-  std::snprintf(gb, sizeof gb, "%.1f GB", double(bytes) / 1e9);
-  std::snprintf(freeGb, sizeof freeGb, "%.1f GB", double(free) / 1e9);
-  if (e.newHexes > kMaxNewHexes || (free > 0 && bytes > free / 2))
-    throw std::runtime_error(id + " would create about " + grouped(e.newHexes) + " hexes (" + grouped(e.liveHexesAfter) +
-                             " in all, about " + gb + " more memory; " + freeGb +
-                             " free): above the growth limit. Select fewer hexes, or add --yes to run it anyway");
+  if (const std::string beyond = kernel::growthBeyond(e, kernel::GrowthLimit{}, id); !beyond.empty())
+    throw std::runtime_error(beyond + ": above the growth limit. Select fewer hexes, or add --yes to run it anyway");
 }
 
 }  // namespace

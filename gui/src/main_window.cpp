@@ -118,6 +118,13 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   dockTimer_->setInterval(0);
   connect(dockTimer_, &QTimer::timeout, this, &MainWindow::restoreDockProportions);
   connect(&session_, &Session::aboutToReplace, this, &MainWindow::recordSession);
+  session_.setGrowthQuestion([this](const std::string& what) {
+    const auto answer = QMessageBox::question(
+        this, tr("A big growth"),
+        QString::fromStdString(what) + tr(".\n\nRun it anyway? (It can be cancelled while it runs, and undone.)"),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    return answer == QMessageBox::Yes;
+  });
 
   auto onMesh = [this] {
     refreshHistory();
@@ -146,7 +153,7 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   refreshInspector();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() { session_.setGrowthQuestion({}); }  // it asks through this window
 
 QAction* MainWindow::operatorAction(const std::string& id) const {
   auto it = operatorActions_.find(id);

@@ -423,6 +423,14 @@ bool Session::applyWith(const Operator& op, const Parameters& parameters, const 
     const auto estimate = document_->estimate(op, parameters, selection);
     onWorker = estimate ? estimate->newHexes + estimate->newVertices >= asyncThreshold_
                         : document_->mesh().liveHexCount() >= asyncThreshold_;
+    if (estimate)
+      if (const std::string beyond = kernel::growthBeyond(*estimate, growthLimit_, op.declaration().id); !beyond.empty())
+        if (!growthQuestion_ || !growthQuestion_(beyond)) {
+          const std::string text = "not run: " + beyond + "; select fewer hexes";
+          if (error) *error = text;
+          emit message(QString::fromStdString(text), true);
+          return false;
+        }
   } catch (const std::exception& e) {
     if (error) *error = e.what();
     emit message(QString::fromStdString(e.what()), true);

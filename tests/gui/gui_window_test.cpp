@@ -749,5 +749,35 @@ TEST_F(GuiTest, WhatIsStillThereStaysSelectedAcrossChangesAndUndo) {
   EXPECT_EQ(session->selection().vertices, (std::vector<VertexId>{0, 6}));
 }
 
+TEST_F(GuiTest, ABigGrowthIsAskedAboutFirstAndNoRunsNothing) {
+  session->setGrowthLimit({.maxNewHexes = 100, .maxShareOfFreeMemory = 0.25});
+  session->setHover(std::nullopt);
+  key(Qt::Key_0, Qt::ControlModifier);
+  key(Qt::Key_0, Qt::ControlModifier);  // 8 and then 64 new hexes: under the limit, not asked
+  ASSERT_EQ(hexes(), 64u);
+  // The window's question, answered as a user would, once it is up.
+  auto answer = [&](QMessageBox::StandardButton button) {
+    QString asked;
+    QTimer poll;
+    poll.setInterval(5);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        poll.stop();
+        asked = box->text();
+        box->button(button)->click();
+      }
+    });
+    poll.start();
+    key(Qt::Key_0, Qt::ControlModifier);  // 512 new hexes: asked
+    return asked;
+  };
+  const QString asked = answer(QMessageBox::No);
+  EXPECT_TRUE(asked.contains("core.subdivide2 would create about 512 hexes")) << asked.toStdString();
+  EXPECT_EQ(hexes(), 64u);
+  EXPECT_TRUE(window->findChild<QLabel*>("status:message")->toolTip().contains("not run")) << window->findChild<QLabel*>("status:message")->toolTip().toStdString();
+  EXPECT_FALSE(answer(QMessageBox::Yes).isEmpty());
+  EXPECT_EQ(hexes(), 512u);
+}
+
 }  // namespace
 }  // namespace hexforge::gui

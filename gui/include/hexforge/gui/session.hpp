@@ -27,6 +27,7 @@
 
 #include "hexforge/gui/background_reader.hpp"
 #include "hexforge/gui/scene.hpp"
+#include "hexforge/kernel/growth_limit.hpp"
 #include "hexforge/kernel/statistics.hpp"
 #include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/registry.hpp"
@@ -118,6 +119,10 @@ class Session : public QObject, public kernel::DocumentObserver {
   // Elements of work (estimated new hexes + vertices; delta elements of a head move) from
   // which the work goes to the worker.
   void setAsyncThreshold(std::size_t elements) { asyncThreshold_ = elements; }
+  // Above this growth (the operator's estimate) apply() asks `question` first — the
+  // window shows a dialog — and runs only on yes; without a question it refuses.
+  void setGrowthLimit(kernel::GrowthLimit limit) { growthLimit_ = limit; }
+  void setGrowthQuestion(std::function<bool(const std::string& what)> question) { growthQuestion_ = std::move(question); }
   std::size_t asyncThreshold() const { return asyncThreshold_; }
   // File size (open, import, Save As) from which those run on the worker.
   void setFileWorkThreshold(std::uintmax_t bytes) { fileThreshold_ = bytes; }
@@ -232,6 +237,9 @@ class Session : public QObject, public kernel::DocumentObserver {
   StageTimes stages_;  // made by the worker for a change touching much of the mesh
   QTimer* poll_ = nullptr;
   std::size_t asyncThreshold_ = 20000;
+  // Lower than the CLI's (10M, half the free memory): a window keeps a copy on screen.
+  kernel::GrowthLimit growthLimit_{.maxNewHexes = 2'000'000, .maxShareOfFreeMemory = 0.25};
+  std::function<bool(const std::string&)> growthQuestion_;
   std::uintmax_t fileThreshold_ = 4u << 20;
 
   BackgroundReader* reader_ = nullptr;
