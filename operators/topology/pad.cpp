@@ -96,7 +96,10 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
   };
   for (FaceRef f : patch)
     for (VertexId v : mesh.faceVertices(f)) normals[v];
-  for (auto& [v, ns] : normals)
+  for (auto& entry : normals) {
+    // Not a structured binding: clang 14 cannot capture one in a lambda.
+    const VertexId v = entry.first;
+    auto& ns = entry.second;
     mesh.forEachCorner(v, [&](HexId h, int) {
       for (std::uint8_t k = 0; k < 6; ++k) {
         const FaceRef f{h, k};
@@ -106,6 +109,7 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
         (inPatch(f) ? ns.first : ns.second).push_back(faceNormal(mesh, f));
       }
     });
+  }
 
   // A padded vertex on a non-conforming interface would leave what hangs there behind.
   for (const HangingVertex& hv : findHangingVertexFaces(mesh)) {
