@@ -27,9 +27,11 @@ Principal principal(std::span<const Vec3> points) {
   p.centroid /= double(points.size());
   Eigen::MatrixXd centred(points.size(), 3);
   for (std::size_t i = 0; i < points.size(); ++i) centred.row(Eigen::Index(i)) = (points[i] - p.centroid).transpose();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinV);
+  // Full V: with fewer than 3 points the thin one has fewer than 3 columns.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeFullV);
   p.axes = svd.matrixV();
-  p.spread = svd.singularValues();
+  p.spread = Vec3::Zero();
+  for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) p.spread[k] = svd.singularValues()[k];
   return p;
 }
 
