@@ -64,7 +64,7 @@ void HistoryLayout::append(const Event& event) {
         if (laneEnd_[l] < from) lane = int(l);
     }
     if (lane < 0 && row - from >= kMinJumpRows) {
-      // No lane is free all the way: a broken line, its stubs wherever there is room.
+      // No lane is free all the way: a broken line, its arrow ends wherever there is room.
       int out = -1;
       for (std::size_t l = 0; l < lanes_.size() && out < 0; ++l)
         if (freeBelow(l, from)) out = int(l);
@@ -74,7 +74,7 @@ void HistoryLayout::append(const Event& event) {
                                        [](std::size_t r, const LaneSegment& g) { return r < g.fromRow; });
       outSegs.insert(at, {from, from, e, SegmentKind::JumpOut});
       if (laneEnd_[std::size_t(out)] <= from) {
-        laneEnd_[std::size_t(out)] = from + 1;  // the stub hangs below the parent's row
+        laneEnd_[std::size_t(out)] = from + 1;  // the arrow end hangs below the parent's row
         laneTip_[std::size_t(out)] = kNone;
       }
       int in = laneForJumpIn(row);
@@ -113,7 +113,7 @@ bool HistoryLayout::freeBelow(std::size_t l, std::size_t row) const {
   auto it = std::lower_bound(segs.begin(), segs.end(), row, [](const LaneSegment& g, std::size_t r) { return g.toRow < r; });
   for (; it != segs.end() && it->fromRow <= row; ++it) {
     if (it->kind == SegmentKind::Whole && it->toRow > row) return false;  // a line passes (or leaves) here
-    if (it->kind == SegmentKind::JumpOut) return false;                    // another stub under this row
+    if (it->kind == SegmentKind::JumpOut) return false;                    // another arrow end under this row
   }
   return true;
 }
@@ -121,7 +121,7 @@ bool HistoryLayout::freeBelow(std::size_t l, std::size_t row) const {
 int HistoryLayout::laneForJumpIn(std::size_t row) const {
   int any = -1;
   for (std::size_t l = 0; l < lanes_.size(); ++l) {
-    if (laneEnd_[l] + 1 >= row) continue;  // something right above: the stub would touch it
+    if (laneEnd_[l] + 1 >= row) continue;  // something right above: the arrow end would touch it
     const EventId tip = laneTip_[l];
     if (tip == kNone || !nodes_[tip].children.empty()) return int(l);  // nothing to extend there
     if (any < 0) any = int(l);

@@ -214,7 +214,7 @@ void HistoryPanel::paintEvent(QPaintEvent*) {
       if (child.status == NodeStatus::OtherBranch) pen.setStyle(Qt::DashLine);
       p.setPen(pen);
       p.setBrush(Qt::NoBrush);
-      // A broken line's stubs end in arrowheads: under the parent pointing down, into the
+      // A broken line's two arrows end in arrowheads: under the parent pointing down, into the
       // child from above (its row says where it comes from).
       auto arrowhead = [&](QPointF tip) {
         QPen solid = pen;

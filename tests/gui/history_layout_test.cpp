@@ -40,14 +40,14 @@ void expectStatuses(const HistoryLayout& layout, const History& h) {
     EXPECT_EQ(int(layout.node(e).status), int(expectedStatus(h, e))) << "event " << e << " head " << h.head();
 }
 
-// No two segments of a lane overlap (a broken line's stubs take the half row below the
+// No two segments of a lane overlap (a broken line's arrow ends take the half row below the
 // parent and above the child), and every event but the root is reached either by one
-// whole segment in its own lane or by a stub under its parent plus a stub into it.
+// whole segment in its own lane or by an arrow end under its parent plus an arrow end into it.
 void expectSoundLanes(const HistoryLayout& layout) {
   std::vector<int> whole(layout.size(), 0), out(layout.size(), 0), in(layout.size(), 0);
   for (int lane = 0; lane < layout.laneCount(); ++lane) {
     const auto& segs = layout.segments(lane);
-    // Occupied half rows: [2*from, 2*to] for a whole line, [2r, 2r+1] / [2r-1, 2r] for stubs.
+    // Occupied half rows: [2*from, 2*to] for a whole line, [2r, 2r+1] / [2r-1, 2r] for arrow ends.
     auto span = [](const LaneSegment& g) {
       switch (g.kind) {
         case SegmentKind::Whole: return std::pair{2 * g.fromRow, 2 * g.toRow};
@@ -115,7 +115,7 @@ TEST(HistoryLayout, LanesAndRowsStayPutUnderAppendsAndEqualAFreshLayout) {
   layout.sync(doc.history());
   EXPECT_EQ(layout.node(extended).lane, 0);
   // A branch from the root (9 rows up) while lanes 0 and 1 run below it: no lane is free
-  // all the way, so the line is broken — a stub under the root in lane 1 (free at row 0)
+  // all the way, so the line is broken — an arrow end under the root in lane 1 (free at row 0)
   // and the node in lane 1 (free from the row above it; lane 0's tip is right above).
   doc.checkout(0);
   const EventId fromRoot = move(doc);
@@ -131,7 +131,7 @@ TEST(HistoryLayout, LanesAndRowsStayPutUnderAppendsAndEqualAFreshLayout) {
   EXPECT_EQ(layout.node(again).lane, 2);
   EXPECT_EQ(layout.node(again).jumpLane, -1);
   // A branch from 4 (7 rows up): lanes 0 and 1 are busy at row 4, lane 2 is free there
-  // (for its stub); the node goes to the leftmost lane free above it: lane 0.
+  // (for its arrow end); the node goes to the leftmost lane free above it: lane 0.
   doc.checkout(4);
   const EventId from4 = move(doc);
   layout.sync(doc.history());
@@ -163,7 +163,7 @@ TEST(HistoryLayout, BranchingAgainAndAgainFromOldStatesReusesLanes) {
     move(doc);
     move(doc);
     layout.sync(doc.history());
-    // The stubs under one state need a lane each (beside the main line's), and the newest
+    // The arrow ends under one state need a lane each (beside the main line's), and the newest
     // node one free lane: far fewer than the one lane per branch of whole lines.
     const int most = std::max(*std::max_element(branchesFrom.begin(), branchesFrom.end()), ++branchesFrom[old]);
     EXPECT_LE(layout.laneCount(), most + 2) << "after " << i + 1 << " branches";

@@ -34,7 +34,7 @@ struct HistoryNode {
   kernel::EventId parent = kernel::kNone;
   std::size_t depth = 0;
   int lane = 0;
-  int jumpLane = -1;  // >= 0: the line from the parent is broken; the stub under it is in this lane
+  int jumpLane = -1;  // >= 0: the line from the parent is broken; the arrow end under it is in this lane
   std::string label, operatorId;
   std::int64_t timeMs = 0;
   std::int64_t liveHexes = 0;  // of the state after this event, summed from the deltas
@@ -49,7 +49,7 @@ struct HistoryNode {
 
 // A branch from a state far above whose whole line would need a new lane (every lane is
 // busy somewhere between the two rows) is drawn broken, as gitk does with long lines: a
-// stub under the parent (JumpOut, in a lane free at the parent's row) and a stub into the
+// arrow end under the parent (JumpOut, in a lane free at the parent's row) and an arrow end into the
 // child (JumpIn, in a lane free from the row above the child). The rows between stay free
 // for other branches, so branching again and again from old states reuses lanes instead
 // of adding one each time.
@@ -57,7 +57,7 @@ enum class SegmentKind : std::uint8_t { Whole, JumpOut, JumpIn };
 inline constexpr std::size_t kMinJumpRows = 6;  // shorter lines (trying variants at the tip) are drawn whole
 
 // One vertical piece of the tree in a lane: from the parent's row down to the child's
-// (Whole), or one of a broken line's stubs (fromRow == toRow == the parent's row for
+// (Whole), or one of a broken line's arrow ends (fromRow == toRow == the parent's row for
 // JumpOut, the child's for JumpIn).
 struct LaneSegment {
   std::size_t fromRow = 0, toRow = 0;
@@ -106,9 +106,9 @@ class HistoryLayout {
 
  private:
   void append(const kernel::Event& event);
-  // Whether lane `l` has nothing drawn just below row `row` (a stub may go there).
+  // Whether lane `l` has nothing drawn just below row `row` (an arrow end may go there).
   bool freeBelow(std::size_t l, std::size_t row) const;
-  // The lane for a node at `row` reached by a stub from above: free from the row above,
+  // The lane for a node at `row` reached by an arrow end from above: free from the row above,
   // preferring lanes whose last node already has children (no tip there to extend).
   int laneForJumpIn(std::size_t row) const;
   int addLane(std::size_t end);
@@ -119,8 +119,8 @@ class HistoryLayout {
 
   std::vector<HistoryNode> nodes_;
   std::vector<std::vector<LaneSegment>> lanes_;
-  std::vector<std::size_t> laneEnd_;  // last row drawn in each lane (a JumpOut stub counts to the row below)
-  std::vector<kernel::EventId> laneTip_;  // last node placed in each lane (kNone: a stub was last)
+  std::vector<std::size_t> laneEnd_;  // last row drawn in each lane (a JumpOut arrow end counts to the row below)
+  std::vector<kernel::EventId> laneTip_;  // last node placed in each lane (kNone: an arrow end was last)
   std::vector<int> fenwick_;          // visible flags, 1-based Fenwick tree over rows
   std::size_t visibleCount_ = 0;
   std::vector<kernel::EventId> redoChain_;
