@@ -13,6 +13,7 @@ endfunction()
 # Shared by the families: templates, rotations, lattice points -> vertices, geometry.
 hexforge_operator_library(hexforge_ops_common
   common/face_geometry.cpp
+  common/interface_vertices.cpp
   common/lattice_vertices.cpp
   common/refine_hexes.cpp
 )

@@ -15,12 +15,6 @@ namespace {
 constexpr std::size_t kCheckpointEvery = 4096;  // jobs between cancellation checks
 }
 
-std::vector<HexId> sortedUnique(std::vector<HexId> hexes) {
-  std::sort(hexes.begin(), hexes.end());
-  hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
-  return hexes;
-}
-
 kernel::WorkEstimate refinementEstimate(const kernel::Mesh& mesh, std::size_t jobs, const RefinementTemplate& tpl) {
   // New points per refined hex when its neighbours are refined too: its own interior
   // lattice points, half of each face's (shared by two hexes) and a quarter of each

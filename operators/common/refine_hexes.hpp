@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/sorted_unique.hpp"
 #include "common/hex_rotations.hpp"
 #include "common/lattice_vertices.hpp"
 #include "common/refinement_templates.hpp"
@@ -34,8 +35,5 @@ std::vector<std::vector<kernel::HexId>> refineHexes(kernel::Transaction& tx, con
 // What refining `jobs` live hexes of `mesh` with `tpl` makes (new points: a hex's own
 // interior points, half of each face's and a quarter of each edge's, plus 10%).
 kernel::WorkEstimate refinementEstimate(const kernel::Mesh& mesh, std::size_t jobs, const RefinementTemplate& tpl);
-
-// Ascending, distinct: the order refineHexes wants.
-std::vector<kernel::HexId> sortedUnique(std::vector<kernel::HexId> hexes);
 
 }  // namespace hexforge::operators

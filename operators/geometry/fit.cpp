@@ -21,12 +21,6 @@ FitShape shapeNamed(const std::string& s) {
   return s == "line" ? FitShape::Line : s == "plane" ? FitShape::Plane : s == "circle" ? FitShape::Circle : FitShape::Sphere;
 }
 
-std::string sizeText(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
-
 }  // namespace
 
 const OperatorDeclaration& Fit::declaration() const {
@@ -45,10 +39,7 @@ const OperatorDeclaration& Fit::declaration() const {
                .defaultValue = std::string("plane"),
                .choices = {"line", "plane", "circle", "sphere"},
                .help = "the shape to fit and move the vertices onto"},
-              {.name = "allow-inverted",
-               .type = ParamType::Bool,
-               .defaultValue = false,
-               .help = "accept hexes the move inverts (recorded in the event)"},
+              kAllowInvertedParameter,
           },
       .accepts = kSelectVertices | kSelectEdges | kSelectFaces | kSelectHexes,
       .selectionRequired = true,
@@ -84,11 +75,11 @@ OperatorResult Fit::run(const OperatorInput& input, Transaction& tx) const {
   commitVertexMoves(tx, moves, std::get<bool>(input.parameters.at("allow-inverted")), kId);
   const bool round = fit.shape == FitShape::Circle || fit.shape == FitShape::Sphere;
   return {"Fit " + count(vertices.size(), "vertex", "vertices") + " to a " + shapeName +
-          (round ? " (radius " + sizeText(fit.radius) + ")" : "")};
+          (round ? " (radius " + number(fit.radius) + ")" : "")};
 }
 
 std::optional<WorkEstimate> Fit::estimate(const OperatorInput&, const Mesh& mesh) const {
-  return WorkEstimate{.newHexes = 0, .newVertices = 0, .liveHexesAfter = mesh.liveHexCount()};
+  return vertexMovesEstimate(mesh);
 }
 
 }  // namespace hexforge::operators

@@ -1,3 +1,4 @@
+#include "common/sorted_unique.hpp"
 #include "geometry/selected_vertices.hpp"
 
 #include <algorithm>
@@ -15,9 +16,7 @@ std::vector<kernel::VertexId> selectedVertices(const kernel::Mesh& mesh, const k
     const auto& v = mesh.vertices(h);
     out.insert(out.end(), v.begin(), v.end());
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  return sortedUnique(std::move(out));
 }
 
 }  // namespace hexforge::operators

@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "common/sorted_unique.hpp"
 #include "common/labels.hpp"
 #include "geometry/geometry_operators.hpp"
 #include "geometry/selected_vertices.hpp"
 #include "geometry/smoothing_roles.hpp"
+#include "geometry/vertex_moves.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -24,11 +26,8 @@ constexpr int kHalvings = 6;  // a step is tried at 1, 1/2, … 1/32 of its leng
 
 std::vector<VertexId> allLiveVertices(const Mesh& mesh) {
   std::vector<VertexId> out;
-  for (VertexId v = 0; v < mesh.vertexCount(); ++v) {
-    bool live = false;
-    mesh.forEachCorner(v, [&](HexId, int) { live = true; });
-    if (live) out.push_back(v);
-  }
+  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (mesh.isVertexLive(v)) out.push_back(v);
   return out;
 }
 
@@ -39,12 +38,6 @@ double jacobianWith(const Mesh& mesh, HexId h, VertexId v, const Vec3& at) {
   for (int c = 0; c < 8; ++c)
     if (ids[c] == v) corners[c] = at;
   return scaledJacobian(corners);
-}
-
-std::string sjText(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", x);
-  return buf;
 }
 
 }  // namespace
@@ -125,8 +118,7 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
     mesh.forEachCorner(roles[i].vertex, [&](HexId h, int) { around[i].push_back(h); });
     touched.insert(touched.end(), around[i].begin(), around[i].end());
   }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  touched = sortedUnique(std::move(touched));
   auto minJacobian = [&] {
     double m = std::numeric_limits<double>::infinity();
     for (HexId h : touched) m = std::min(m, scaledJacobian(mesh, h));
@@ -135,6 +127,7 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
   const double before = minJacobian();
 
   std::vector<std::uint8_t> everMoved(roles.size(), 0);
+  std::vector<double> bound;
   int passes = 0;
   for (int it = 0; it < iterations; ++it, ++passes) {
     input.progress.checkpoint();
@@ -152,14 +145,17 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
       if (s.role == SmoothingRole::Surface) step -= s.direction * s.direction.dot(step);
       if (s.role == SmoothingRole::Crease) step = s.direction * s.direction.dot(step);
       if (!(step.norm() > 1e-12 * (mean - at).norm()) || !(step.norm() > 0)) continue;
+      // What each hex around must keep: the floor, or what it has if it is already lower.
+      // Computed once per vertex, not once per halving.
+      bound.clear();
+      for (HexId h : around[i]) bound.push_back(std::min(floor, scaledJacobian(mesh, h)));
       for (int k = 0; k < kHalvings; ++k, step *= 0.5) {
         const Vec3 to = at + step;
         bool ok = true;
-        for (HexId h : around[i]) {
-          const double now = scaledJacobian(mesh, h), next = jacobianWith(mesh, h, s.vertex, to);
-          // Never inverted (the kernel refuses that at commit), never below the floor
-          // unless it already was, and then never worse.
-          if (!(next > 0 && next >= std::min(floor, now))) {
+        for (std::size_t j = 0; j < around[i].size(); ++j) {
+          const double next = jacobianWith(mesh, around[i][j], s.vertex, to);
+          // Never inverted (the kernel refuses that at commit), never below the bound.
+          if (!(next > 0 && next >= bound[j])) {
             ok = false;
             break;
           }
@@ -176,13 +172,13 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
   const std::size_t moved = std::size_t(std::count(everMoved.begin(), everMoved.end(), 1));
   if (moved == 0)
     throw KernelError(std::string(kId) + ": no vertex could move without a hex dropping below min-quality " +
-                      sjText(floor) + " (or the vertices are already smooth); lower min-quality or select others");
+                      number(floor, "%.3f") + " (or the vertices are already smooth); lower min-quality or select others");
   return {"Smooth " + count(moved, "vertex", "vertices") + ", " + count(std::size_t(passes), "pass", "passes") +
-          " (min scaled Jacobian " + sjText(before) + " → " + sjText(minJacobian()) + ")"};
+          " (min scaled Jacobian " + number(before, "%.3f") + " → " + number(minJacobian(), "%.3f") + ")"};
 }
 
 std::optional<WorkEstimate> Smooth::estimate(const OperatorInput&, const Mesh& mesh) const {
-  return WorkEstimate{.newHexes = 0, .newVertices = 0, .liveHexesAfter = mesh.liveHexCount()};
+  return vertexMovesEstimate(mesh);
 }
 
 }  // namespace hexforge::operators

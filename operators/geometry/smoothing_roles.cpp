@@ -1,5 +1,8 @@
 #include "geometry/smoothing_roles.hpp"
 
+#include "common/sorted_unique.hpp"
+#include "common/interface_vertices.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -8,18 +11,12 @@
 
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
-#include "hexforge/kernel/statistics.hpp"
 
 namespace hexforge::operators {
 
 using namespace kernel;
 
 namespace {
-
-void sortUnique(std::vector<VertexId>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
 
 // The boundary faces at v, each with v's two neighbours along the quad.
 struct BoundaryStar {
@@ -52,12 +49,7 @@ BoundaryStar boundaryStar(const Mesh& mesh, VertexId v) {
 std::vector<SmoothingVertex> smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& candidates,
                                             const SmoothingRolesOptions& options) {
   // A non-conforming interface stays as it is: what hangs on a face, and its corners.
-  std::vector<VertexId> pinned;
-  for (const HangingVertex& hv : findHangingVertexFaces(mesh)) {
-    pinned.push_back(hv.vertex);
-    for (VertexId c : mesh.faceVertices(hv.face)) pinned.push_back(c);
-  }
-  sortUnique(pinned);
+  const std::vector<VertexId> pinned = interfaceVertices(mesh);
   const double cosSharp = std::cos(options.sharpAngleDegrees * std::numbers::pi / 180.0);
 
   std::vector<SmoothingVertex> out;
@@ -75,7 +67,7 @@ std::vector<SmoothingVertex> smoothingRoles(const Mesh& mesh, const std::vector<
         mesh.forEachCorner(v, [&](HexId h, int c) {
           for (int n : hex::kCornerFrame[c]) sv.neighbours.push_back(mesh.vertices(h)[n]);
         });
-        sortUnique(sv.neighbours);
+        sv.neighbours = sortedUnique(std::move(sv.neighbours));
       }
       out.push_back(std::move(sv));
       continue;

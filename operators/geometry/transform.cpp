@@ -18,15 +18,6 @@ namespace {
 
 constexpr const char* kId = "core.transform";
 
-std::string vectorText(const Vec3& v) {
-  auto num = [](double x) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return std::string(buf);
-  };
-  return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")";
-}
-
 // The map every selected point goes through: p -> linear * (p - pivot) + pivot + offset.
 struct Affine {
   Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();
@@ -46,9 +37,7 @@ Affine affineFor(const Parameters& p, const Vec3& centroid, std::string& what) {
     if (!(axis.norm() > 0)) throw KernelError(std::string(kId) + ": axis=0,0,0 has no direction; give axis=0,0,1 or another");
     const double degrees = std::get<double>(p.at("angle"));
     a.linear = Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, axis.normalized()).toRotationMatrix();
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g°", degrees);
-    what = std::string(buf) + " about " + vectorText(axis.normalized());
+    what = number(degrees) + "° about " + vectorText(axis.normalized());
   } else {
     const Vec3 factor = std::get<Vec3>(p.at("factor"));
     a.linear = factor.asDiagonal();
@@ -110,10 +99,7 @@ const OperatorDeclaration& Transform::declaration() const {
                .min = -1e9,
                .max = 1e9,
                .help = "the pivot when pivot=point"},
-              {.name = "allow-inverted",
-               .type = ParamType::Bool,
-               .defaultValue = false,
-               .help = "accept hexes the move inverts (recorded in the event)"},
+              kAllowInvertedParameter,
           },
       .accepts = kSelectVertices | kSelectEdges | kSelectFaces | kSelectHexes,
       .selectionRequired = true,
@@ -145,7 +131,7 @@ OperatorResult Transform::run(const OperatorInput& input, Transaction& tx) const
 }
 
 std::optional<WorkEstimate> Transform::estimate(const OperatorInput&, const Mesh& mesh) const {
-  return WorkEstimate{.newHexes = 0, .newVertices = 0, .liveHexesAfter = mesh.liveHexCount()};
+  return vertexMovesEstimate(mesh);
 }
 
 }  // namespace hexforge::operators

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "common/sorted_unique.hpp"
 #include "common/labels.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -43,8 +44,7 @@ std::vector<HexId> commitVertexMoves(Transaction& tx, const std::vector<VertexMo
     mesh.forEachCorner(m.vertex, [&](HexId h, int) { around.push_back(h); });
   }
   std::sort(moved.begin(), moved.end());
-  std::sort(around.begin(), around.end());
-  around.erase(std::unique(around.begin(), around.end()), around.end());
+  around = sortedUnique(std::move(around));
   refuseCrackingMoves(mesh, moved, around, operatorId);
   for (const VertexMove& m : moves) tx.moveVertex(m.vertex, m.to);
   if (allowInverted) {
@@ -53,9 +53,8 @@ std::vector<HexId> commitVertexMoves(Transaction& tx, const std::vector<VertexMo
   }
   for (HexId h : around)
     if (!cornersPositive(mesh.cornerPositions(h))) {
-      char sj[32];
-      std::snprintf(sj, sizeof sj, "%.3g", scaledJacobian(mesh, h));
-      throw KernelError(operatorId + ": the move would invert hex " + std::to_string(h) + " (scaled Jacobian " + sj +
+      throw KernelError(operatorId + ": the move would invert hex " + std::to_string(h) + " (scaled Jacobian " +
+                        number(scaledJacobian(mesh, h), "%.3g") +
                         "); move less, or pass allow-inverted=true to accept inverted hexes");
     }
   return around;

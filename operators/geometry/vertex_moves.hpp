@@ -7,9 +7,21 @@
 #include <utility>
 #include <vector>
 
+#include "hexforge/kernel/operator.hpp"
 #include "hexforge/kernel/transaction.hpp"
 
 namespace hexforge::operators {
+
+// The `allow-inverted` parameter every vertex-moving operator declares, and what its
+// estimate says (nothing new is made).
+inline const kernel::ParamDeclaration kAllowInvertedParameter{
+    .name = "allow-inverted",
+    .type = kernel::ParamType::Bool,
+    .defaultValue = false,
+    .help = "accept hexes the move inverts (recorded in the event)"};
+inline kernel::WorkEstimate vertexMovesEstimate(const kernel::Mesh& mesh) {
+  return {.newHexes = 0, .newVertices = 0, .liveHexesAfter = mesh.liveHexCount()};
+}
 
 struct VertexMove {
   kernel::VertexId vertex;

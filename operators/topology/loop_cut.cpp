@@ -7,11 +7,11 @@
 #include <utility>
 #include <vector>
 
+#include "common/interface_vertices.hpp"
 #include "common/labels.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
-#include "hexforge/kernel/statistics.hpp"
 #include "topology/topology_operators.hpp"
 
 namespace hexforge::operators {
@@ -161,13 +161,7 @@ OperatorResult LoopCut::run(const OperatorInput& input, Transaction& tx) const {
   std::vector<std::uint8_t> onSheet(mesh.vertexCount(), 0);
   for (const SheetHex& s : sheet)
     for (VertexId v : mesh.vertices(s.hex)) onSheet[v] = 1;
-  for (const HangingVertex& hv : findHangingVertexFaces(mesh)) {
-    const auto q = mesh.faceVertices(hv.face);
-    if (onSheet[hv.vertex] || std::any_of(q.begin(), q.end(), [&](VertexId v) { return onSheet[v] != 0; }))
-      throw KernelError(std::string(kId) + ": the sheet meets a non-conforming interface (vertex " +
-                        std::to_string(hv.vertex) + " hangs on face " + faceName(hv.face) +
-                        "); run make-conforming first");
-  }
+  refuseAtNonConformingInterface(mesh, [&](VertexId v) { return onSheet[v] != 0; }, kId, "the sheet meets");
 
   tx.reserve(forward.size(), 2 * sheet.size());
   std::map<Edge, VertexId> cutPoint;
@@ -194,9 +188,7 @@ OperatorResult LoopCut::run(const OperatorInput& input, Transaction& tx) const {
     }
     tx.addOperation(kId, {s.hex}, std::move(children));
   }
-  char at[32];
-  std::snprintf(at, sizeof at, "%g", ratio);
-  return {"Loop cut: " + count(sheet.size(), "hex", "hexes") + " split at " + at};
+  return {"Loop cut: " + count(sheet.size(), "hex", "hexes") + " split at " + number(ratio, "%g")};
 }
 
 std::optional<WorkEstimate> LoopCut::estimate(const OperatorInput& input, const Mesh& mesh) const {

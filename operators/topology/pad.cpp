@@ -6,12 +6,13 @@
 
 #include <Eigen/Dense>
 
+#include "common/sorted_unique.hpp"
+#include "common/interface_vertices.hpp"
 #include "common/labels.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
-#include "hexforge/kernel/statistics.hpp"
 #include "topology/topology_operators.hpp"
 
 namespace hexforge::operators {
@@ -112,20 +113,13 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
   }
 
   // A padded vertex on a non-conforming interface would leave what hangs there behind.
-  for (const HangingVertex& hv : findHangingVertexFaces(mesh)) {
-    const auto q = mesh.faceVertices(hv.face);
-    if (normals.count(hv.vertex) || std::any_of(q.begin(), q.end(), [&](VertexId v) { return normals.count(v) != 0; }))
-      throw KernelError(std::string(kId) + ": the padded faces meet a non-conforming interface (vertex " +
-                        std::to_string(hv.vertex) + " hangs on face " + faceName(hv.face) +
-                        "); run make-conforming first");
-  }
+  refuseAtNonConformingInterface(mesh, [&](VertexId v) { return normals.count(v) != 0; }, kId, "the padded faces meet");
 
   // Every hex at a padded vertex moves onto the copies: all of them, so faces they share
   // stay shared.
   std::vector<HexId> moved;
   for (const auto& [v, ns] : normals) mesh.forEachCorner(v, [&](HexId h, int) { moved.push_back(h); });
-  std::sort(moved.begin(), moved.end());
-  moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+  moved = sortedUnique(std::move(moved));
   tx.reserve(normals.size(), moved.size() + patch.size());
 
   std::map<VertexId, VertexId> copy;
@@ -148,9 +142,7 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
   }
   for (HexId h = mesh.hexCount() - HexId(moved.size() + patch.size()); h < mesh.hexCount(); ++h)
     if (mesh.isLive(h) && !cornersPositive(mesh.cornerPositions(h))) {
-      char t[32];
-      std::snprintf(t, sizeof t, "%g", thickness);
-      throw KernelError(std::string(kId) + ": a layer " + t + " thick inverts hex " + std::to_string(h) +
+      throw KernelError(std::string(kId) + ": a layer " + number(thickness, "%g") + " thick inverts hex " + std::to_string(h) +
                         " (too thick for the hexes under the faces, or a padded vertex where the surface folds); use "
                         "a smaller thickness");
     }
