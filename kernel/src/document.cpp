@@ -285,21 +285,23 @@ std::string Document::preview(const Operator& op, const Parameters& parameters, 
   return preview_->event.label;
 }
 
-void Document::cancelPreview() {
-  if (!preview_) return;
+std::unique_ptr<Document::Preview> Document::revertPreview() {
   mesh_.revert(preview_->event.delta);
-  const std::unique_ptr<Preview> gone = std::move(preview_);  // observers see it reverted, then it goes
+  std::unique_ptr<Preview> gone = std::move(preview_);  // observers see it reverted, no longer open
   notifyDid(Change{ChangeKind::PreviewReverted, head(), head(), {{&gone->event, false}}});
+  return gone;
+}
+
+void Document::cancelPreview() {
+  if (preview_) revertPreview();
 }
 
 Document::ApplyResult Document::confirmPreview() {
   if (!preview_) throw KernelError("no preview to confirm: nothing is being previewed");
-  Event event = preview_->event;  // the delta, copied: cancelPreview() hands the preview's to the observers
-  const ApplyOptions options = preview_->options;
-  cancelPreview();
-  mesh_.apply(event.delta);
-  event.timeMs = options.timeMs < 0 ? nowMs() : options.timeMs;  // when it was confirmed
-  return record(std::move(event));
+  const std::unique_ptr<Preview> p = revertPreview();
+  mesh_.apply(p->event.delta);
+  p->event.timeMs = p->options.timeMs < 0 ? nowMs() : p->options.timeMs;  // when it was confirmed
+  return record(std::move(p->event));
 }
 
 void Document::refuseWhilePreviewing(const char* what) const {

@@ -147,6 +147,8 @@ class Document {
   // The event's delta is already in the mesh: the DAG, the history, the observers.
   ApplyResult record(Event event);
   struct Preview;
+  // Reverts the open preview (the mesh, then observers told) and hands it back.
+  std::unique_ptr<Preview> revertPreview();
 
   Mesh mesh_;
   Dag dag_;
