@@ -112,6 +112,21 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
     });
   }
 
+  // The copy of a border vertex stays in the unpadded faces' planes; where one of them
+  // continues the padded faces' plane the copy cannot go inwards at all, and the layer
+  // would be flat there: say so instead of reporting an inverted hex.
+  for (const auto& [v, ns] : normals) {
+    Vec3 n = Vec3::Zero();
+    for (const Vec3& x : ns.first) n += x;
+    n.normalize();
+    for (const Vec3& m : ns.second)
+      if (m.dot(n) > 0.999)
+        throw KernelError(std::string(kId) + ": the padded faces end in the middle of a flat surface (at vertex " +
+                          std::to_string(v) +
+                          ", a face beside them continues their plane), where a layer cannot end flush; pad up to a "
+                          "sharp edge (the whole side), or the whole boundary");
+  }
+
   // A padded vertex on a non-conforming interface would leave what hangs there behind.
   refuseAtNonConformingInterface(mesh, [&](VertexId v) { return normals.count(v) != 0; }, kId, "the padded faces meet");
 

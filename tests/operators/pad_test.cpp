@@ -83,6 +83,19 @@ TEST(Pad, RefusalsSayWhyAndChangeNothing) {
     EXPECT_NE(std::string(e.what()).find("use a smaller thickness"), std::string::npos) << e.what();
   }
   EXPECT_EQ(cube.history().size(), 1u);
+  // Half of a flat side: the layer would have to end inside the plane.
+  Document bar(makeGrid(2, 1, 1), "bar", 0);
+  std::vector<FaceRef> half;
+  for (FaceRef f : bar.mesh().boundaryFaces())
+    if (f.hex == 1 && faceNormal(bar.mesh(), f).y() < -0.5) half.push_back(f);
+  ASSERT_EQ(half.size(), 1u);
+  try {
+    bar.apply(kPad, {}, faces(half), kChecked);
+    ADD_FAILURE() << "padded half a flat side";
+  } catch (const KernelError& e) {
+    EXPECT_NE(std::string(e.what()).find("end in the middle of a flat surface"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(bar.history().size(), 1u);
 }
 
 }  // namespace
