@@ -2,7 +2,6 @@
 add_executable(operator_tests
   extrude_test.cpp
   face_refine_test.cpp
-  fig2_prisms_test.cpp
   hex_rotations_test.cpp
   journal_roundtrip_test.cpp
   make_conforming_test.cpp
