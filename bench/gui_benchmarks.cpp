@@ -10,6 +10,7 @@
 #include "hexforge/gui/scene.hpp"
 #include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/grid.hpp"
+#include "geometry/geometry_operators.hpp"
 #include "refine/refine_operators.hpp"
 
 namespace hexforge::bench {
@@ -92,6 +93,64 @@ Register pick("gui.pick", [](const Context& ctx) {
   // Mostly hits (a miss is cheaper); a broken setup must not report a figure.
   if (hits * 2 < r.samples.size()) r.samples.clear();
   return std::vector<Result>{r};
+});
+
+
+// What a drag of G costs per mouse move with 100K vertices selected (a 47³ corner block of
+// the grid, reaching its surface on three sides): the document reverts the last preview
+// and runs the transform again, then the Scene follows the change (surface slots, vertex
+// data of the changed slots ready for upload). The BVH recommit is separate: picking
+// waits for the drag to end.
+class ChangeCollector : public DocumentObserver {
+ public:
+  void didChange(const Change& change) override { changes.push_back(change); }
+  std::vector<Change> changes;
+};
+
+Register previewTranslate("gui.preview_translate", [](const Context& ctx) {
+  const int n = edge(ctx), block = ctx.quick ? 6 : 47;
+  Document doc(makeGrid(n, n, n), "grid", 0);
+  gui::Scene scene(doc.mesh());
+  ChangeCollector collector;
+  doc.subscribe(&collector);
+  Selection selection;
+  for (int k = n - block + 1; k <= n; ++k)
+    for (int j = n - block + 1; j <= n; ++j)
+      for (int i = n - block + 1; i <= n; ++i)
+        selection.vertices.push_back(VertexId(i + (n + 1) * (j + (n + 1) * k)));
+  const operators::Transform transform;
+  auto drain = [&] {
+    bool resized = false;
+    return scene.geometry().takeDirtyRuns(&resized).size();
+  };
+  int step = 0;
+  Result r{"gui.preview_translate", doc.mesh().liveHexCount(), "ms", {}};
+  Result document{"gui.preview_translate.document", doc.mesh().liveHexCount(), "ms", {}};
+  Result sceneUpdate{"gui.preview_translate.scene", doc.mesh().liveHexCount(), "ms", {}};
+  Result bvh{"gui.preview_translate.bvh", doc.mesh().liveHexCount(), "ms", {}};
+  auto move = [&] {
+    ++step;
+    const Parameters p{{"mode", std::string("translate")}, {"by", Vec3(0.002 * (step % 50 + 1), 0.001, 0)}};
+    collector.changes.clear();
+    document.samples.push_back(timeRuns(1, nullptr, [&] { doc.preview(transform, p, selection); }).front());
+    sceneUpdate.samples.push_back(timeRuns(1, nullptr, [&] {
+                                    for (const Change& c : collector.changes) scene.update(c);
+                                    drain();
+                                  }).front());
+    r.samples.push_back(document.samples.back() + sceneUpdate.samples.back());
+  };
+  move();  // warm-up: the first preview sizes the arrays
+  scene.bvh().commit();
+  r.samples.clear(), document.samples.clear(), sceneUpdate.samples.clear();
+  for (int i = 0; i < (ctx.quick ? 3 : 31); ++i) {
+    move();
+    bvh.samples.push_back(timeRuns(1, nullptr, [&] { scene.bvh().commit(); }).front());
+  }
+  Result vertices{"gui.preview_translate.vertices", doc.mesh().liveHexCount(), "vertices",
+                  {double(selection.vertices.size())}};
+  doc.cancelPreview();
+  doc.unsubscribe(&collector);
+  return std::vector<Result>{r, document, sceneUpdate, bvh, vertices};
 });
 
 }  // namespace

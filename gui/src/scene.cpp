@@ -9,9 +9,11 @@ Scene::Scene(const kernel::Mesh& mesh, spatial::Clip clip) : surface_(mesh, clip
 }
 
 bool Scene::wantsRebuild(const kernel::Mesh& mesh, const std::vector<const kernel::Delta*>& deltas) {
+  // A move costs the surface a few slot lookups (BoundarySurface's moves-only path), far
+  // less than a born or killed hex, which re-decides the faces around it.
   std::size_t touched = 0;
   for (const kernel::Delta* d : deltas)
-    touched += d->addedVertices.size() + d->moves.size() + d->killedHexes.size() + d->bornHexes.size();
+    touched += d->addedVertices.size() + d->moves.size() / 4 + d->killedHexes.size() + d->bornHexes.size();
   return touched * kRebuildFraction > mesh.liveHexCount() + mesh.liveVertexCount();
 }
 

@@ -600,8 +600,7 @@ void Session::didChange(const Change& change) {
     // A preview's event is not in the history and goes with the preview: the scene
     // catches up now, from the delta in hand (previews run on the GUI thread).
     catchUp();
-    const std::vector<const Delta*> deltas{&change.steps.front().event->delta};
-    scene_->update(deltas);
+    scene_->update(change);  // a replaced preview: its old delta reverted, the new one applied
     scene_->bvh().commit();
     setSelection(liveSubset(selection_, document_->mesh()));
     emit meshChanged();

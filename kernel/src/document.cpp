@@ -269,19 +269,37 @@ const Event* Document::previewEvent() const { return preview_ ? &preview_->event
 
 std::string Document::preview(const Operator& op, const Parameters& parameters, const Selection& selection,
                               const ApplyOptions& options) {
-  cancelPreview();
   const OperatorDeclaration& decl = op.declaration();
   const Parameters complete = completeParameters(decl, parameters);
-  validateSelection(decl, selection, mesh_);
-  Run r = run(op, complete, selection, options);
+  // The open preview is taken back silently and shown again if the new run is refused:
+  // observers hear of one change (old preview out, new one in) or of none.
+  std::unique_ptr<Preview> old = std::move(preview_);
+  if (old) mesh_.revert(old->event.delta);
+  Run r;
+  try {
+    validateSelection(decl, selection, mesh_);
+    r = run(op, complete, selection, options);
+  } catch (...) {
+    if (old) {
+      mesh_.apply(old->event.delta);
+      preview_ = std::move(old);
+    }
+    throw;
+  }
   const std::string label = r.label.empty() ? decl.label : r.label;
-  if (r.delta.empty()) return label;
+  if (r.delta.empty()) {
+    if (old) notifyDid(Change{ChangeKind::PreviewReverted, head(), head(), {{&old->event, false}}});
+    return label;
+  }
   auto p = std::make_unique<Preview>();
   p->options = options;
   p->options.progress = nullptr;
   p->event = eventFor(decl, complete, selection, options, std::move(r));
   preview_ = std::move(p);
-  notifyDid(Change{ChangeKind::Previewed, head(), head(), {{&preview_->event, true}}});
+  Change change{ChangeKind::Previewed, head(), head(), {}};
+  if (old) change.steps.push_back({&old->event, false});
+  change.steps.push_back({&preview_->event, true});
+  notifyDid(change);
   return preview_->event.label;
 }
 

@@ -130,24 +130,25 @@ std::vector<std::string> checkDelta(const Mesh& mesh, const Delta& d, InvariantO
     const HexId h = HexId(d.firstHex + i);
     if (mesh.isLive(h)) checkHex(mesh, h, options, out);
   }
-  if (options.requirePositiveJacobian && !d.moves.empty()) {
-    std::unordered_set<HexId> seen;
-    for (const auto& m : d.moves)
-      mesh.forEachCorner(m.vertex, [&](HexId h, int) {
-        if (h < d.firstHex && seen.insert(h).second) checkJacobian(mesh, h, out);
-      });
-  }
+  std::vector<VertexId> moved;
+  moved.reserve(d.moves.size());
+  for (const auto& m : d.moves) moved.push_back(m.vertex);
+  const std::vector<HexId> aroundMoves = mesh.hexesAroundVertices(moved);
+  if (options.requirePositiveJacobian)
+    for (HexId h : aroundMoves)
+      if (h < d.firstHex) checkJacobian(mesh, h, out);
   for (std::size_t i = 0; i < d.addedVertices.size(); ++i) {
     const VertexId v = VertexId(d.firstVertex + i);
     if (!mesh.isVertexLive(v)) out.push_back("vertex " + std::to_string(v) + " was added but no live hex uses it");
   }
   if (options.rejectCoincidentVertices) {
+    // The hexes around the moves, then those born (all ids above the old ones): ascending.
     std::vector<HexId> touched;
+    touched.reserve(aroundMoves.size() + d.bornHexes.size());
+    for (HexId h : aroundMoves)
+      if (h < d.firstHex) touched.push_back(h);
     for (std::size_t i = 0; i < d.bornHexes.size(); ++i)
       if (d.bornLive[i]) touched.push_back(HexId(d.firstHex + i));
-    for (const auto& m : d.moves) mesh.forEachCorner(m.vertex, [&](HexId h, int) { touched.push_back(h); });
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     auto pairs = coincidentVerticesAround(mesh, touched);
     for (const CoincidentPair& p : newVerticesOnSurroundings(mesh, d)) pairs.push_back(p);
     std::sort(pairs.begin(), pairs.end(), [](const CoincidentPair& x, const CoincidentPair& y) {

@@ -1,6 +1,7 @@
 #include "hexforge/kernel/mesh.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <string>
 
@@ -54,6 +55,36 @@ std::vector<HexId> Mesh::hexesAroundVertex(VertexId v) const {
   std::vector<HexId> out;
   if (!hasVertex(v)) return out;
   forEachCorner(v, [&](HexId h, int) { out.push_back(h); });
+  return out;
+}
+
+std::vector<HexId> Mesh::hexesAroundVertices(std::span<const VertexId> vertices) const {
+  std::vector<HexId> out;
+  // A bitmap costs a pass over hexCount()/64 words: worth it once the corners visited
+  // (about 8 per vertex) would make sorting dearer than that pass.
+  const bool bitmap = vertices.size() * 8 * 64 > hexCount();
+  if (!bitmap) {
+    for (VertexId v : vertices)
+      if (hasVertex(v)) forEachCorner(v, [&](HexId h, int) { out.push_back(h); });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  std::vector<std::uint64_t> seen((hexCount() + 63) / 64, 0);
+  std::size_t count = 0;
+  for (VertexId v : vertices) {
+    if (!hasVertex(v)) continue;
+    forEachCorner(v, [&](HexId h, int) {
+      std::uint64_t& word = seen[h >> 6];
+      const std::uint64_t bit = std::uint64_t(1) << (h & 63);
+      count += (word & bit) == 0;
+      word |= bit;
+    });
+  }
+  out.reserve(count);
+  for (std::size_t w = 0; w < seen.size(); ++w)
+    for (std::uint64_t bits = seen[w]; bits != 0; bits &= bits - 1)
+      out.push_back(HexId(w * 64 + std::size_t(std::countr_zero(bits))));
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "hexforge/kernel/transaction.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <string>
 
 #include "hexforge/kernel/errors.hpp"
@@ -49,9 +51,8 @@ void Transaction::moveVertex(VertexId v, Vec3 p) {
     // A vertex born in this transaction just gets a different birth position.
     delta_.addedVertices[v - delta_.firstVertex] = p;
   } else {
-    auto [it, inserted] = moveIndex_.try_emplace(v, delta_.moves.size());
-    if (inserted) delta_.moves.push_back({v, mesh_.position(v), p});
-    else delta_.moves[it->second].to = p;
+    if (!delta_.moves.empty() && delta_.moves.back().vertex >= v) movesAscending_ = false;
+    delta_.moves.push_back({v, mesh_.position(v), p});
   }
   mesh_.setPosition(v, p);
 }
@@ -131,9 +132,35 @@ void Transaction::addAutomaticOperation() {
   if (!discard.inputs.empty()) delta_.operations.push_back(std::move(discard));
 }
 
+void Transaction::mergeRepeatedMoves() {
+  if (movesAscending_) return;
+  auto& moves = delta_.moves;
+  std::vector<std::uint32_t> order(moves.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return moves[a].vertex < moves[b].vertex; });
+  // One move per vertex: from its first position to its last, kept where the vertex
+  // first moved (the order the delta always had).
+  std::vector<std::uint32_t> firsts;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && moves[order[j + 1]].vertex == moves[order[i]].vertex) ++j;
+    moves[order[i]].to = moves[order[j]].to;
+    firsts.push_back(order[i]);
+    i = j + 1;
+  }
+  std::sort(firsts.begin(), firsts.end());
+  std::vector<VertexMove> merged;
+  merged.reserve(firsts.size());
+  for (std::uint32_t i : firsts) merged.push_back(moves[i]);
+  moves = std::move(merged);
+  movesAscending_ = true;
+}
+
 Delta Transaction::commit() {
   requireOpen();
   try {
+    mergeRepeatedMoves();
     checkTouched();
     addAutomaticOperation();
   } catch (...) {

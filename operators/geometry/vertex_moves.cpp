@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "common/sorted_unique.hpp"
 #include "common/labels.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -36,15 +35,14 @@ std::vector<HexId> commitVertexMoves(Transaction& tx, const std::vector<VertexMo
                                      const std::string& operatorId) {
   const Mesh& mesh = tx.mesh();
   std::vector<VertexId> moved;
-  std::vector<HexId> around;
+  moved.reserve(moves.size());
   for (const VertexMove& m : moves) {
     if (!m.to.allFinite())
       throw KernelError(operatorId + ": vertex " + std::to_string(m.vertex) + " would move to a non-finite position");
     moved.push_back(m.vertex);
-    mesh.forEachCorner(m.vertex, [&](HexId h, int) { around.push_back(h); });
   }
-  std::sort(moved.begin(), moved.end());
-  around = sortedUnique(std::move(around));
+  if (!std::is_sorted(moved.begin(), moved.end())) std::sort(moved.begin(), moved.end());
+  const std::vector<HexId> around = mesh.hexesAroundVertices(moved);
   refuseCrackingMoves(mesh, moved, around, operatorId);
   for (const VertexMove& m : moves) tx.moveVertex(m.vertex, m.to);
   if (allowInverted) {

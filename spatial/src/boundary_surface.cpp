@@ -132,6 +132,28 @@ std::vector<std::uint32_t> BoundarySurface::update(const std::vector<const kerne
   auto touchHexVertices = [&](const kernel::HexVertices& vs) {
     for (VertexId v : vs) touchVertex(v, changed);
   };
+  // Moves alone change no face's "shown" without a clip (boundary faces stay boundary):
+  // only the slots of faces at a moved corner get new content. That is 3 lookups per
+  // corner instead of re-deciding 12 faces per hex, what a drag of 100K vertices needs.
+  const bool movesOnly = clip_.axis < 0 && std::all_of(deltas.begin(), deltas.end(), [](const kernel::Delta* d) {
+    return d->addedVertices.empty() && d->killedHexes.empty() && d->bornHexes.empty();
+  });
+  if (movesOnly) {
+    for (const kernel::Delta* d : deltas)
+      for (const auto& m : d->moves) {
+        if (!mesh_.hasVertex(m.vertex)) continue;
+        mesh_.forEachCorner(m.vertex, [&](HexId h, int corner) {
+          for (int f : kernel::hex::kCornerFaces[corner]) {
+            const std::uint32_t slot = slotOf({h, std::uint8_t(f)});
+            if (slot != kNone && mark_[slot] != stamp_) {
+              mark_[slot] = stamp_;
+              changed.push_back(slot);
+            }
+          }
+        });
+      }
+    return changed;
+  }
   for (const kernel::Delta* d : deltas) {
     for (HexId h : d->killedHexes) {
       refreshHex(h, changed);

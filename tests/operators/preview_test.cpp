@@ -41,10 +41,38 @@ TEST(Preview, PreviewsReplaceEachOtherAndCancelRestoresTheBits) {
   doc.cancelPreview();
   EXPECT_FALSE(doc.previewing());
   EXPECT_TRUE(doc.mesh() == original);
-  EXPECT_EQ(log.lines, (std::vector<std::string>{"did previewed", "did preview-reverted", "did previewed",
-                                                 "did preview-reverted"}));
+  // The replacement is one change: the old preview out, the new one in.
+  EXPECT_EQ(log.lines, (std::vector<std::string>{"did previewed", "did previewed", "did preview-reverted"}));
   doc.cancelPreview();  // none open: nothing
   doc.unsubscribe(&log);
+}
+
+TEST(Preview, AReplacementIsOneChangeAndARefusedOneKeepsThePreviewBefore) {
+  Document doc = Document::withUnitCube();
+  struct Steps : DocumentObserver {
+    std::vector<std::vector<bool>> changes;
+    void didChange(const Change& c) override {
+      std::vector<bool> forward;
+      for (const auto& step : c.steps) forward.push_back(step.forward);
+      changes.push_back(forward);
+    }
+  } steps;
+  doc.subscribe(&steps);
+  doc.preview(kTransform, by(0.1), hexes({0}));
+  doc.preview(kTransform, by(0.2), hexes({0}));
+  ASSERT_EQ(steps.changes.size(), 2u);
+  EXPECT_EQ(steps.changes[1], (std::vector<bool>{false, true}));  // 0.1 reverted, 0.2 applied
+  const Mesh shown = doc.mesh();
+  // Scaling by zero flattens the cube: refused, and the 0.2 preview stays as it was.
+  EXPECT_THROW(doc.preview(kTransform, {{"mode", std::string("scale")}, {"factor", Vec3(1, 1, 0)}}, hexes({0})),
+               KernelError);
+  EXPECT_TRUE(doc.previewing());
+  EXPECT_TRUE(doc.mesh() == shown);
+  EXPECT_EQ(steps.changes.size(), 2u);  // observers heard nothing of the refusal
+  EXPECT_EQ(doc.previewEvent()->label, "Translate 8 vertices by (0, 0, 0.2)");
+  doc.cancelPreview();
+  EXPECT_TRUE(doc.mesh() == Document::withUnitCube().mesh());
+  doc.unsubscribe(&steps);
 }
 
 TEST(Preview, ConfirmMakesExactlyTheEventApplyWouldHaveMade) {

@@ -102,8 +102,11 @@ class Document {
   // ---- previews: what an interactive tool shows while the user drags or types ----
   // Runs `op` as apply() would (same checks, same transaction, same refusals) but keeps
   // the result tentative: the mesh shows it, observers get a Previewed change, nothing
-  // is in the history or the project. Another preview() first reverts the current one,
-  // so a tool can follow the mouse by calling it with new parameters. Returns the label.
+  // is in the history or the project. Another preview() replaces the current one, so a
+  // tool can follow the mouse by calling it with new parameters: observers see one
+  // Previewed change whose steps are the old preview reverted, then the new one applied.
+  // When the new run is refused (it throws), the old preview stays open as it was and
+  // observers hear nothing. Returns the label.
   // While a preview is open, apply/undo/redo/checkout refuse (confirm or cancel first).
   std::string preview(const Operator& op, const Parameters& parameters, const Selection& selection,
                       const ApplyOptions& options = {});

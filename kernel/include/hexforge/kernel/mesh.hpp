@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "hexforge/kernel/hex_soup.hpp"
@@ -83,6 +84,10 @@ class Mesh {
     for (std::uint32_t c = starHead_[v]; c != kNone; c = cornerNext_[c >> 3][c & 7]) fn(HexId(c >> 3), int(c & 7));
   }
   std::vector<HexId> hexesAroundVertex(VertexId v) const;
+  // The live hexes with a corner at any of `vertices`, ascending, each once. Cost in
+  // proportion to the corners visited (a bitmap over the hexes for big inputs, a sort
+  // for small ones): the one way to gather the hexes a vertex move affects.
+  std::vector<HexId> hexesAroundVertices(std::span<const VertexId> vertices) const;
   std::vector<HexId> hexesAroundEdge(VertexId a, VertexId b) const;
   // Local corner index of v in hex h, or -1.
   int cornerOf(HexId h, VertexId v) const;

@@ -41,6 +41,7 @@ class Transaction {
   Transaction& operator=(const Transaction&) = delete;
 
   const Mesh& mesh() const { return mesh_; }
+  // What is recorded so far; until commit() its moves may name a vertex more than once.
   const Delta& pending() const { return delta_; }
   const TransactionOptions& options() const { return options_; }
 
@@ -72,7 +73,11 @@ class Transaction {
   Delta delta_;
   void addAutomaticOperation();
 
-  std::unordered_map<VertexId, std::size_t> moveIndex_;  // vertex -> index in delta_.moves
+  // Moves are appended as they come (no lookup per move: a transform of 100K vertices
+  // makes 100K); commit() merges repeated moves of one vertex, which only happens when
+  // they did not come in ascending vertex order.
+  void mergeRepeatedMoves();
+  bool movesAscending_ = true;
   std::vector<std::uint8_t> produced_;  // per born hex: a node of this transaction produced it
   std::unordered_map<HexId, bool> consumed_;  // hexes some node of this transaction consumed
   bool open_ = true;
