@@ -9,8 +9,10 @@ endif()
 
 add_library(hexforge_gui_core STATIC
   src/camera.cpp
+  src/face_loop.cpp
   src/history_layout.cpp
   src/scene.cpp
+  src/selection_geometry.cpp
   src/surface_geometry.cpp
 )
 target_include_directories(hexforge_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -21,24 +23,32 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/history_panel.hpp
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
+  include/hexforge/gui/operator_runner.hpp
   include/hexforge/gui/recent_sessions.hpp
+  include/hexforge/gui/selection_model.hpp
   include/hexforge/gui/session.hpp
   include/hexforge/gui/start_dialog.hpp
   include/hexforge/gui/statistics_panel.hpp
+  include/hexforge/gui/tool_mode.hpp
+  include/hexforge/gui/transform_tool.hpp
   include/hexforge/gui/viewport.hpp
   src/background_reader.cpp
   src/main_window.cpp
   src/mesh_renderer.cpp
   src/offscreen_render.cpp
   src/operator_panel.cpp
+  src/operator_runner.cpp
   src/display_support.cpp
   src/elided_label.hpp
   src/recent_sessions.cpp
   src/start_dialog.cpp
   src/history_panel.cpp
   src/run_gui.cpp
+  src/selection_model.cpp
   src/session.cpp
   src/statistics_panel.cpp
+  src/tool_mode.cpp
+  src/transform_tool.cpp
   src/viewport.cpp
 )
 set_target_properties(hexforge_gui PROPERTIES AUTOMOC ON)

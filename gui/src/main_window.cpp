@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <QAction>
@@ -40,6 +42,7 @@
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/start_dialog.hpp"
 #include "hexforge/gui/statistics_panel.hpp"
+#include "hexforge/gui/transform_tool.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
@@ -47,6 +50,15 @@
 namespace hexforge::gui {
 
 using namespace hexforge::kernel;
+
+const std::map<QString, QString>& reservedKeys() {
+  static const std::map<QString, QString> keys = {
+      {"G", "the grab tool"},         {"R", "the rotate tool"},        {"S", "the scale tool"},
+      {"0", "pick as the operator wants"}, {"1", "pick vertices"}, {"2", "pick edges"},
+      {"3", "pick faces"},            {"4", "pick hexes"},
+  };
+  return keys;
+}
 
 std::map<std::string, QString> operatorShortcuts(const Registry& registry, std::vector<std::string>* conflicts) {
   std::vector<const Operator*> ops = registry.operators();
@@ -59,6 +71,10 @@ std::map<std::string, QString> operatorShortcuts(const Registry& registry, std::
     const QString key = QKeySequence(QString::fromStdString(d.shortcut)).toString();
     if (key.isEmpty()) {
       if (conflicts) conflicts->push_back(d.id + ": its shortcut '" + d.shortcut + "' is not a key");
+      continue;
+    }
+    if (auto r = reservedKeys().find(key); r != reservedKeys().end()) {
+      if (conflicts) conflicts->push_back(d.id + ": " + key.toStdString() + " is the window's key for " + r->second.toStdString());
       continue;
     }
     if (auto [it, fresh] = taken.try_emplace(key, d.id); !fresh) {
@@ -113,6 +129,17 @@ MainWindow::MainWindow(Session& session, QWidget* parent) : QMainWindow(parent),
   messageTimer_->setSingleShot(true);
   connect(messageTimer_, &QTimer::timeout, this, [this] { message_->setFullText(QString()); });
   connect(viewport_, &Viewport::hintChanged, hint_, &ElidedLabel::setFullText);
+  // A modal tool's line (mode, axis, value) stays while it runs; once it ends, the
+  // message that followed (what the confirmed event did) is left alone.
+  connect(viewport_, &Viewport::toolStatusChanged, this, [this, shown = std::make_shared<QString>()](const QString& text) {
+    if (!text.isEmpty()) {
+      messageTimer_->stop();
+      message_->setFullText(text);
+    } else if (message_->text() == *shown) {
+      message_->setFullText(QString());
+    }
+    *shown = text;
+  });
   dockTimer_ = new QTimer(this);
   dockTimer_->setSingleShot(true);
   dockTimer_->setInterval(0);
@@ -202,6 +229,12 @@ void MainWindow::runOperator(const std::string& id) {
   if (session_.activeOperator() != op) session_.setActiveOperator(op);
   if (panel_->currentOperator() != op) panel_->setOperator(op);
   session_.apply(*op, params);
+}
+
+void MainWindow::startTransform(int kind) {
+  QString why;
+  if (!viewport_->startTool(std::make_unique<TransformTool>(*viewport_, session_, TransformKind(kind)), &why))
+    showError(why);
 }
 
 void MainWindow::buildDocks() {
@@ -335,7 +368,30 @@ void MainWindow::buildMenus() {
                       [this](bool on) { viewport_->setSelectThrough(on); });
   through->setCheckable(true);
 
+  // What clicks pick: Blender's 1/2/3 select modes, and hexes; 0 follows the operator.
+  auto* pick = select->addMenu(tr("&Pick"));
+  pick->setObjectName("menu:pick");
+  auto* pickGroup = new QActionGroup(this);
+  const std::pair<const char*, std::optional<PickKind>> kinds[] = {
+      {"operator", std::nullopt}, {"vertices", PickKind::Vertex}, {"edges", PickKind::Edge},
+      {"faces", PickKind::Face},  {"hexes", PickKind::Hex}};
+  int pickKey = 0;
+  for (const auto& [name, kind] : kinds) {
+    const QString text = kind ? tr("Pick %1").arg(name) : tr("Pick what the operator works on");
+    auto* a = add(pick, QString("select:pick-") + name, text, QKeySequence(Qt::Key_0 + pickKey++),
+                  [this, kind = kind](bool) { session_.selectionModel().setPickOverride(kind); });
+    a->setCheckable(true);
+    a->setChecked(!kind);
+    pickGroup->addAction(a);
+  }
+
   auto* mesh = menuBar()->addMenu(tr("&Mesh"));
+  // Modal transforms (Blender's G / R / S) through core.transform; the keys are the
+  // window's own (reservedKeys), so no operator's declared shortcut takes them.
+  add(mesh, "tool:grab", tr("&Grab (move)"), QKeySequence(Qt::Key_G), [this] { startTransform(int(TransformKind::Grab)); });
+  add(mesh, "tool:rotate", tr("&Rotate"), QKeySequence(Qt::Key_R), [this] { startTransform(int(TransformKind::Rotate)); });
+  add(mesh, "tool:scale", tr("&Scale"), QKeySequence(Qt::Key_S), [this] { startTransform(int(TransformKind::Scale)); });
+  mesh->addSeparator();
   for (const auto& [id, a] : operatorActions_) mesh->addAction(a);
 
   auto* view = menuBar()->addMenu(tr("&View"));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -39,20 +40,36 @@ OperatorPanel::OperatorPanel(Session& session, QWidget* parent) : QWidget(parent
   formLayout_->setContentsMargins(0, 0, 0, 0);
   apply_ = new QPushButton(tr("Apply"), this);
   apply_->setObjectName("apply");
+  previewBox_ = new QCheckBox(tr("Preview while editing"), this);
+  previewBox_->setObjectName("preview");
+  previewBox_->setChecked(true);
+  previewNote_ = new QLabel(this);
+  previewNote_->setObjectName("preview-note");
+  previewNote_->setWordWrap(true);
   layout->addWidget(title_);
   layout->addWidget(description_);
   layout->addWidget(form_);
   layout->addWidget(needs_);
+  layout->addWidget(previewBox_);
+  layout->addWidget(previewNote_);
   layout->addWidget(apply_);
   layout->addStretch(1);
   connect(apply_, &QPushButton::clicked, this, &OperatorPanel::applyClicked);
   connect(&session_, &Session::selectionChanged, this, &OperatorPanel::refreshNeeds);
   connect(&session_, &Session::hoverChanged, this, &OperatorPanel::refreshNeeds);
   connect(&session_, &Session::busyChanged, this, &OperatorPanel::refreshNeeds);
+  // The preview was of the old selection.
+  connect(&session_, &Session::selectionChanged, this, &OperatorPanel::cancelOwnPreview);
+  connect(previewBox_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on) fieldChanged();
+    else cancelOwnPreview();
+  });
+  connect(&session_.runner(), &OperatorRunner::previewChanged, this, &OperatorPanel::refreshPreviewNote);
   setOperator(nullptr);
 }
 
 void OperatorPanel::setOperator(const Operator* op) {
+  cancelOwnPreview();
   remember();
   op_ = op;
   rebuild();
@@ -149,6 +166,13 @@ void OperatorPanel::rebuild() {
         break;
       }
     }
+    // After the values are set: a change from here on is the user's.
+    if (auto* c = qobject_cast<QCheckBox*>(w)) connect(c, &QCheckBox::toggled, this, &OperatorPanel::fieldChanged);
+    else if (auto* b = qobject_cast<QComboBox*>(w)) connect(b, &QComboBox::currentIndexChanged, this, &OperatorPanel::fieldChanged);
+    else if (auto* l = qobject_cast<QLineEdit*>(w)) connect(l, &QLineEdit::textEdited, this, &OperatorPanel::fieldChanged);
+    else if (auto* i = qobject_cast<QSpinBox*>(w)) connect(i, &QSpinBox::valueChanged, this, &OperatorPanel::fieldChanged);
+    for (auto* d : w->findChildren<QDoubleSpinBox*>()) connect(d, &QDoubleSpinBox::valueChanged, this, &OperatorPanel::fieldChanged);
+    if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) connect(d, &QDoubleSpinBox::valueChanged, this, &OperatorPanel::fieldChanged);
     w->setObjectName(QString::fromStdString("param:" + p.name));
     w->setToolTip(QString::fromStdString(p.help));
     formLayout_->addRow(QString::fromStdString(p.name), w);
@@ -198,9 +222,71 @@ void OperatorPanel::refreshNeeds() {
   apply_->setEnabled(!session_.busy() && (!d.selectionRequired || n > 0));
 }
 
+bool OperatorPanel::previewing() const {
+  const OperatorRunner& runner = session_.runner();
+  return runner.previewOwner() == this && (runner.previewing() || runner.previewPending());
+}
+
+void OperatorPanel::cancelOwnPreview() {
+  if (session_.runner().previewOwner() == this) session_.runner().cancelPreview();
+  refreshPreviewNote();
+}
+
+void OperatorPanel::fieldChanged() {
+  if (!op_ || !previewBox_->isChecked() || session_.busy()) return;
+  const OperatorDeclaration& d = op_->declaration();
+  const Selection selection = session_.selectionFor(d, false);
+  OperatorRunner& runner = session_.runner();
+  if (d.accepts != kSelectNothing && selection.empty() && d.selectionRequired) {
+    cancelOwnPreview();
+    previewNote_->setText(tr("Preview: select what it works on to see it"));
+    return;
+  }
+  const Parameters p = parameters();
+  // What would go to the worker is not previewed: the GUI thread would stall on it.
+  std::optional<std::size_t> work;
+  try {
+    work = runner.estimatedWork(*op_, p, selection);
+  } catch (const std::exception& e) {
+    cancelOwnPreview();
+    previewNote_->setText(tr("Preview refused: %1").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  const std::size_t size = work ? *work : session_.document().mesh().liveHexCount();
+  if (size >= runner.asyncThreshold()) {
+    cancelOwnPreview();
+    previewNote_->setText(tr("Preview: too big to preview here (Apply runs it on the worker)"));
+    return;
+  }
+  runner.schedulePreview(*op_, p, selection, this);
+}
+
+void OperatorPanel::refreshPreviewNote() {
+  const OperatorRunner& runner = session_.runner();
+  if (runner.previewOwner() != this) {
+    previewNote_->clear();
+    return;
+  }
+  if (!runner.previewError().empty())
+    previewNote_->setText(tr("Preview refused: %1").arg(QString::fromStdString(runner.previewError())));
+  else if (runner.previewing())
+    previewNote_->setText(tr("Preview: %1 — Apply makes it one event")
+                              .arg(QString::fromStdString(session_.document().previewEvent()->label)));
+  else
+    previewNote_->setText(tr("Preview: nothing changes"));
+}
+
 void OperatorPanel::applyClicked() {
   if (!op_) return;
   remember();
+  OperatorRunner& runner = session_.runner();
+  if (previewing()) {
+    runner.flushPreview();  // the fields' last values
+    if (runner.previewOwner() == this && runner.previewing() && runner.previewError().empty()) {
+      runner.confirmPreview();
+      return;
+    }
+  }
   session_.apply(*op_, parameters());
 }
 

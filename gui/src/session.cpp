@@ -21,14 +21,6 @@ namespace hexforge::gui {
 
 using namespace hexforge::kernel;
 
-PickKind pickKindFor(const OperatorDeclaration& d) {
-  if (d.accepts & (kSelectBoundaryFaces | kSelectFaces)) return PickKind::Face;
-  if (d.accepts & kSelectHexes) return PickKind::Hex;
-  if (d.accepts & kSelectEdges) return PickKind::Edge;
-  if (d.accepts & kSelectVertices) return PickKind::Vertex;
-  return PickKind::Face;
-}
-
 namespace {
 
 // Elements a delta touches: what replaying it costs the mesh and the scene.
@@ -55,6 +47,15 @@ constexpr std::size_t kBigMeshHexes = 50000;
 
 Session::Session(QObject* parent) : QObject(parent), host_(std::make_unique<plugins::PluginHost>(registry_)) {
   host_->loadDefault();
+  selection_ = new SelectionModel(this);
+  runner_ = new OperatorRunner(*this);
+  // The Scene's highlight first, then whoever listens to the Session.
+  connect(selection_, &SelectionModel::selectionChanged, this, [this] {
+    if (scene_) scene_->setSelectedFaces(selection().faces, selection().hexes);
+    emit selectionChanged();
+  });
+  connect(selection_, &SelectionModel::hoverChanged, this, &Session::hoverChanged);
+  connect(selection_, &SelectionModel::activeOperatorChanged, this, &Session::activeOperatorChanged);
   poll_ = new QTimer(this);
   poll_->setInterval(30);
   connect(poll_, &QTimer::timeout, this, &Session::pollWorker);
@@ -148,8 +149,8 @@ void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storag
   fromCube_ = fromCube;
   document_->subscribe(this);
   scene_ = scene ? std::move(scene) : std::make_unique<Scene>(document_->mesh());
-  selection_ = {};
-  hover_.reset();
+  selection_->replaceQuietly({});
+  selection_->resetHoverQuietly();
   pending_.clear();
   emit documentReplaced();
   emit selectionChanged();
@@ -159,6 +160,7 @@ void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storag
 
 void Session::replaceWith(bool big, const QString& title, const QString& done, std::function<Replacement()> make) {
   if (busy()) throw std::runtime_error(title.toStdString() + ": wait until the running operator ends (or cancel it)");
+  runner_->cancelPreview();  // a preview is never written: the project closes on head's state
   reader_->wait();
   if (!big) {
     if (const std::string error = finishProject(); !error.empty()) emit message(QString::fromStdString(error), true);
@@ -267,6 +269,7 @@ void Session::importMesh(const std::filesystem::path& path) {
 
 void Session::exportMesh(const std::filesystem::path& path) {
   requireIdle("Export");
+  runner_->cancelPreview();  // what is exported is head's state
   reader_->wait();
   if (document_->mesh().liveHexCount() < kBigMeshHexes) {
     storage::saveMesh(path, document_->mesh(), {.overwrite = true});
@@ -288,84 +291,7 @@ void Session::exportJournal(const std::filesystem::path& path) const {
   storage::writeFileAtomically(path, kernel::formatJournal(document_->history(), registry_, options));
 }
 
-// ---- selection --------------------------------------------------------------------
-
-void Session::setSelection(Selection selection) {
-  selection_ = std::move(selection);
-  scene_->setSelectedFaces(selection_.faces, selection_.hexes);
-  emit selectionChanged();
-}
-
-namespace {
-
-template <class T>
-bool toggleIn(std::vector<T>& v, const T& x) {
-  if (auto it = std::find(v.begin(), v.end(), x); it != v.end()) {
-    v.erase(it);
-    return false;
-  }
-  v.push_back(x);
-  return true;
-}
-
-std::pair<VertexId, VertexId> edgeOf(const spatial::SurfaceHit& hit) {
-  return {std::min(hit.edge.first, hit.edge.second), std::max(hit.edge.first, hit.edge.second)};
-}
-
-}  // namespace
-
-void Session::toggle(const spatial::SurfaceHit& hit, PickKind kind) {
-  Selection s = selection_;
-  switch (kind) {
-    case PickKind::Face: toggleIn(s.faces, hit.face); break;
-    case PickKind::Hex: toggleIn(s.hexes, hit.face.hex); break;
-    case PickKind::Edge: toggleIn(s.edges, edgeOf(hit)); break;
-    case PickKind::Vertex: toggleIn(s.vertices, hit.vertex); break;
-  }
-  setSelection(std::move(s));
-}
-
-void Session::select(const spatial::SurfaceHit& hit, PickKind kind) {
-  selection_ = {};
-  toggle(hit, kind);
-}
-
-void Session::setHover(std::optional<spatial::SurfaceHit> hit) {
-  const bool same = hit.has_value() == hover_.has_value() &&
-                    (!hit || (hit->slot == hover_->slot && hit->edge == hover_->edge && hit->vertex == hover_->vertex));
-  hover_ = std::move(hit);
-  if (!same) emit hoverChanged();
-}
-
-void Session::setActiveOperator(const Operator* op) {
-  active_ = op;
-  emit activeOperatorChanged();
-}
-
 // ---- editing ----------------------------------------------------------------------
-
-Selection Session::selectionFor(const OperatorDeclaration& d, bool withHover) const {
-  Selection s;
-  if (d.accepts & kSelectHexes) {
-    s.hexes = selection_.hexes;
-    // Faces picked for another operator name their hexes when this one wants hexes.
-    if (!(d.accepts & (kSelectFaces | kSelectBoundaryFaces)))
-      for (const auto& f : selection_.faces)
-        if (std::find(s.hexes.begin(), s.hexes.end(), f.hex) == s.hexes.end()) s.hexes.push_back(f.hex);
-  }
-  if (d.accepts & (kSelectFaces | kSelectBoundaryFaces)) s.faces = selection_.faces;
-  if (d.accepts & kSelectEdges) s.edges = selection_.edges;
-  if (d.accepts & kSelectVertices) s.vertices = selection_.vertices;
-  if (withHover && s.empty() && hover_ && d.accepts != kSelectNothing) {
-    switch (pickKindFor(d)) {
-      case PickKind::Face: s.faces = {hover_->face}; break;
-      case PickKind::Hex: s.hexes = {hover_->face.hex}; break;
-      case PickKind::Edge: s.edges = {edgeOf(*hover_)}; break;
-      case PickKind::Vertex: s.vertices = {hover_->vertex}; break;
-    }
-  }
-  return s;
-}
 
 bool Session::applyById(const std::string& id, std::string* error) {
   const Operator* op = registry_.find(id);
@@ -392,74 +318,6 @@ void Session::runDeferred() {
     deferred_.erase(deferred_.begin());
     change();
   }
-}
-
-bool Session::apply(const Operator& op, const Parameters& parameters, std::string* error) {
-  if (busy()) {
-    if (error) *error = "another operator is still running";
-    return false;
-  }
-  // The selection is taken now: what is under the cursor when the key is pressed.
-  const Selection selection = selectionFor(op.declaration());
-  if (!reader_->idle() || !deferred_.empty()) {
-    deferred_.push_back([this, &op, parameters, selection] { applyWith(op, parameters, selection, nullptr); });
-    return true;
-  }
-  return applyWith(op, parameters, selection, error);
-}
-
-bool Session::applyWith(const Operator& op, const Parameters& parameters, const Selection& selection, std::string* error) {
-  if (busy()) {
-    const std::string text = "another operator is still running";
-    if (error) *error = text;
-    emit message(QString::fromStdString(text), true);
-    return false;
-  }
-  const ApplyOptions base{.plugin = registry_.pluginOf(op)};
-  // By the work it will do, not by the mesh it starts from: a local edit of a million
-  // hexes stays here, the 3×3×3 refinement of 36K hexes goes to the worker.
-  bool onWorker = false;
-  try {
-    const auto estimate = document_->estimate(op, parameters, selection);
-    onWorker = estimate ? estimate->newHexes + estimate->newVertices >= asyncThreshold_
-                        : document_->mesh().liveHexCount() >= asyncThreshold_;
-    if (estimate)
-      if (const std::string beyond = kernel::growthBeyond(*estimate, growthLimit_, op.declaration().id); !beyond.empty())
-        if (!growthQuestion_ || !growthQuestion_(beyond)) {
-          const std::string text = "not run: " + beyond + "; select fewer hexes";
-          if (error) *error = text;
-          emit message(QString::fromStdString(text), true);
-          return false;
-        }
-  } catch (const std::exception& e) {
-    if (error) *error = e.what();
-    emit message(QString::fromStdString(e.what()), true);
-    return false;
-  }
-  if (onWorker) {
-    workerProgress_ = std::make_unique<Progress>([this](double f, std::string_view) { workerFraction_ = f; });
-    ApplyOptions options = base;
-    options.progress = workerProgress_.get();
-    startWorker(tr("Running %1 …").arg(QString::fromStdString(op.declaration().label)),
-                [this, &op, parameters, selection, options] {
-                  return WorkerResult{document_->apply(op, parameters, selection, options).label, {}};
-                });
-    return true;
-  }
-  try {
-    stages_ = {};
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto result = document_->apply(op, parameters, selection, base);
-    stages_.operatorMs = msSince(t0);  // the catch-up ran inside, through didChange
-    stages_.operatorMs -= stages_.sceneMs + stages_.bvhMs + stages_.notifyMs;
-    if (result.event == kNone) emit message(QString::fromStdString("Nothing changed: " + result.label), false);
-    else emit message(QString::fromStdString(result.label), false);
-  } catch (const std::exception& e) {
-    if (error) *error = e.what();
-    emit message(QString::fromStdString(e.what()), true);
-    return false;
-  }
-  return true;
 }
 
 void Session::startWorker(QString title, std::function<WorkerResult()> job) {
@@ -551,7 +409,8 @@ std::size_t Session::routeWork(EventId target) const {
 // Head moves go to the worker by the deltas they replay: undoing a global refinement of
 // a million hexes takes about as long as doing it. They cannot be cancelled.
 void Session::moveHead(std::function<void()> move, EventId target, const QString& title, const char* done) {
-  if (routeWork(target) < asyncThreshold_) {
+  runner_->cancelPreview();
+  if (routeWork(target) < runner_->asyncThreshold()) {
     stages_ = {};
     const auto t0 = std::chrono::steady_clock::now();
     move();
@@ -603,7 +462,11 @@ void Session::didChange(const Change& change) {
     const std::vector<const Delta*> deltas{&change.steps.front().event->delta};
     scene_->update(deltas);
     scene_->bvh().commit();
-    setSelection(liveSubset(selection_, document_->mesh()));
+    // The selection names head's elements and stays as it is (a preview that kills a
+    // selected hex must not lose it for the next preview or a cancel); the highlight
+    // shows what of it the preview left.
+    const Selection shown = change.kind == ChangeKind::Previewed ? liveSubset(selection(), document_->mesh()) : selection();
+    scene_->setSelectedFaces(shown.faces, shown.hexes);
     emit meshChanged();
     return;
   }
@@ -618,8 +481,8 @@ void Session::catchUp(bool sceneRebuilt) {
   pending_.clear();
   // What is still there stays selected (an undo does not lose the selection made before
   // it); what the change removed or buried inside the mesh goes.
-  selection_ = liveSubset(selection_, document_->mesh());
-  hover_.reset();
+  selection_->replaceQuietly(liveSubset(selection(), document_->mesh()));
+  selection_->resetHoverQuietly();
   if (!sceneRebuilt) {
     const auto t0 = std::chrono::steady_clock::now();
     scene_->update(deltas);
@@ -630,7 +493,7 @@ void Session::catchUp(bool sceneRebuilt) {
     stages_.bvhMs = msSince(t1);
   }
   const auto t2 = std::chrono::steady_clock::now();
-  scene_->setSelectedFaces(selection_.faces, selection_.hexes);
+  scene_->setSelectedFaces(selection().faces, selection().hexes);
   emit selectionChanged();
   emit hoverChanged();
   emit meshChanged();
@@ -645,6 +508,7 @@ void Session::scheduleIdleWork() { idleTimer_->start(); }
 
 void Session::idleWork() {
   if (busy() || !project_) return;  // the worker's end schedules it again
+  if (document_->previewing()) return;  // a checkpoint is of head's state; the next change schedules it
   storage::Project* project = project_.get();
   const EventId head = document_->head();
   reader_->post([this, project, head]() -> BackgroundReader::Continuation {
@@ -658,7 +522,7 @@ void Session::idleWork() {
 }
 
 void Session::computeStatistics() {
-  if (busy() || computingStatistics_) return;
+  if (busy() || computingStatistics_ || document_->previewing()) return;  // head's state only
   computingStatistics_ = true;
   emit statisticsChanged();
   const Mesh* mesh = &document_->mesh();

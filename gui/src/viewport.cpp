@@ -4,12 +4,16 @@
 #include <chrono>
 #include <cmath>
 
+#include <QFocusEvent>
+#include <QKeyEvent>
 #include <QLinearGradient>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QPainter>
 #include <QWheelEvent>
+
+#include "hexforge/gui/selection_geometry.hpp"
 
 namespace hexforge::gui {
 
@@ -36,12 +40,19 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
 }
 
 Viewport::~Viewport() {
+  if (tool_) {
+    // Quietly: the window is going, nobody listens to the status any more.
+    disconnect(tool_.get(), nullptr, this, nullptr);
+    tool_->cancel();
+    tool_.reset();
+  }
   makeCurrent();
   renderer_.release();
   doneCurrent();
 }
 
 void Viewport::onDocumentReplaced() {
+  cancelTool();  // its selection named the old document's elements
   hanging_.clear();
   if (clipAxis_ >= 0) setClip(clipAxis_, clipFraction_);
   fitAll();
@@ -94,10 +105,16 @@ const std::vector<std::pair<QString, QString>>& Viewport::gestures() {
       {tr("Left drag"), tr("orbit")},
       {tr("Right / middle drag"), tr("pan")},
       {tr("Wheel"), tr("zoom to the cursor")},
-      {tr("Click / Ctrl+click"), tr("select / add or remove what the active operator works on")},
+      {tr("Click / Ctrl+click / Shift+click"),
+       tr("select / add or remove what the active operator works on (or what Select → Pick chose)")},
+      {tr("Alt+click (Ctrl+Alt: add)"), tr("select the face loop across the hovered edge, and its vertices")},
       {tr("Shift+drag"), tr("select vertices in a rectangle (Ctrl: add, Alt: subtract)")},
       {tr("Drag the clip handle"), tr("move the clipping plane (the disc at the plane's top corner)")},
       {tr("Alt+drag up/down"), tr("move the clipping plane (where the window manager leaves Alt+drag alone)")},
+      {tr("G / R / S, then X Y Z"), tr("grab / rotate / scale; lock an axis (again: local axis; again: free)")},
+      {tr("… digits . - Backspace"), tr("type the exact distance, degrees or factor")},
+      {tr("… Enter / left click"), tr("confirm (one event)")},
+      {tr("… Esc / right click"), tr("cancel (the mesh as it was)")},
   };
   return list;
 }
@@ -157,7 +174,7 @@ std::vector<Overlay> Viewport::overlays() const {
   if (const auto& h = session_.hover(); h && !session_.busy()) {
     // Face (tinted in the shader), closest edge and closest vertex, always all three
     // (paper §4); the one the active operator would take is drawn larger.
-    const PickKind kind = session_.activeOperator() ? pickKindFor(session_.activeOperator()->declaration()) : PickKind::Face;
+    const PickKind kind = session_.selectionModel().pickKind();
     const bool vertexMatters = kind == PickKind::Vertex;
     Overlay hover{.color = QColor(255, 220, 0), .pointSize = vertexMatters ? 11.0f : 7.0f, .throughSurface = true};
     push(hover.segments, mesh.position(h->edge.first));
@@ -165,6 +182,7 @@ std::vector<Overlay> Viewport::overlays() const {
     push(hover.points, mesh.position(h->vertex));
     out.push_back(std::move(hover));
   }
+  if (tool_) tool_->addOverlays(out);
   return out;
 }
 
@@ -177,9 +195,12 @@ void Viewport::paintGL() {
   deviceCamera.setViewport(int(width() * dpr), int(height() * dpr));
   renderer_.sync(session_.scene().geometry());
   const auto& hover = session_.hover();
-  renderer_.render(deviceCamera, style_, hover && !session_.busy() ? int(hover->slot) : -1, overlays());
-  if (style_.colorBySj || rubberBand_ || clipAxis_ >= 0) {
+  renderer_.render(deviceCamera, style_, hover && !session_.busy() && !tool_ ? int(hover->slot) : -1, overlays());
+  const bool pivot = tool_ || (!session_.busy() && !session_.selection().vertices.empty());
+  if (style_.colorBySj || rubberBand_ || clipAxis_ >= 0 || pivot) {
     QPainter painter(this);
+    if (tool_) tool_->paint(painter);
+    else if (pivot) drawSelectionPivot(painter);
     if (clipAxis_ >= 0) drawClipPlane(painter);
     if (style_.colorBySj) drawLegend(painter);
     if (rubberBand_) {
@@ -191,6 +212,18 @@ void Viewport::paintGL() {
   if (finishFrames_) context()->functions()->glFinish();
   lastFrameMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++framesPainted_;
+}
+
+void Viewport::drawSelectionPivot(QPainter& painter) {
+  // Where grab, rotate and scale would turn about: the centroid of the selected vertices'
+  // (and of the selected edges', faces' and hexes') positions.
+  const Mesh& mesh = session_.document().mesh();
+  const auto vertices = selectionVertices(mesh, session_.selection());
+  if (vertices.empty()) return;
+  Camera c = camera_;
+  c.setViewport(width(), height());
+  const Vec3 p = c.project(centroidOf(mesh, vertices));
+  if (p.z() >= -1 && p.z() <= 1) drawPivotMarker(painter, QPointF(p.x(), p.y()));
 }
 
 void Viewport::drawLegend(QPainter& p) {
@@ -299,9 +332,76 @@ void Viewport::clickAt(QPointF pixel, bool toggle) {
     if (!toggle) session_.clearSelection();
     return;
   }
-  const PickKind kind = session_.activeOperator() ? pickKindFor(session_.activeOperator()->declaration()) : PickKind::Face;
+  const PickKind kind = session_.selectionModel().pickKind();
   if (toggle) session_.toggle(*hit, kind);
   else session_.select(*hit, kind);
+}
+
+void Viewport::faceLoopAt(QPointF pixel, bool add) {
+  const auto hit = pickAt(pixel);
+  if (!hit) return;
+  session_.selectionModel().selectFaceLoop(session_.document().mesh(), *hit, add, [this](FaceRef f) {
+    return session_.scene().surface().slotOf(f) != kNone;  // the shown quads: a clip's cut too
+  });
+}
+
+bool Viewport::startTool(std::unique_ptr<ToolMode> tool, QString* why) {
+  cancelTool();
+  if (!tool->begin()) {
+    if (why) *why = tool->status();
+    return false;
+  }
+  tool_ = std::move(tool);
+  connect(tool_.get(), &ToolMode::statusChanged, this, &Viewport::toolStatusChanged);
+  connect(tool_.get(), &ToolMode::finished, this, &Viewport::endTool, Qt::QueuedConnection);
+  rubberBand_.reset();
+  pressButton_ = Qt::NoButton;
+  setFocus(Qt::OtherFocusReason);  // its keys come here
+  emit toolStatusChanged(tool_->status());
+  update();
+  return true;
+}
+
+void Viewport::cancelTool() {
+  if (!tool_) return;
+  tool_->cancel();
+  endTool();
+}
+
+void Viewport::endTool() {
+  // Queued after finished(): the tool may still be on the stack when it says so.
+  if (!tool_ || tool_->active()) return;
+  disconnect(tool_.get(), nullptr, this, nullptr);
+  tool_.release()->deleteLater();
+  emit toolStatusChanged(QString());
+  repick();
+  update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* e) {
+  if (tool_ && tool_->active() && tool_->key(*e)) {
+    update();
+    return;
+  }
+  QOpenGLWidget::keyPressEvent(e);
+}
+
+bool Viewport::event(QEvent* e) {
+  // While a tool runs its keys are its own: X, Esc, digits, Enter must not trigger the
+  // window's shortcuts (Esc clears the selection, digits and letters run operators).
+  if (e->type() == QEvent::ShortcutOverride && tool_ && tool_->active() &&
+      tool_->wantsKey(static_cast<const QKeyEvent&>(*e))) {
+    e->accept();
+    return true;
+  }
+  return QOpenGLWidget::event(e);
+}
+
+void Viewport::focusOutEvent(QFocusEvent* e) {
+  // Another widget or window took the keyboard: its Esc would never reach the tool.
+  // A popup (a tooltip, a menu opened by the window manager) does not end it.
+  if (tool_ && e->reason() != Qt::PopupFocusReason) cancelTool();
+  QOpenGLWidget::focusOutEvent(e);
 }
 
 std::vector<VertexId> Viewport::verticesInRectangle(const QRect& rect, bool through) const {
@@ -362,6 +462,7 @@ bool nearHandle(const std::optional<QPointF>& handle, QPointF pos) {
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
   cursor_ = e->position();
+  if (tool_ && tool_->active() && tool_->mousePress(*e)) return;
   pressPos_ = lastPos_ = e->position().toPoint();
   pressButton_ = e->button();
   pressModifiers_ = e->modifiers();
@@ -377,6 +478,10 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   const QPoint pos = e->position().toPoint();
   cursor_ = e->position();
+  if (tool_ && tool_->active() && tool_->mouseMove(*e)) {
+    update();
+    return;
+  }
   if (e->buttons() == Qt::NoButton) {
     hoverAt(e->position());
     if (nearHandle(clipHandlePosition(), e->position())) setCursor(Qt::SizeAllCursor);
@@ -412,6 +517,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void Viewport::mouseReleaseEvent(QMouseEvent* e) {
+  if (tool_ && tool_->active() && tool_->mouseRelease(*e)) return;
   if (e->button() != pressButton_) return;
   if (rubberBand_) {
     const RectangleMode mode = (pressModifiers_ & Qt::ControlModifier) ? RectangleMode::Add
@@ -419,8 +525,10 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
                                                                      : RectangleMode::Replace;
     rectangleSelect(*rubberBand_, mode);
     rubberBand_.reset();
+  } else if (!dragged_ && pressButton_ == Qt::LeftButton && !clipDrag_ && (pressModifiers_ & Qt::AltModifier)) {
+    faceLoopAt(e->position(), pressModifiers_ & (Qt::ControlModifier | Qt::ShiftModifier));
   } else if (!dragged_ && pressButton_ == Qt::LeftButton && !clipDrag_) {
-    clickAt(e->position(), pressModifiers_ & Qt::ControlModifier);
+    clickAt(e->position(), pressModifiers_ & (Qt::ControlModifier | Qt::ShiftModifier));
   }
   pressButton_ = Qt::NoButton;
   clipDrag_ = false;
@@ -430,6 +538,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {
+  if (tool_ && tool_->active() && tool_->wheel(*e)) return;
   const double steps = e->angleDelta().y() / 120.0;
   camera_.setViewport(width(), height());
   camera_.zoomAt(e->position().x(), e->position().y(), std::pow(0.85, steps));

@@ -33,8 +33,12 @@ class Viewport;
 
 // Operator id -> the key the window binds to it: each operator's declared shortcut
 // (OperatorDeclaration::shortcut), the first by id when two claim one key; `conflicts`
-// gets a line per key left unbound for an operator.
+// gets a line per key left unbound for an operator. The window's own modal-tool and pick
+// keys (reservedKeys()) are never given to an operator: they are the window's, as in
+// Blender (a plugin asking for G is reported, not bound).
 std::map<std::string, QString> operatorShortcuts(const kernel::Registry& registry, std::vector<std::string>* conflicts = nullptr);
+// Key -> what the window binds it to (G grab, R rotate, S scale, 0…4 pick kinds).
+const std::map<QString, QString>& reservedKeys();
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -53,6 +57,8 @@ class MainWindow : public QMainWindow {
   // Runs an operator as its shortcut does: it becomes the active one, and runs with the
   // panel's values when the panel shows it.
   void runOperator(const std::string& id);
+  // G / R / S: the modal transform tool on the selection or what is hovered.
+  void startTransform(int kind);  // TransformKind
   void setDarkTheme(bool dark);
   void openFile(const QString& path);  // .hexf opens, a mesh file imports
   QString statusText() const;          // the counts in the status bar

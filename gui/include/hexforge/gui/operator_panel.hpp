@@ -5,6 +5,13 @@
 // operator needs, and Apply. A plugin's operator gets its controls with no GUI code.
 // Values the user set are kept per operator for the session: switching to another panel
 // and back (or running the operator by its key) uses them, not the defaults again.
+//
+// Live preview ("Preview while editing", on by default): every change of a field shows
+// the operator's result on the *selected* elements (not the hovered one, which changes
+// as the mouse goes to the panel) through OperatorRunner::schedulePreview; Apply then
+// confirms that preview as the one event. Work the worker would get (the async
+// threshold) is not previewed: Apply runs it. Changing the selection or the operator,
+// unchecking the box, or any other edit cancels the preview (bit for bit).
 
 #include <map>
 #include <string>
@@ -13,6 +20,7 @@
 
 #include "hexforge/kernel/operator.hpp"
 
+class QCheckBox;
 class QFormLayout;
 class QLabel;
 class QPushButton;
@@ -37,12 +45,18 @@ class OperatorPanel : public QWidget {
   // The widget of one parameter (its objectName is "param:<name>"), for tests.
   QWidget* parameterWidget(const std::string& name) const;
   QPushButton* applyButton() const { return apply_; }
+  QCheckBox* previewBox() const { return previewBox_; }
+  // Whether the open preview is this panel's.
+  bool previewing() const;
 
  private:
   void rebuild();
   void applyClicked();
   void refreshNeeds();
   void remember();  // the widgets' values, as those of the shown operator
+  void fieldChanged();
+  void cancelOwnPreview();
+  void refreshPreviewNote();
 
   std::map<std::string, kernel::Parameters> remembered_;  // by operator id
   Session& session_;
@@ -53,6 +67,8 @@ class OperatorPanel : public QWidget {
   QWidget* form_;
   QFormLayout* formLayout_;
   QPushButton* apply_;
+  QCheckBox* previewBox_;
+  QLabel* previewNote_;
 };
 
 }  // namespace hexforge::gui

@@ -1,8 +1,10 @@
 #pragma once
 // The GUI's model: the operators (plugin host + registry), the document and its project
-// file, the Scene shown in the viewport, the selection and what is hovered. The window,
-// its docks and the viewport talk to the kernel only through this object, which in
-// turn uses only the document API and its change notifications (DESIGN.md, gui/).
+// file, the Scene shown in the viewport, and the wiring of its two parts with their own
+// files: the SelectionModel (selection, hover, the active operator and what clicks pick)
+// and the OperatorRunner (apply, previews, the worker decision). The window, its docks
+// and the viewport talk to the kernel only through these objects, which in turn use only
+// the document API and its change notifications (DESIGN.md, gui/).
 //
 // Big work runs on a worker thread, decided by the work itself (see apply(), moveHead(),
 // the project functions): while it runs the document belongs to it, so busy() is true
@@ -26,7 +28,9 @@
 #include <QString>
 
 #include "hexforge/gui/background_reader.hpp"
+#include "hexforge/gui/operator_runner.hpp"
 #include "hexforge/gui/scene.hpp"
+#include "hexforge/gui/selection_model.hpp"
 #include "hexforge/kernel/growth_limit.hpp"
 #include "hexforge/kernel/statistics.hpp"
 #include "hexforge/kernel/document.hpp"
@@ -37,10 +41,6 @@
 class QTimer;
 
 namespace hexforge::gui {
-
-// What a click on the hovered element selects, from the operator's accepted kinds.
-enum class PickKind { Face, Hex, Edge, Vertex };
-PickKind pickKindFor(const kernel::OperatorDeclaration& declaration);
 
 class Session : public QObject, public kernel::DocumentObserver {
   Q_OBJECT
@@ -84,33 +84,31 @@ class Session : public QObject, public kernel::DocumentObserver {
   // The journal of the root→head path (docs/journal.md), with the project's bookmarks.
   void exportJournal(const std::filesystem::path& path) const;
 
-  // ---- selection and hover ----
-  const kernel::Selection& selection() const { return selection_; }
-  void setSelection(kernel::Selection selection);
+  // ---- selection and hover (the SelectionModel; these forward to it) ----
+  SelectionModel& selectionModel() { return *selection_; }
+  const SelectionModel& selectionModel() const { return *selection_; }
+  const kernel::Selection& selection() const { return selection_->selection(); }
+  void setSelection(kernel::Selection selection) { selection_->setSelection(std::move(selection)); }
   void clearSelection() { setSelection({}); }
-  // Adds or (when present) removes one element; `kind` says which part of the hit.
-  void toggle(const spatial::SurfaceHit& hit, PickKind kind);
-  void select(const spatial::SurfaceHit& hit, PickKind kind);  // replaces the selection
-  const std::optional<spatial::SurfaceHit>& hover() const { return hover_; }
-  void setHover(std::optional<spatial::SurfaceHit> hit);
+  void toggle(const spatial::SurfaceHit& hit, PickKind kind) { selection_->toggle(hit, kind); }
+  void select(const spatial::SurfaceHit& hit, PickKind kind) { selection_->select(hit, kind); }
+  const std::optional<spatial::SurfaceHit>& hover() const { return selection_->hover(); }
+  void setHover(std::optional<spatial::SurfaceHit> hit) { selection_->setHover(std::move(hit)); }
+  const kernel::Operator* activeOperator() const { return selection_->activeOperator(); }
+  void setActiveOperator(const kernel::Operator* op) { selection_->setActiveOperator(op); }
 
-  // The operator whose panel is shown; decides what clicks select.
-  const kernel::Operator* activeOperator() const { return active_; }
-  void setActiveOperator(const kernel::Operator* op);
-
-  // ---- editing ----
-  // Runs `op`. The selection is the current one (only the kinds the operator accepts)
-  // or, when that is empty, the hovered element as the operator wants it (context
-  // picking). Returns false with `error` set when the operator refused (nothing
-  // changed). Runs on a worker thread with a progress dialog when the work is big: the
-  // operator's estimate (new hexes + new vertices) reaches asyncThreshold(); when the
-  // operator cannot estimate, when the mesh has that many live hexes. Then returns true
-  // at once and busyChanged(false) follows. Asked while a background reader runs, the
-  // run is deferred until it ends (returns true).
-  bool apply(const kernel::Operator& op, const kernel::Parameters& parameters, std::string* error = nullptr);
+  // ---- editing (the OperatorRunner; these forward to it) ----
+  OperatorRunner& runner() { return *runner_; }
+  // Runs `op` (OperatorRunner::apply: the selection or the hovered element; on the worker
+  // when the work is big; deferred while the background reader runs).
+  bool apply(const kernel::Operator& op, const kernel::Parameters& parameters, std::string* error = nullptr) {
+    return runner_->apply(op, parameters, error);
+  }
   bool applyById(const std::string& id, std::string* error = nullptr);
   // `withHover` false: only what is selected (the panel tells the two apart).
-  kernel::Selection selectionFor(const kernel::OperatorDeclaration& declaration, bool withHover = true) const;
+  kernel::Selection selectionFor(const kernel::OperatorDeclaration& declaration, bool withHover = true) const {
+    return selection_->selectionFor(declaration, withHover);
+  }
   bool busy() const { return workerRunning_.load(); }
   // What the worker is doing ("Undoing 1 event …"), and whether it can be cancelled.
   const QString& workerTitle() const { return workerTitle_; }
@@ -118,12 +116,14 @@ class Session : public QObject, public kernel::DocumentObserver {
   void cancel();  // asks a running worker to stop (its change is rolled back)
   // Elements of work (estimated new hexes + vertices; delta elements of a head move) from
   // which the work goes to the worker.
-  void setAsyncThreshold(std::size_t elements) { asyncThreshold_ = elements; }
+  void setAsyncThreshold(std::size_t elements) { runner_->setAsyncThreshold(elements); }
   // Above this growth (the operator's estimate) apply() asks `question` first — the
   // window shows a dialog — and runs only on yes; without a question it refuses.
-  void setGrowthLimit(kernel::GrowthLimit limit) { growthLimit_ = limit; }
-  void setGrowthQuestion(std::function<bool(const std::string& what)> question) { growthQuestion_ = std::move(question); }
-  std::size_t asyncThreshold() const { return asyncThreshold_; }
+  void setGrowthLimit(kernel::GrowthLimit limit) { runner_->setGrowthLimit(limit); }
+  void setGrowthQuestion(std::function<bool(const std::string& what)> question) {
+    runner_->setGrowthQuestion(std::move(question));
+  }
+  std::size_t asyncThreshold() const { return runner_->asyncThreshold(); }
   // File size (open, import, Save As) from which those run on the worker.
   void setFileWorkThreshold(std::uintmax_t bytes) { fileThreshold_ = bytes; }
   void waitForWorker();  // for tests and shutdown
@@ -151,6 +151,8 @@ class Session : public QObject, public kernel::DocumentObserver {
   bool statisticsCurrent() const { return statistics_ && statisticsKey_ == stateKey(); }
   bool computingStatistics() const { return computingStatistics_; }
 
+  // Undo, redo and checkout first cancel an open preview (the document refuses them while
+  // one is open; the user asked for another state).
   bool canUndo() const { return !busy() && document_->canUndo(); }
   bool canRedo() const { return !busy() && document_->canRedo(); }
   void undo();
@@ -173,6 +175,7 @@ class Session : public QObject, public kernel::DocumentObserver {
   void checkpointWritten(kernel::EventId event);  // by the idle-time checkpoint
 
  private:
+  friend class OperatorRunner;  // runs operators on this document and its worker
   // What a worker job hands back to the GUI thread: the message, and what to do there.
   struct WorkerResult {
     std::string label;
@@ -186,8 +189,6 @@ class Session : public QObject, public kernel::DocumentObserver {
   void closeProject();
   void catchUp(bool sceneRebuilt = false);
   void pollWorker();
-  bool applyWith(const kernel::Operator& op, const kernel::Parameters& parameters, const kernel::Selection& selection,
-                 std::string* error);
   // Runs `job` on the worker thread with `title` in the progress dialog.
   void startWorker(QString title, std::function<WorkerResult()> job);
   void moveHead(std::function<void()> move, kernel::EventId target, const QString& title, const char* done);
@@ -219,9 +220,8 @@ class Session : public QObject, public kernel::DocumentObserver {
   bool unnamed_ = true;
   bool fromCube_ = false;  // the document started as New's unit cube (not an import)
   std::unique_ptr<Scene> scene_;
-  kernel::Selection selection_;
-  std::optional<spatial::SurfaceHit> hover_;
-  const kernel::Operator* active_ = nullptr;
+  SelectionModel* selection_ = nullptr;  // children of this object
+  OperatorRunner* runner_ = nullptr;
 
   // Changes not yet shown: (event, forward) in order. Event ids stay valid whatever
   // the history does later, unlike pointers into it.
@@ -236,10 +236,6 @@ class Session : public QObject, public kernel::DocumentObserver {
   std::unique_ptr<Scene> rebuiltScene_;
   StageTimes stages_;  // made by the worker for a change touching much of the mesh
   QTimer* poll_ = nullptr;
-  std::size_t asyncThreshold_ = 20000;
-  // Lower than the CLI's (10M, half the free memory): a window keeps a copy on screen.
-  kernel::GrowthLimit growthLimit_{.maxNewHexes = 2'000'000, .maxShareOfFreeMemory = 0.25};
-  std::function<bool(const std::string&)> growthQuestion_;
   std::uintmax_t fileThreshold_ = 4u << 20;
 
   BackgroundReader* reader_ = nullptr;

@@ -5,12 +5,15 @@
 // clipping plane that reveals interior hexes.
 //
 // Mouse: left drag orbit, right or middle drag pan, wheel zoom to cursor, click select
-// (Ctrl+click add/remove), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract);
+// (Ctrl+click or Shift+click add/remove), Alt+click the face loop across the hovered edge
+// (Ctrl+Alt / Shift+Alt add it), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract);
 // the clipping plane moves by dragging its handle (drawn beyond the plane's top corner: no
 // modifier, so no window manager can take the gesture) or by Alt+drag up/down.
-// gestures() is the list the Shortcuts dialog shows.
+// gestures() is the list the Shortcuts dialog shows. A modal tool (ToolMode: grab,
+// rotate, scale) gets every event first while it is active.
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -22,6 +25,7 @@
 #include "hexforge/gui/camera.hpp"
 #include "hexforge/gui/mesh_renderer.hpp"
 #include "hexforge/gui/session.hpp"
+#include "hexforge/gui/tool_mode.hpp"
 
 class QPainter;
 
@@ -53,6 +57,15 @@ class Viewport : public QOpenGLWidget {
   void repick();
   const std::optional<QPointF>& cursor() const { return cursor_; }
   void clickAt(QPointF pixel, bool toggle);
+  // Alt+click: the face loop across the hit's edge (on the shown surface) and its vertices.
+  void faceLoopAt(QPointF pixel, bool add);
+
+  // ---- modal tools ----
+  // Makes `tool` the active one (cancelling a running one first) and takes the keyboard
+  // focus; false when the tool refused to begin (`why` gets its status(): the reason).
+  bool startTool(std::unique_ptr<ToolMode> tool, QString* why = nullptr);
+  ToolMode* tool() const { return tool_.get(); }
+  void cancelTool();
 
   // Vertices whose projection lies in `rect`: visible ones only, or all ("through").
   std::vector<kernel::VertexId> verticesInRectangle(const QRect& rect, bool through) const;
@@ -81,6 +94,7 @@ class Viewport : public QOpenGLWidget {
 
  signals:
   void hintChanged(const QString& hint);
+  void toolStatusChanged(const QString& status);  // "" once no tool is active
   void clipMoved(double fraction);  // by dragging in the viewport
 
  protected:
@@ -92,10 +106,15 @@ class Viewport : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void leaveEvent(QEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void focusOutEvent(QFocusEvent* e) override;
+  bool event(QEvent* e) override;
 
  private:
   std::vector<Overlay> overlays() const;
   void drawLegend(QPainter& painter);
+  void drawSelectionPivot(QPainter& painter);
+  void endTool();
   void drawClipPlane(QPainter& painter);
   // The plane's outline (the bounds' cross-section) and the screen vector of a sweep
   // from the bounds' low to high end along the axis, for the handle.
@@ -129,6 +148,7 @@ class Viewport : public QOpenGLWidget {
   double lastFrameMs_ = 0;
   std::chrono::steady_clock::time_point lastFrameStart_;  // last position of the mouse over the viewport
   std::optional<QRect> rubberBand_;
+  std::unique_ptr<ToolMode> tool_;
 };
 
 }  // namespace hexforge::gui
