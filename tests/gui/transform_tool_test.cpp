@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QTest>
@@ -40,11 +41,16 @@ class TransformToolTest : public WindowFixture {
       else key(Qt::Key_0 + (*c - '0'));
     }
   }
-  // Mouse motion while a tool runs, then one frame for the coalesced preview.
+  // Until the coalesced preview (one per frame) has run: a software-rendered frame can
+  // take longer than the frame timer.
+  void waitForPreview() {
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !session->runner().previewPending(); }, 5000));
+  }
+  // Mouse motion while a tool runs, then the preview it asked for.
   void dragTo(QPoint p) {
     QTest::mouseMove(viewport(), p);
     QCoreApplication::processEvents();
-    QTest::qWait(40);
+    waitForPreview();
   }
   // The top face of the unit cube (f1: vertices 4 5 6 7, z = 1).
   void selectTopFace() { session->setSelection(Selection{.faces = {FaceRef{0, 1}}}); }
@@ -175,10 +181,10 @@ TEST_F(TransformToolTest, ARefusedValueKeepsTheLastValidPreviewAndCannotBeConfir
   ASSERT_NE(tool(), nullptr);
   key(Qt::Key_Z);
   type("2");
-  QTest::qWait(40);
+  waitForPreview();
   EXPECT_EQ(mesh().position(top[0]).z(), 3.0);
   type("-");  // -2: the top below the bottom, every hex corner inverted
-  QTest::qWait(40);
+  waitForPreview();
   EXPECT_FALSE(session->runner().previewError().empty());
   EXPECT_TRUE(session->runner().previewing());
   EXPECT_EQ(mesh().position(top[0]).z(), 3.0) << "the last valid preview must stay on screen";
@@ -253,8 +259,9 @@ TEST_F(TransformToolTest, PanelPreviewsWhileItsFieldsChangeAndApplyConfirmsIt) {
   const std::vector<Vec3> before = mesh().positions();
   const std::size_t n = events();
   panel->parameterWidget("by")->findChild<QDoubleSpinBox*>("z")->setValue(0.25);
-  QTest::qWait(40);
-  EXPECT_TRUE(panel->previewing());
+  waitForPreview();
+  EXPECT_TRUE(panel->previewing()) << panel->findChild<QLabel*>("preview-note")->text().toStdString() << " / "
+                                  << session->runner().previewError();
   EXPECT_EQ(mesh().position(mesh().vertices(0)[0]).z(), 0.25);
   EXPECT_EQ(events(), n);
   // Another selection: the preview was of the old one, and goes.
@@ -263,7 +270,7 @@ TEST_F(TransformToolTest, PanelPreviewsWhileItsFieldsChangeAndApplyConfirmsIt) {
   EXPECT_EQ(mesh().positions(), before);
   session->setSelection(Selection{.hexes = {0}});
   panel->parameterWidget("by")->findChild<QDoubleSpinBox*>("z")->setValue(0.5);
-  QTest::qWait(40);
+  waitForPreview();
   QTest::mouseClick(panel->applyButton(), Qt::LeftButton);
   ASSERT_EQ(events(), n + 1);
   EXPECT_EQ(std::get<Vec3>(session->document().history().event(session->document().head()).parameters.at("by")),
