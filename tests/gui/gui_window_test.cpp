@@ -719,16 +719,19 @@ TEST(OperatorShortcuts, ComeFromTheDeclarationsAndAClashIsReported) {
   registry.beginPlugin("test", "1");
   registry.addOperator(std::make_unique<KeyedOperator>("acme.b", "Ctrl+K"));
   registry.addOperator(std::make_unique<KeyedOperator>("acme.a", "ctrl+k"));
-  registry.addOperator(std::make_unique<KeyedOperator>("acme.c", "G"));
+  registry.addOperator(std::make_unique<KeyedOperator>("acme.c", "K"));
   registry.addOperator(std::make_unique<KeyedOperator>("acme.d", ""));
+  // G is the window's grab tool (reservedKeys): never an operator's.
+  registry.addOperator(std::make_unique<KeyedOperator>("acme.e", "G"));
   registry.commitPlugin();
   std::vector<std::string> clashes;
   const auto keys = operatorShortcuts(registry, &clashes);
   EXPECT_EQ(keys.size(), 2u);
   EXPECT_EQ(keys.at("acme.a"), "Ctrl+K");
-  EXPECT_EQ(keys.at("acme.c"), "G");
-  ASSERT_EQ(clashes.size(), 1u);
+  EXPECT_EQ(keys.at("acme.c"), "K");
+  ASSERT_EQ(clashes.size(), 2u);
   EXPECT_NE(clashes[0].find("acme.b: Ctrl+K is already acme.a's"), std::string::npos) << clashes[0];
+  EXPECT_NE(clashes[1].find("acme.e: G is the window's key for the grab tool"), std::string::npos) << clashes[1];
 }
 
 TEST_F(GuiTest, CoreOperatorsAreBoundToTheKeysTheirDeclarationsAskFor) {
