@@ -64,7 +64,9 @@ hexforge_operator_library(hexforge_ops_geometry
   geometry/transform.cpp
   geometry/vertex_moves.cpp
 )
-target_link_libraries(hexforge_ops_geometry PUBLIC hexforge_ops_common)
+# core.smooth runs its passes with oneTBB (deterministic: the same bits for any thread count).
+hexforge_require_tbb()
+target_link_libraries(hexforge_ops_geometry PUBLIC hexforge_ops_common PRIVATE TBB::tbb)
 hexforge_add_plugin(geometry geometry/plugin.cpp)
 target_link_libraries(hexforge_plugin_geometry PRIVATE hexforge_ops_geometry)
 

@@ -34,6 +34,11 @@ void Transaction::reserve(std::size_t vertices, std::size_t hexes) {
   reserveGrowing(produced_, produced_.size() + hexes);
 }
 
+void Transaction::reserveMoves(std::size_t moves) {
+  requireOpen();
+  reserveGrowing(delta_.moves, delta_.moves.size() + moves);
+}
+
 VertexId Transaction::addVertex(Vec3 p) {
   requireOpen();
   if (!p.allFinite()) throw InvariantViolation("new vertex has a non-finite coordinate");

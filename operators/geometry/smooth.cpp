@@ -1,11 +1,17 @@
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <span>
 #include <vector>
 
-#include "common/sorted_unique.hpp"
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include "common/labels.hpp"
 #include "geometry/geometry_operators.hpp"
 #include "geometry/selected_vertices.hpp"
@@ -31,14 +37,85 @@ std::vector<VertexId> allLiveVertices(const Mesh& mesh) {
   return out;
 }
 
-// The scaled Jacobian of h with v at `at` instead of where it is.
-double jacobianWith(const Mesh& mesh, HexId h, VertexId v, const Vec3& at) {
-  std::array<Vec3, 8> corners = mesh.cornerPositions(h);
+// The corners of h at the positions `pos` (the smoothing's copy).
+std::array<Vec3, 8> cornersOf(const Mesh& mesh, const std::vector<Vec3>& pos, HexId h) {
   const auto& ids = mesh.vertices(h);
-  for (int c = 0; c < 8; ++c)
-    if (ids[c] == v) corners[c] = at;
-  return scaledJacobian(corners);
+  std::array<Vec3, 8> corners;
+  for (int c = 0; c < 8; ++c) corners[c] = pos[ids[c]];
+  return corners;
 }
+
+// The least of `values` at `ids` (NaN ignored, as a sequential std::min from +inf does);
+// a minimum is exact, so the parallel reduction gives the same bits for any split.
+double minOver(const std::vector<HexId>& ids, const std::vector<double>& values) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, ids.size(), 4096), std::numeric_limits<double>::infinity(),
+      [&](const tbb::blocked_range<std::size_t>& r, double m) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) m = std::min(m, values[ids[i]]);
+        return m;
+      },
+      [](double a, double b) { return std::min(a, b); });
+}
+
+// A greedy colouring of the moving vertices in ascending order, two vertices of one
+// colour never sharing a hex: each gets the least colour none of the vertices already
+// coloured in its hexes has. Kept as a bit mask of colours per hex (a vertex past 64
+// colours, which takes a vertex shared by very many hexes, looks at its hexes' vertices).
+struct Colouring {
+  std::vector<std::uint32_t> start;  // colour c is order[start[c], start[c + 1])
+  std::vector<std::uint32_t> order;  // indices into the moving vertices, ascending within a colour
+};
+
+Colouring colourBySharedHexes(const Mesh& mesh, std::span<const VertexId> vertices) {
+  constexpr std::uint32_t kUncoloured = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint64_t> used(mesh.hexCount(), 0);
+  std::vector<std::uint32_t> colour(vertices.size());
+  std::vector<std::uint32_t> colourOfVertex;  // only past 64 colours
+  std::uint32_t colours = 0;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const VertexId v = vertices[i];
+    std::uint64_t taken = 0;
+    mesh.forEachCorner(v, [&](HexId h, int) { taken |= used[h]; });
+    std::uint32_t c;
+    if (~taken != 0) {
+      c = std::uint32_t(std::countr_zero(~taken));
+    } else {
+      if (colourOfVertex.empty()) {
+        colourOfVertex.assign(mesh.vertexCount(), kUncoloured);
+        for (std::size_t j = 0; j < i; ++j) colourOfVertex[vertices[j]] = colour[j];
+      }
+      std::vector<std::uint32_t> near;
+      mesh.forEachCorner(v, [&](HexId h, int) {
+        for (VertexId w : mesh.vertices(h))
+          if (colourOfVertex[w] != kUncoloured) near.push_back(colourOfVertex[w]);
+      });
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      c = 0;
+      while (c < near.size() && near[c] == c) ++c;
+    }
+    colour[i] = c;
+    if (!colourOfVertex.empty()) colourOfVertex[v] = c;
+    if (c < 64) mesh.forEachCorner(v, [&](HexId h, int) { used[h] |= std::uint64_t(1) << c; });
+    colours = std::max(colours, c + 1);
+  }
+  Colouring out;
+  out.start.assign(colours + 1, 0);
+  for (std::uint32_t c : colour) ++out.start[c + 1];
+  for (std::uint32_t c = 0; c < colours; ++c) out.start[c + 1] += out.start[c];
+  out.order.resize(vertices.size());
+  std::vector<std::uint32_t> next(out.start.begin(), out.start.end() - 1);
+  for (std::size_t i = 0; i < vertices.size(); ++i) out.order[next[colour[i]]++] = std::uint32_t(i);
+  return out;
+}
+
+// Buffers of one vertex's line search (reused over a range of vertices): its hexes, its
+// corner in each, the quality each must keep and the trial step's values.
+struct LineSearch {
+  std::vector<HexId> hexes;
+  std::vector<int> corners;
+  std::vector<double> bound, trial;
+};
 
 }  // namespace
 
@@ -100,79 +177,108 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
   const std::string part = std::get<std::string>(p.at("part"));
   const std::vector<VertexId> candidates =
       input.selection.empty() ? allLiveVertices(mesh) : selectedVertices(mesh, input.selection);
-  std::vector<SmoothingVertex> roles =
+  const SmoothingRoles roles =
       smoothingRoles(mesh, candidates, {.sharpAngleDegrees = std::get<double>(p.at("sharp-angle")),
                                         .surface = part != "interior",
                                         .interior = part != "surface"});
-  std::erase_if(roles, [](const SmoothingVertex& s) { return s.role == SmoothingRole::Fixed; });
   if (roles.empty())
     throw KernelError(std::string(kId) + ": none of the " + count(candidates.size(), "vertex", "vertices") +
                       " may move (corners of sharp edges, vertices of non-conforming interfaces" +
                       (part == "all" ? std::string() : ", or not " + part + " vertices") +
                       "); select others, or lower sharp-angle");
+  input.progress.checkpoint();
 
-  // The hexes around each moving vertex, once: the quality it must not lose is theirs.
-  std::vector<std::vector<HexId>> around(roles.size());
-  std::vector<HexId> touched;
-  for (std::size_t i = 0; i < roles.size(); ++i) {
-    mesh.forEachCorner(roles[i].vertex, [&](HexId h, int) { around[i].push_back(h); });
-    touched.insert(touched.end(), around[i].begin(), around[i].end());
-  }
-  touched = sortedUnique(std::move(touched));
-  auto minJacobian = [&] {
-    double m = std::numeric_limits<double>::infinity();
-    for (HexId h : touched) m = std::min(m, scaledJacobian(mesh, h));
-    return m;
-  };
+  // The passes work on a copy of the positions; the transaction gets each moved vertex's
+  // final position once, in ascending order, at the end.
+  std::vector<Vec3> pos = mesh.positions();
+  // Each hex's scaled Jacobian, computed once and then taken from the accepted trials:
+  // the same bits as recomputing it from the mesh as it then is.
+  const std::vector<HexId> touched = mesh.hexesAroundVertices(roles.vertices);
+  std::vector<double> sj(mesh.hexCount(), 0.0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t t = r.begin(); t != r.end(); ++t)
+                        sj[touched[t]] = scaledJacobian(cornersOf(mesh, pos, touched[t]));
+                    });
+  auto minJacobian = [&] { return minOver(touched, sj); };
   const double before = minJacobian();
 
+  const Colouring colours = colourBySharedHexes(mesh, roles.vertices);
   std::vector<std::uint8_t> everMoved(roles.size(), 0);
-  std::vector<double> bound;
+  auto visit = [&](std::size_t i, LineSearch& ls) {
+    const VertexId v = roles.vertices[i];
+    const SmoothingRole role = roles.roles[i];
+    const Vec3& direction = roles.directions[i];
+    const Vec3 at = pos[v];
+    Vec3 mean = Vec3::Zero();
+    const auto neighbours = roles.neighbours(i);
+    for (VertexId n : neighbours) mean += pos[n];
+    mean /= double(neighbours.size());
+    Vec3 step = weight * (mean - at);
+    if (role == SmoothingRole::Surface) step -= direction * direction.dot(step);
+    if (role == SmoothingRole::Crease) step = direction * direction.dot(step);
+    if (!(step.norm() > 1e-12 * (mean - at).norm()) || !(step.norm() > 0)) return false;
+    // What each hex around must keep: the floor, or what it has if it is already lower.
+    ls.hexes.clear();
+    ls.corners.clear();
+    ls.bound.clear();
+    mesh.forEachCorner(v, [&](HexId h, int c) {
+      ls.hexes.push_back(h);
+      ls.corners.push_back(c);
+      ls.bound.push_back(std::min(floor, sj[h]));
+    });
+    ls.trial.resize(ls.hexes.size());
+    for (int k = 0; k < kHalvings; ++k, step *= 0.5) {
+      const Vec3 to = at + step;
+      bool ok = true;
+      for (std::size_t j = 0; j < ls.hexes.size(); ++j) {
+        std::array<Vec3, 8> corners = cornersOf(mesh, pos, ls.hexes[j]);
+        corners[ls.corners[j]] = to;
+        const double next = scaledJacobian(corners);
+        // Never inverted (the kernel refuses that at commit), never below the bound.
+        if (!(next > 0 && next >= ls.bound[j])) {
+          ok = false;
+          break;
+        }
+        ls.trial[j] = next;
+      }
+      if (!ok) continue;
+      pos[v] = to;
+      for (std::size_t j = 0; j < ls.hexes.size(); ++j) sj[ls.hexes[j]] = ls.trial[j];
+      everMoved[i] = 1;
+      return true;
+    }
+    return false;
+  };
+
   int passes = 0;
   for (int it = 0; it < iterations; ++it, ++passes) {
     input.progress.checkpoint();
     input.progress.report(double(it) / iterations, "smoothing");
-    bool movedAny = false;
-    // Gauss–Seidel in ascending vertex order: each step sees the moves before it, and the
-    // quality test is exact for the mesh as it then is.
-    for (std::size_t i = 0; i < roles.size(); ++i) {
-      const SmoothingVertex& s = roles[i];
-      const Vec3 at = mesh.position(s.vertex);
-      Vec3 mean = Vec3::Zero();
-      for (VertexId n : s.neighbours) mean += mesh.position(n);
-      mean /= double(s.neighbours.size());
-      Vec3 step = weight * (mean - at);
-      if (s.role == SmoothingRole::Surface) step -= s.direction * s.direction.dot(step);
-      if (s.role == SmoothingRole::Crease) step = s.direction * s.direction.dot(step);
-      if (!(step.norm() > 1e-12 * (mean - at).norm()) || !(step.norm() > 0)) continue;
-      // What each hex around must keep: the floor, or what it has if it is already lower.
-      // Computed once per vertex, not once per halving.
-      bound.clear();
-      for (HexId h : around[i]) bound.push_back(std::min(floor, scaledJacobian(mesh, h)));
-      for (int k = 0; k < kHalvings; ++k, step *= 0.5) {
-        const Vec3 to = at + step;
-        bool ok = true;
-        for (std::size_t j = 0; j < around[i].size(); ++j) {
-          const double next = jacobianWith(mesh, around[i][j], s.vertex, to);
-          // Never inverted (the kernel refuses that at commit), never below the bound.
-          if (!(next > 0 && next >= bound[j])) {
-            ok = false;
-            break;
-          }
-        }
-        if (!ok) continue;
-        tx.moveVertex(s.vertex, to);
-        everMoved[i] = 1;
-        movedAny = true;
-        break;
-      }
+    std::atomic<bool> movedAny{false};
+    // Gauss–Seidel by colour: the vertices of one colour share no hex, so each one's step
+    // and line search read only positions that no other vertex of its colour changes —
+    // exact for the mesh as it then is, and the same whatever the order (or the threads)
+    // they run in. The colours go in ascending order.
+    for (std::size_t c = 0; c + 1 < colours.start.size(); ++c) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(colours.start[c], colours.start[c + 1], 256),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          LineSearch ls;
+                          bool any = false;
+                          for (std::size_t k = r.begin(); k != r.end(); ++k) any |= visit(colours.order[k], ls);
+                          if (any) movedAny.store(true, std::memory_order_relaxed);
+                        });
     }
-    if (!movedAny) break;  // converged, or every step would cost quality
+    if (!movedAny.load()) break;  // converged, or every step would cost quality
   }
   const std::size_t moved = std::size_t(std::count(everMoved.begin(), everMoved.end(), 1));
   if (moved == 0)
     throw KernelError(std::string(kId) + ": no vertex could move without a hex dropping below min-quality " +
                       number(floor, "%.3f") + " (or the vertices are already smooth); lower min-quality or select others");
+  input.progress.checkpoint();
+  tx.reserveMoves(moved);
+  for (std::size_t i = 0; i < roles.size(); ++i)
+    if (everMoved[i]) tx.moveVertex(roles.vertices[i], pos[roles.vertices[i]]);
   return {"Smooth " + count(moved, "vertex", "vertices") + ", " + count(std::size_t(passes), "pass", "passes") +
           " (min scaled Jacobian " + number(before, "%.3f") + " → " + number(minJacobian(), "%.3f") + ")"};
 }

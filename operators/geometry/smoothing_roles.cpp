@@ -1,6 +1,5 @@
 #include "geometry/smoothing_roles.hpp"
 
-#include "common/sorted_unique.hpp"
 #include "common/interface_vertices.hpp"
 
 #include <algorithm>
@@ -8,6 +7,9 @@
 #include <map>
 #include <numbers>
 #include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
@@ -17,6 +19,25 @@ namespace hexforge::operators {
 using namespace kernel;
 
 namespace {
+
+// Candidates per block: the unit of parallel work, fixed so that the joined result is the
+// same whatever the number of threads.
+constexpr std::size_t kBlock = 4096;
+
+// True when a boundary face has v as a corner: one of the three faces at v's corner of a
+// hex around it is on the boundary.
+bool onBoundary(const Mesh& mesh, VertexId v) {
+  bool found = false;
+  mesh.forEachCorner(v, [&](HexId h, int c) {
+    if (found) return;
+    for (int f : hex::kCornerFaces[c])
+      if (mesh.isBoundaryFace({h, std::uint8_t(f)})) {
+        found = true;
+        return;
+      }
+  });
+  return found;
+}
 
 // The boundary faces at v, each with v's two neighbours along the quad.
 struct BoundaryStar {
@@ -44,38 +65,37 @@ BoundaryStar boundaryStar(const Mesh& mesh, VertexId v) {
   return star;
 }
 
-}  // namespace
+// One block's share of the result, neighbour offsets relative to the block.
+struct Part {
+  SmoothingRoles r;
+  void add(VertexId v, SmoothingRole role, const Vec3& direction, std::span<const VertexId> neighbours) {
+    r.vertices.push_back(v);
+    r.roles.push_back(role);
+    r.directions.push_back(direction);
+    r.neighbourIds.insert(r.neighbourIds.end(), neighbours.begin(), neighbours.end());
+    r.neighbourStart.push_back(std::uint32_t(r.neighbourIds.size()));
+  }
+};
 
-std::vector<SmoothingVertex> smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& candidates,
-                                            const SmoothingRolesOptions& options) {
-  // A non-conforming interface stays as it is: what hangs on a face, and its corners.
-  const std::vector<VertexId> pinned = interfaceVertices(mesh);
-  const double cosSharp = std::cos(options.sharpAngleDegrees * std::numbers::pi / 180.0);
-
-  std::vector<SmoothingVertex> out;
-  out.reserve(candidates.size());
+void rolesOfBlock(const Mesh& mesh, std::span<const VertexId> candidates, const std::vector<VertexId>& pinned,
+                  double cosSharp, const SmoothingRolesOptions& options, Part& part) {
+  part.r.neighbourStart.push_back(0);
+  std::vector<VertexId> scratch;
   for (VertexId v : candidates) {
-    SmoothingVertex sv{.vertex = v, .role = SmoothingRole::Fixed, .neighbours = {}};
+    if (std::binary_search(pinned.begin(), pinned.end(), v)) continue;
+    if (!onBoundary(mesh, v)) {
+      if (!options.interior) continue;
+      scratch.clear();
+      mesh.forEachCorner(v, [&](HexId h, int c) {
+        for (int n : hex::kCornerFrame[c]) scratch.push_back(mesh.vertices(h)[n]);
+      });
+      std::sort(scratch.begin(), scratch.end());
+      scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+      part.add(v, SmoothingRole::Interior, Vec3::Zero(), scratch);
+      continue;
+    }
+    if (!options.surface) continue;
     const BoundaryStar star = boundaryStar(mesh, v);
-    if (std::binary_search(pinned.begin(), pinned.end(), v)) {
-      out.push_back(std::move(sv));
-      continue;
-    }
-    if (star.normals.empty()) {
-      if (options.interior) {
-        sv.role = SmoothingRole::Interior;
-        mesh.forEachCorner(v, [&](HexId h, int c) {
-          for (int n : hex::kCornerFrame[c]) sv.neighbours.push_back(mesh.vertices(h)[n]);
-        });
-        sv.neighbours = sortedUnique(std::move(sv.neighbours));
-      }
-      out.push_back(std::move(sv));
-      continue;
-    }
-    if (!options.surface) {
-      out.push_back(std::move(sv));
-      continue;
-    }
     // Sharp edges: a dihedral angle past the threshold, or not two faces (non-manifold).
     std::vector<VertexId> creaseEnds, surfaceNeighbours;
     for (const auto& [w, normals] : star.edges) {
@@ -83,21 +103,53 @@ std::vector<SmoothingVertex> smoothingRoles(const Mesh& mesh, const std::vector<
       if (normals.size() != 2 || normals[0].dot(normals[1]) < cosSharp) creaseEnds.push_back(w);
     }
     if (creaseEnds.empty()) {
-      sv.role = SmoothingRole::Surface;
-      sv.neighbours = std::move(surfaceNeighbours);
       Vec3 n = Vec3::Zero();
       for (const Vec3& x : star.normals) n += x;
-      sv.direction = n.normalized();
-      if (!sv.direction.allFinite()) sv.role = SmoothingRole::Fixed, sv.neighbours.clear();
+      const Vec3 direction = n.normalized();
+      if (direction.allFinite()) part.add(v, SmoothingRole::Surface, direction, surfaceNeighbours);
     } else if (creaseEnds.size() == 2) {
       const Vec3 t = mesh.position(creaseEnds[1]) - mesh.position(creaseEnds[0]);
-      if (t.norm() > 0) {
-        sv.role = SmoothingRole::Crease;
-        sv.neighbours = creaseEnds;
-        sv.direction = t.normalized();
-      }
+      if (t.norm() > 0) part.add(v, SmoothingRole::Crease, t.normalized(), creaseEnds);
     }
-    out.push_back(std::move(sv));
+  }
+}
+
+}  // namespace
+
+SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& candidates,
+                              const SmoothingRolesOptions& options) {
+  // A non-conforming interface stays as it is: what hangs on a face, and its corners.
+  const std::vector<VertexId> pinned = interfaceVertices(mesh);
+  const double cosSharp = std::cos(options.sharpAngleDegrees * std::numbers::pi / 180.0);
+
+  const std::size_t blocks = (candidates.size() + kBlock - 1) / kBlock;
+  std::vector<Part> parts(blocks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t b = range.begin(); b != range.end(); ++b) {
+      const std::size_t first = b * kBlock, last = std::min(candidates.size(), first + kBlock);
+      rolesOfBlock(mesh, std::span<const VertexId>(candidates.data() + first, last - first), pinned, cosSharp,
+                   options, parts[b]);
+    }
+  });
+
+  // Joined in block order.
+  SmoothingRoles out;
+  std::size_t n = 0, neighbours = 0;
+  for (const Part& p : parts) n += p.r.vertices.size(), neighbours += p.r.neighbourIds.size();
+  out.vertices.reserve(n);
+  out.roles.reserve(n);
+  out.directions.reserve(n);
+  out.neighbourStart.reserve(n + 1);
+  out.neighbourIds.reserve(neighbours);
+  out.neighbourStart.push_back(0);
+  for (Part& p : parts) {
+    const std::uint32_t base = std::uint32_t(out.neighbourIds.size());
+    out.vertices.insert(out.vertices.end(), p.r.vertices.begin(), p.r.vertices.end());
+    out.roles.insert(out.roles.end(), p.r.roles.begin(), p.r.roles.end());
+    out.directions.insert(out.directions.end(), p.r.directions.begin(), p.r.directions.end());
+    for (std::size_t i = 1; i < p.r.neighbourStart.size(); ++i) out.neighbourStart.push_back(base + p.r.neighbourStart[i]);
+    out.neighbourIds.insert(out.neighbourIds.end(), p.r.neighbourIds.begin(), p.r.neighbourIds.end());
+    p = Part{};
   }
   return out;
 }

@@ -20,8 +20,9 @@ add_executable(operator_tests
   transform_test.cpp
   vec3_parameters_test.cpp
 )
+hexforge_require_tbb()  # the smoothing test limits the threads (tbb::global_control)
 target_link_libraries(operator_tests PRIVATE hexforge_ops_core hexforge_storage hexforge_plugins
-                      GTest::gtest_main)
+                      GTest::gtest_main TBB::tbb)
 target_include_directories(operator_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(operator_tests PRIVATE
   HEXFORGE_MODELS_DIR="${HEXFORGE_TEST_MODELS}"

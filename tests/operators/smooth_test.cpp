@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include <tbb/global_control.h>
+
 #include "geometry/geometry_operators.hpp"
 #include "hexforge/kernel/interfaces.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -103,6 +105,28 @@ TEST(Smooth, ACubeHasNothingToSmooth) {
   // A regular grid is already smooth: every step is too short to take.
   Document grid(makeGrid(3, 3, 3), "grid", 0);
   EXPECT_THROW(grid.apply(kSmooth, {}, {}, kChecked), KernelError);
+}
+
+// Passes are Gauss–Seidel by colour, each colour's vertices in parallel: the result must
+// be the same bits with one thread as with two (and the same label).
+TEST(Smooth, TheResultDoesNotDependOnTheNumberOfThreads) {
+  HexSoup soup = makeGrid(14, 14, 14);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-0.2, 0.2);
+  for (Vec3& p : soup.points)
+    for (int k = 0; k < 3; ++k)
+      if (p[k] > 0 && p[k] < 14) p[k] += d(rng);
+  auto smoothWith = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    Document doc(soup, "grid", 0);
+    const auto r = doc.apply(kSmooth, {{"iterations", std::int64_t(4)}}, {}, kChecked);
+    return std::make_pair(doc.mesh(), r.label);
+  };
+  const auto one = smoothWith(1);
+  const auto two = smoothWith(2);
+  EXPECT_EQ(one.second, two.second);
+  EXPECT_TRUE(one.first == two.first);
+  EXPECT_FALSE(one.first == Mesh::fromSoup(soup));  // it did smooth
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ class Transaction {
   void reserve(std::size_t vertices, std::size_t hexes);
   VertexId addVertex(Vec3 position);  // by value: callers pass references into the mesh
   void moveVertex(VertexId vertex, Vec3 position);
+  // Announces roughly how many more moveVertex calls will come (one big reallocation).
+  void reserveMoves(std::size_t moves);
   HexId addHex(HexVertices vertices);
   void removeHex(HexId hex);
   // Records a DAG operation node: `inputs` are hexes that existed before it (in the mesh
