@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "hexforge/kernel/delta.hpp"
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/interfaces.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
@@ -131,7 +132,7 @@ std::vector<std::string> checkDelta(const Mesh& mesh, const Delta& d, InvariantO
     if (mesh.isLive(h)) checkHex(mesh, h, options, out);
   }
   std::vector<VertexId> moved;
-  moved.reserve(d.moves.size());
+  reserveHuge(moved, d.moves.size());
   for (const auto& m : d.moves) moved.push_back(m.vertex);
   const std::vector<HexId> aroundMoves = mesh.hexesAroundVertices(moved);
   if (options.requirePositiveJacobian)
@@ -144,7 +145,7 @@ std::vector<std::string> checkDelta(const Mesh& mesh, const Delta& d, InvariantO
   if (options.rejectCoincidentVertices) {
     // The hexes around the moves, then those born (all ids above the old ones): ascending.
     std::vector<HexId> touched;
-    touched.reserve(aroundMoves.size() + d.bornHexes.size());
+    reserveHuge(touched, aroundMoves.size() + d.bornHexes.size());
     for (HexId h : aroundMoves)
       if (h < d.firstHex) touched.push_back(h);
     for (std::size_t i = 0; i < d.bornHexes.size(); ++i)

@@ -81,7 +81,7 @@ std::vector<HexId> Mesh::hexesAroundVertices(std::span<const VertexId> vertices)
       word |= bit;
     });
   }
-  out.reserve(count);
+  reserveHuge(out, count);
   for (std::size_t w = 0; w < seen.size(); ++w)
     for (std::uint64_t bits = seen[w]; bits != 0; bits &= bits - 1)
       out.push_back(HexId(w * 64 + std::size_t(std::countr_zero(bits))));

@@ -18,6 +18,14 @@ double normalisedDeterminant(const Vec3& a, const Vec3& b, const Vec3& c) {
   return a.dot(b.cross(c)) / (la * lb * lc);
 }
 
+// The edges of each corner's frame (kCornerFrame), as indices into kEdgeCorners.
+constexpr auto kFrameEdges = [] {
+  std::array<std::array<int, 3>, 8> out{};
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < 3; ++k) out[c][k] = hex::kEdgeIndex[c][hex::kCornerFrame[c][k]];
+  return out;
+}();
+
 }  // namespace
 
 std::array<double, 8> cornerDeterminants(const std::array<Vec3, 8>& p) {
@@ -40,9 +48,18 @@ double scaledJacobian(const std::array<Vec3, 8>& p) {
   const Vec3 eta = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
   const Vec3 zeta = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
   double sj = normalisedDeterminant(xi, eta, zeta);
+  // Each edge's length once (two corner frames share it): 12 square roots, not 24. The
+  // same bits as normalising each frame's vectors, since |b - a| and |a - b| are equal.
+  std::array<double, hex::kEdges> length;
+  for (int e = 0; e < hex::kEdges; ++e) length[e] = (p[hex::kEdgeCorners[e][1]] - p[hex::kEdgeCorners[e][0]]).norm();
   for (int c = 0; c < 8; ++c) {
     const auto& n = hex::kCornerFrame[c];
-    sj = std::min(sj, normalisedDeterminant(p[n[0]] - p[c], p[n[1]] - p[c], p[n[2]] - p[c]));
+    const auto& e = kFrameEdges[c];
+    const double la = length[e[0]], lb = length[e[1]], lc = length[e[2]];
+    const double d = (la == 0 || lb == 0 || lc == 0)
+                         ? 0.0
+                         : (p[n[0]] - p[c]).dot((p[n[1]] - p[c]).cross(p[n[2]] - p[c])) / (la * lb * lc);
+    sj = std::min(sj, d);
   }
   return sj;
 }

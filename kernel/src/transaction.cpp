@@ -36,7 +36,7 @@ void Transaction::reserve(std::size_t vertices, std::size_t hexes) {
 
 void Transaction::reserveMoves(std::size_t moves) {
   requireOpen();
-  reserveGrowing(delta_.moves, delta_.moves.size() + moves);
+  reserveHuge(delta_.moves, delta_.moves.size() + moves);
 }
 
 VertexId Transaction::addVertex(Vec3 p) {

@@ -18,6 +18,8 @@
 #include "geometry/smoothing_roles.hpp"
 #include "geometry/vertex_moves.hpp"
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/hex_tables.hpp"
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
 
@@ -32,6 +34,7 @@ constexpr int kHalvings = 6;  // a step is tried at 1, 1/2, … 1/32 of its leng
 
 std::vector<VertexId> allLiveVertices(const Mesh& mesh) {
   std::vector<VertexId> out;
+  reserveHuge(out, mesh.liveVertexCount());
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
     if (mesh.isVertexLive(v)) out.push_back(v);
   return out;
@@ -68,8 +71,12 @@ struct Colouring {
 
 Colouring colourBySharedHexes(const Mesh& mesh, std::span<const VertexId> vertices) {
   constexpr std::uint32_t kUncoloured = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint64_t> used(mesh.hexCount(), 0);
-  std::vector<std::uint32_t> colour(vertices.size());
+  std::vector<std::uint64_t> used;
+  reserveHuge(used, mesh.hexCount());
+  used.resize(mesh.hexCount(), 0);
+  std::vector<std::uint32_t> colour;
+  reserveHuge(colour, vertices.size());
+  colour.resize(vertices.size());
   std::vector<std::uint32_t> colourOfVertex;  // only past 64 colours
   std::uint32_t colours = 0;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -103,18 +110,20 @@ Colouring colourBySharedHexes(const Mesh& mesh, std::span<const VertexId> vertic
   out.start.assign(colours + 1, 0);
   for (std::uint32_t c : colour) ++out.start[c + 1];
   for (std::uint32_t c = 0; c < colours; ++c) out.start[c + 1] += out.start[c];
+  reserveHuge(out.order, vertices.size());
   out.order.resize(vertices.size());
   std::vector<std::uint32_t> next(out.start.begin(), out.start.end() - 1);
   for (std::size_t i = 0; i < vertices.size(); ++i) out.order[next[colour[i]]++] = std::uint32_t(i);
   return out;
 }
 
-// Buffers of one vertex's line search (reused over a range of vertices): its hexes, its
-// corner in each, the quality each must keep and the trial step's values.
+// Buffers of one vertex's step (reused over a range of vertices): its hexes, its corner in
+// each, the quality each must keep, the trial step's values, its neighbours.
 struct LineSearch {
   std::vector<HexId> hexes;
-  std::vector<int> corners;
+  std::vector<std::uint8_t> corners;
   std::vector<double> bound, trial;
+  std::vector<VertexId> neighbours;  // an interior vertex's
 };
 
 }  // namespace
@@ -190,11 +199,15 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
 
   // The passes work on a copy of the positions; the transaction gets each moved vertex's
   // final position once, in ascending order, at the end.
-  std::vector<Vec3> pos = mesh.positions();
+  std::vector<Vec3> pos;
+  reserveHuge(pos, mesh.vertexCount());
+  pos.assign(mesh.positions().begin(), mesh.positions().end());
   // Each hex's scaled Jacobian, computed once and then taken from the accepted trials:
   // the same bits as recomputing it from the mesh as it then is.
   const std::vector<HexId> touched = mesh.hexesAroundVertices(roles.vertices);
-  std::vector<double> sj(mesh.hexCount(), 0.0);
+  std::vector<double> sj;
+  reserveHuge(sj, mesh.hexCount());
+  sj.resize(mesh.hexCount(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t t = r.begin(); t != r.end(); ++t)
@@ -207,26 +220,40 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
   std::vector<std::uint8_t> everMoved(roles.size(), 0);
   auto visit = [&](std::size_t i, LineSearch& ls) {
     const VertexId v = roles.vertices[i];
-    const SmoothingRole role = roles.roles[i];
-    const Vec3& direction = roles.directions[i];
+    const std::uint32_t slot = roles.slots[i];
     const Vec3 at = pos[v];
-    Vec3 mean = Vec3::Zero();
-    const auto neighbours = roles.neighbours(i);
-    for (VertexId n : neighbours) mean += pos[n];
-    mean /= double(neighbours.size());
-    Vec3 step = weight * (mean - at);
-    if (role == SmoothingRole::Surface) step -= direction * direction.dot(step);
-    if (role == SmoothingRole::Crease) step = direction * direction.dot(step);
-    if (!(step.norm() > 1e-12 * (mean - at).norm()) || !(step.norm() > 0)) return false;
-    // What each hex around must keep: the floor, or what it has if it is already lower.
+    // The hexes around, v's corner in each, and what each must keep: the floor, or what
+    // it has if it is already lower (once per vertex, not once per halving). An interior
+    // vertex's neighbours come from the same walk.
     ls.hexes.clear();
     ls.corners.clear();
     ls.bound.clear();
+    ls.neighbours.clear();
     mesh.forEachCorner(v, [&](HexId h, int c) {
       ls.hexes.push_back(h);
-      ls.corners.push_back(c);
+      ls.corners.push_back(std::uint8_t(c));
       ls.bound.push_back(std::min(floor, sj[h]));
+      if (slot == SmoothingRoles::kInterior)
+        for (int n : hex::kCornerFrame[c]) ls.neighbours.push_back(mesh.vertices(h)[n]);
     });
+    std::span<const VertexId> neighbours;
+    if (slot == SmoothingRoles::kInterior) {
+      std::sort(ls.neighbours.begin(), ls.neighbours.end());
+      ls.neighbours.erase(std::unique(ls.neighbours.begin(), ls.neighbours.end()), ls.neighbours.end());
+      neighbours = ls.neighbours;
+    } else {
+      neighbours = roles.surfaceNeighbours(slot);
+    }
+    Vec3 mean = Vec3::Zero();
+    for (VertexId n : neighbours) mean += pos[n];
+    mean /= double(neighbours.size());
+    Vec3 step = weight * (mean - at);
+    if (slot != SmoothingRoles::kInterior) {
+      const Vec3& direction = roles.directions[slot];
+      if (roles.surfaceRoles[slot] == SmoothingRole::Surface) step -= direction * direction.dot(step);
+      if (roles.surfaceRoles[slot] == SmoothingRole::Crease) step = direction * direction.dot(step);
+    }
+    if (!(step.norm() > 1e-12 * (mean - at).norm()) || !(step.norm() > 0)) return false;
     ls.trial.resize(ls.hexes.size());
     for (int k = 0; k < kHalvings; ++k, step *= 0.5) {
       const Vec3 to = at + step;

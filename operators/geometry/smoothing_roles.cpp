@@ -13,6 +13,7 @@
 
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
+#include "hexforge/kernel/huge_pages.hpp"
 
 namespace hexforge::operators {
 
@@ -65,12 +66,17 @@ BoundaryStar boundaryStar(const Mesh& mesh, VertexId v) {
   return star;
 }
 
-// One block's share of the result, neighbour offsets relative to the block.
+// One block's share of the result, slots and neighbour offsets relative to the block.
 struct Part {
   SmoothingRoles r;
-  void add(VertexId v, SmoothingRole role, const Vec3& direction, std::span<const VertexId> neighbours) {
+  void addInterior(VertexId v) {
     r.vertices.push_back(v);
-    r.roles.push_back(role);
+    r.slots.push_back(SmoothingRoles::kInterior);
+  }
+  void addSurface(VertexId v, SmoothingRole role, const Vec3& direction, const std::vector<VertexId>& neighbours) {
+    r.vertices.push_back(v);
+    r.slots.push_back(std::uint32_t(r.surfaceRoles.size()));
+    r.surfaceRoles.push_back(role);
     r.directions.push_back(direction);
     r.neighbourIds.insert(r.neighbourIds.end(), neighbours.begin(), neighbours.end());
     r.neighbourStart.push_back(std::uint32_t(r.neighbourIds.size()));
@@ -80,18 +86,10 @@ struct Part {
 void rolesOfBlock(const Mesh& mesh, std::span<const VertexId> candidates, const std::vector<VertexId>& pinned,
                   double cosSharp, const SmoothingRolesOptions& options, Part& part) {
   part.r.neighbourStart.push_back(0);
-  std::vector<VertexId> scratch;
   for (VertexId v : candidates) {
     if (std::binary_search(pinned.begin(), pinned.end(), v)) continue;
     if (!onBoundary(mesh, v)) {
-      if (!options.interior) continue;
-      scratch.clear();
-      mesh.forEachCorner(v, [&](HexId h, int c) {
-        for (int n : hex::kCornerFrame[c]) scratch.push_back(mesh.vertices(h)[n]);
-      });
-      std::sort(scratch.begin(), scratch.end());
-      scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-      part.add(v, SmoothingRole::Interior, Vec3::Zero(), scratch);
+      if (options.interior) part.addInterior(v);
       continue;
     }
     if (!options.surface) continue;
@@ -106,15 +104,24 @@ void rolesOfBlock(const Mesh& mesh, std::span<const VertexId> candidates, const 
       Vec3 n = Vec3::Zero();
       for (const Vec3& x : star.normals) n += x;
       const Vec3 direction = n.normalized();
-      if (direction.allFinite()) part.add(v, SmoothingRole::Surface, direction, surfaceNeighbours);
+      if (direction.allFinite()) part.addSurface(v, SmoothingRole::Surface, direction, surfaceNeighbours);
     } else if (creaseEnds.size() == 2) {
       const Vec3 t = mesh.position(creaseEnds[1]) - mesh.position(creaseEnds[0]);
-      if (t.norm() > 0) part.add(v, SmoothingRole::Crease, t.normalized(), creaseEnds);
+      if (t.norm() > 0) part.addSurface(v, SmoothingRole::Crease, t.normalized(), creaseEnds);
     }
   }
 }
 
 }  // namespace
+
+void edgeNeighbours(const Mesh& mesh, VertexId v, std::vector<VertexId>& out) {
+  out.clear();
+  mesh.forEachCorner(v, [&](HexId h, int c) {
+    for (int n : hex::kCornerFrame[c]) out.push_back(mesh.vertices(h)[n]);
+  });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
 
 SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& candidates,
                               const SmoothingRolesOptions& options) {
@@ -134,18 +141,22 @@ SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& can
 
   // Joined in block order.
   SmoothingRoles out;
-  std::size_t n = 0, neighbours = 0;
-  for (const Part& p : parts) n += p.r.vertices.size(), neighbours += p.r.neighbourIds.size();
-  out.vertices.reserve(n);
-  out.roles.reserve(n);
-  out.directions.reserve(n);
-  out.neighbourStart.reserve(n + 1);
+  std::size_t n = 0, surface = 0, neighbours = 0;
+  for (const Part& p : parts)
+    n += p.r.vertices.size(), surface += p.r.surfaceRoles.size(), neighbours += p.r.neighbourIds.size();
+  reserveHuge(out.vertices, n);
+  reserveHuge(out.slots, n);
+  out.surfaceRoles.reserve(surface);
+  out.directions.reserve(surface);
+  out.neighbourStart.reserve(surface + 1);
   out.neighbourIds.reserve(neighbours);
   out.neighbourStart.push_back(0);
   for (Part& p : parts) {
+    const std::uint32_t slotBase = std::uint32_t(out.surfaceRoles.size());
     const std::uint32_t base = std::uint32_t(out.neighbourIds.size());
     out.vertices.insert(out.vertices.end(), p.r.vertices.begin(), p.r.vertices.end());
-    out.roles.insert(out.roles.end(), p.r.roles.begin(), p.r.roles.end());
+    for (std::uint32_t s : p.r.slots) out.slots.push_back(s == SmoothingRoles::kInterior ? s : slotBase + s);
+    out.surfaceRoles.insert(out.surfaceRoles.end(), p.r.surfaceRoles.begin(), p.r.surfaceRoles.end());
     out.directions.insert(out.directions.end(), p.r.directions.begin(), p.r.directions.end());
     for (std::size_t i = 1; i < p.r.neighbourStart.size(); ++i) out.neighbourStart.push_back(base + p.r.neighbourStart[i]);
     out.neighbourIds.insert(out.neighbourIds.end(), p.r.neighbourIds.begin(), p.r.neighbourIds.end());

@@ -4,9 +4,9 @@
 // the sharp features, a vertex of a non-conforming interface). Decided once, from the mesh
 // before smoothing, so the result does not depend on the order vertices are visited.
 //
-// Flat arrays (the neighbours as one CSR list), built in parallel blocks and joined in
-// candidate order: a 1M-vertex mesh costs no per-vertex allocation, and the result does
-// not depend on the number of threads.
+// Flat arrays (the surface vertices' neighbours as one CSR list), built in parallel blocks
+// and joined in candidate order: a 1M-vertex mesh costs no per-vertex allocation, and the
+// result does not depend on the number of threads.
 
 #include <cstdint>
 #include <span>
@@ -19,19 +19,32 @@ namespace hexforge::operators {
 enum class SmoothingRole : std::uint8_t { Fixed, Interior, Surface, Crease };
 
 // The vertices that may move (Fixed ones are left out), ascending as the candidates were.
+// An interior vertex moves towards its edge neighbours (edgeNeighbours: found when it is
+// visited, nothing stored); a surface or crease vertex has its direction and neighbours in
+// the `surface` arrays.
 struct SmoothingRoles {
+  static constexpr std::uint32_t kInterior = 0xffffffffu;
   std::vector<kernel::VertexId> vertices;
-  std::vector<SmoothingRole> roles;
-  std::vector<kernel::Vec3> directions;       // Surface: normal (removed); Crease: the crease's tangent; else 0
-  std::vector<std::uint32_t> neighbourStart;  // size vertices.size() + 1
+  std::vector<std::uint32_t> slots;  // per vertex: kInterior, or its index in the surface arrays
+
+  // Surface and crease vertices, by slot.
+  std::vector<SmoothingRole> surfaceRoles;
+  std::vector<kernel::Vec3> directions;       // Surface: normal (removed); Crease: the crease's tangent
+  std::vector<std::uint32_t> neighbourStart;  // size surfaceRoles.size() + 1
   std::vector<kernel::VertexId> neighbourIds;  // whose mean each moves towards, ascending per vertex
 
   std::size_t size() const { return vertices.size(); }
   bool empty() const { return vertices.empty(); }
-  std::span<const kernel::VertexId> neighbours(std::size_t i) const {
-    return {neighbourIds.data() + neighbourStart[i], neighbourIds.data() + neighbourStart[i + 1]};
+  SmoothingRole role(std::size_t i) const {
+    return slots[i] == kInterior ? SmoothingRole::Interior : surfaceRoles[slots[i]];
+  }
+  std::span<const kernel::VertexId> surfaceNeighbours(std::uint32_t slot) const {
+    return {neighbourIds.data() + neighbourStart[slot], neighbourIds.data() + neighbourStart[slot + 1]};
   }
 };
+
+// The vertices joined to v by an edge, ascending, each once (into `out`, cleared first).
+void edgeNeighbours(const kernel::Mesh& mesh, kernel::VertexId v, std::vector<kernel::VertexId>& out);
 
 struct SmoothingRolesOptions {
   double sharpAngleDegrees = 30;

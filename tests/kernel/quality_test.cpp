@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "hexforge/kernel/grid.hpp"
+#include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
 
@@ -56,4 +59,36 @@ TEST(ScaledJacobian, CollapsedEdgeIsZero) {
   p[1] = p[0];
   EXPECT_EQ(scaledJacobian(p), 0.0);
   EXPECT_FALSE(cornersPositive(p));
+}
+
+// The definition, written out: every sample's three vectors normalised on their own.
+// scaledJacobian shares each edge's length between the two frames that use it; the
+// smoothing operator caches values and compares them with recomputed ones, so the bits
+// must be the same.
+TEST(ScaledJacobian, SharedEdgeLengthsGiveTheDefinitionsBits) {
+  auto normalised = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    if (la == 0 || lb == 0 || lc == 0) return 0.0;
+    return a.dot(b.cross(c)) / (la * lb * lc);
+  };
+  auto reference = [&](const std::array<Vec3, 8>& p) {
+    const Vec3 xi = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
+    const Vec3 eta = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
+    const Vec3 zeta = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
+    double sj = normalised(xi, eta, zeta);
+    for (int c = 0; c < 8; ++c) {
+      const auto& n = hex::kCornerFrame[c];
+      sj = std::min(sj, normalised(p[n[0]] - p[c], p[n[1]] - p[c], p[n[2]] - p[c]));
+    }
+    return sj;
+  };
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> jitter(-0.6, 0.6);
+  for (int i = 0; i < 20000; ++i) {
+    auto p = unitCube();
+    for (auto& x : p) x = 2.0 * x + Vec3(jitter(rng), jitter(rng), jitter(rng));
+    if (i % 7 == 0) p[3] = p[0];  // a collapsed edge now and then
+    const double fast = scaledJacobian(p), slow = reference(p);
+    ASSERT_EQ(std::memcmp(&fast, &slow, sizeof fast), 0) << i << ": " << fast << " vs " << slow;
+  }
 }
