@@ -144,13 +144,19 @@ std::vector<std::string> checkDelta(const Mesh& mesh, const Delta& d, InvariantO
   }
   if (options.rejectCoincidentVertices) {
     // The hexes around the moves, then those born (all ids above the old ones): ascending.
-    std::vector<HexId> touched;
-    reserveHuge(touched, aroundMoves.size() + d.bornHexes.size());
-    for (HexId h : aroundMoves)
-      if (h < d.firstHex) touched.push_back(h);
-    for (std::size_t i = 0; i < d.bornHexes.size(); ++i)
-      if (d.bornLive[i]) touched.push_back(HexId(d.firstHex + i));
-    auto pairs = coincidentVerticesAround(mesh, touched);
+    // Without births, the hexes around the moves are all old ones.
+    std::vector<CoincidentPair> pairs;
+    if (d.bornHexes.empty()) {
+      pairs = coincidentVerticesAround(mesh, aroundMoves);
+    } else {
+      std::vector<HexId> touched;
+      reserveHuge(touched, aroundMoves.size() + d.bornHexes.size());
+      for (HexId h : aroundMoves)
+        if (h < d.firstHex) touched.push_back(h);
+      for (std::size_t i = 0; i < d.bornHexes.size(); ++i)
+        if (d.bornLive[i]) touched.push_back(HexId(d.firstHex + i));
+      pairs = coincidentVerticesAround(mesh, touched);
+    }
     for (const CoincidentPair& p : newVerticesOnSurroundings(mesh, d)) pairs.push_back(p);
     std::sort(pairs.begin(), pairs.end(), [](const CoincidentPair& x, const CoincidentPair& y) {
       return x.a != y.a ? x.a < y.a : x.b < y.b;

@@ -1,6 +1,7 @@
 #include "hexforge/kernel/quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hexforge/kernel/hex_tables.hpp"
@@ -26,7 +27,53 @@ constexpr auto kFrameEdges = [] {
   return out;
 }();
 
+// normalisedDeterminant(a, b, c) >= floor && > 0, deciding without the square roots when
+// the sample is clearly on one side (see scaledJacobianAtLeast).
+bool normalisedAtLeast(const Vec3& a, const Vec3& b, const Vec3& c, double floor) {
+  const double det = a.dot(b.cross(c));
+  // Not positive (a zero-length vector gives 0): the normalised value is not positive either.
+  if (!(det > 0)) return false;
+  constexpr double kMargin = 1e-9;
+  const double l2 = a.squaredNorm() * b.squaredNorm() * c.squaredNorm();
+  const double d2 = det * det;
+  // Far from underflow and overflow: the normalised value is at least 1e-100, and the
+  // floor is 0 or not tiny, so the products below carry only a few roundings.
+  if (std::isnormal(l2) && std::isfinite(d2) && d2 >= 1e-200 * l2 && (floor == 0 || floor >= 1e-50)) {
+    const double f2l2 = floor * floor * l2;
+    if (d2 >= f2l2 * (1 + kMargin)) return true;
+    if (d2 <= f2l2 * (1 - kMargin)) return false;
+  }
+  const double value = normalisedDeterminant(a, b, c);
+  return value >= floor && value > 0;
+}
+
+bool cornerAtLeast(const std::array<Vec3, 8>& p, int c, double floor) {
+  const auto& n = hex::kCornerFrame[c];
+  return normalisedAtLeast(p[n[0]] - p[c], p[n[1]] - p[c], p[n[2]] - p[c], floor);
+}
+
+bool centreAtLeast(const std::array<Vec3, 8>& p, double floor) {
+  const Vec3 xi = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
+  const Vec3 eta = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
+  const Vec3 zeta = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
+  return normalisedAtLeast(xi, eta, zeta, floor);
+}
+
 }  // namespace
+
+bool scaledJacobianAtLeast(const std::array<Vec3, 8>& p, double floor) {
+  if (!centreAtLeast(p, floor)) return false;
+  for (int c = 0; c < 8; ++c)
+    if (!cornerAtLeast(p, c, floor)) return false;
+  return true;
+}
+
+bool samplesAtCornerAtLeast(const std::array<Vec3, 8>& p, int corner, double floor) {
+  if (!cornerAtLeast(p, corner, floor)) return false;
+  for (int n : hex::kCornerFrame[corner])
+    if (!cornerAtLeast(p, n, floor)) return false;
+  return centreAtLeast(p, floor);
+}
 
 std::array<double, 8> cornerDeterminants(const std::array<Vec3, 8>& p) {
   std::array<double, 8> det;

@@ -10,6 +10,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 #include "common/labels.hpp"
@@ -40,6 +41,14 @@ std::vector<VertexId> allLiveVertices(const Mesh& mesh) {
   return out;
 }
 
+// What the cache holds for a hex whose line searches only made sure it stays at or above
+// the floor (its exact value is measured at the end if it matters).
+constexpr double kAboveFloor = std::numeric_limits<double>::infinity();
+
+// A hex whose quality is known to be at or above the floor (and positive): a step need
+// only test the samples it changes (samplesAtCornerAtLeast).
+bool aboveFloor(double sj, double floor) { return floor > 0 ? sj >= floor : sj > 0; }
+
 // The corners of h at the positions `pos` (the smoothing's copy).
 std::array<Vec3, 8> cornersOf(const Mesh& mesh, const std::vector<Vec3>& pos, HexId h) {
   const auto& ids = mesh.vertices(h);
@@ -60,60 +69,88 @@ double minOver(const std::vector<HexId>& ids, const std::vector<double>& values)
       [](double a, double b) { return std::min(a, b); });
 }
 
-// A greedy colouring of the moving vertices in ascending order, two vertices of one
-// colour never sharing a hex: each gets the least colour none of the vertices already
-// coloured in its hexes has. Kept as a bit mask of colours per hex (a vertex past 64
-// colours, which takes a vertex shared by very many hexes, looks at its hexes' vertices).
-struct Colouring {
-  std::vector<std::uint32_t> start;  // colour c is order[start[c], start[c + 1])
-  std::vector<std::uint32_t> order;  // indices into the moving vertices, ascending within a colour
+// The moving vertices in blocks of consecutive ones (a size that depends on their number
+// only), the blocks coloured so that two blocks of one colour never share a hex: greedy,
+// in ascending block order, each block the least colour none of the blocks before it it
+// shares a hex with has. A block's vertices are visited in ascending order, one block per
+// task: its hexes stay in the cache while it runs, and blocks of one colour run in
+// parallel without reading anything the others change.
+struct BlockColouring {
+  std::size_t blockSize = 1;
+  std::vector<std::uint32_t> start;   // colour c is blocks[start[c], start[c + 1])
+  std::vector<std::uint32_t> blocks;  // ascending within a colour
 };
 
-Colouring colourBySharedHexes(const Mesh& mesh, std::span<const VertexId> vertices) {
-  constexpr std::uint32_t kUncoloured = std::numeric_limits<std::uint32_t>::max();
-  std::vector<std::uint64_t> used;
-  reserveHuge(used, mesh.hexCount());
-  used.resize(mesh.hexCount(), 0);
-  std::vector<std::uint32_t> colour;
-  reserveHuge(colour, vertices.size());
-  colour.resize(vertices.size());
-  std::vector<std::uint32_t> colourOfVertex;  // only past 64 colours
-  std::uint32_t colours = 0;
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const VertexId v = vertices[i];
-    std::uint64_t taken = 0;
-    mesh.forEachCorner(v, [&](HexId h, int) { taken |= used[h]; });
-    std::uint32_t c;
-    if (~taken != 0) {
-      c = std::uint32_t(std::countr_zero(~taken));
-    } else {
-      if (colourOfVertex.empty()) {
-        colourOfVertex.assign(mesh.vertexCount(), kUncoloured);
-        for (std::size_t j = 0; j < i; ++j) colourOfVertex[vertices[j]] = colour[j];
+BlockColouring colourBlocks(const Mesh& mesh, std::span<const VertexId> vertices, const std::vector<HexId>& hexes) {
+  BlockColouring out;
+  const std::size_t n = vertices.size();
+  out.blockSize = std::clamp<std::size_t>(n / 128, 64, 4096);
+  const std::size_t blockCount = (n + out.blockSize - 1) / out.blockSize;
+  constexpr std::uint32_t kStill = std::numeric_limits<std::uint32_t>::max();
+  // Each vertex's block (kStill: it does not move).
+  std::vector<std::uint32_t> blockOf;
+  reserveHuge(blockOf, mesh.vertexCount());
+  blockOf.resize(mesh.vertexCount(), kStill);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) blockOf[vertices[i]] = std::uint32_t(i / out.blockSize);
+  });
+  // The pairs of blocks that share a hex (lower block in the high half), from fixed
+  // slices of the hexes, each slice's deduplicated, then all of them: a set, whatever
+  // the threads.
+  constexpr std::size_t kSlice = 16384;
+  const std::size_t slices = (hexes.size() + kSlice - 1) / kSlice;
+  std::vector<std::vector<std::uint64_t>> slicePairs(slices);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slices, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t s = r.begin(); s != r.end(); ++s) {
+      std::vector<std::uint64_t>& pairs = slicePairs[s];
+      const std::size_t last = std::min(hexes.size(), (s + 1) * kSlice);
+      for (std::size_t t = s * kSlice; t != last; ++t) {
+        std::array<std::uint32_t, 8> in;
+        int k = 0;
+        for (VertexId w : mesh.vertices(hexes[t]))
+          if (blockOf[w] != kStill) in[k++] = blockOf[w];
+        if (k < 2) continue;
+        // At most 8: sorted by insertion, then deduplicated.
+        for (int x = 1; x < k; ++x)
+          for (int y = x; y > 0 && in[y - 1] > in[y]; --y) std::swap(in[y - 1], in[y]);
+        int distinct = 1;
+        for (int x = 1; x < k; ++x)
+          if (in[x] != in[distinct - 1]) in[distinct++] = in[x];
+        for (int x = 0; x < distinct; ++x)
+          for (int y = x + 1; y < distinct; ++y) pairs.push_back(std::uint64_t(in[x]) << 32 | in[y]);
       }
-      std::vector<std::uint32_t> near;
-      mesh.forEachCorner(v, [&](HexId h, int) {
-        for (VertexId w : mesh.vertices(h))
-          if (colourOfVertex[w] != kUncoloured) near.push_back(colourOfVertex[w]);
-      });
-      std::sort(near.begin(), near.end());
-      near.erase(std::unique(near.begin(), near.end()), near.end());
-      c = 0;
-      while (c < near.size() && near[c] == c) ++c;
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     }
-    colour[i] = c;
-    if (!colourOfVertex.empty()) colourOfVertex[v] = c;
-    if (c < 64) mesh.forEachCorner(v, [&](HexId h, int) { used[h] |= std::uint64_t(1) << c; });
+  });
+  std::vector<std::uint64_t> pairs;
+  for (auto& sp : slicePairs) pairs.insert(pairs.end(), sp.begin(), sp.end()), sp = {};
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  // Sorted by higher block then lower: each block's earlier neighbours together.
+  std::sort(pairs.begin(), pairs.end(), [](std::uint64_t x, std::uint64_t y) {
+    const std::uint64_t xs = (x << 32) | (x >> 32), ys = (y << 32) | (y >> 32);
+    return xs < ys;
+  });
+  std::vector<std::uint32_t> colour(blockCount, 0);
+  std::uint32_t colours = blockCount ? 1 : 0;
+  std::vector<std::uint32_t> near;
+  for (std::size_t b = 0, p = 0; b < blockCount; ++b) {
+    near.clear();
+    for (; p < pairs.size() && (pairs[p] & 0xffffffffu) == b; ++p) near.push_back(colour[pairs[p] >> 32]);
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    std::uint32_t c = 0;
+    while (c < near.size() && near[c] == c) ++c;
+    colour[b] = c;
     colours = std::max(colours, c + 1);
   }
-  Colouring out;
   out.start.assign(colours + 1, 0);
   for (std::uint32_t c : colour) ++out.start[c + 1];
   for (std::uint32_t c = 0; c < colours; ++c) out.start[c + 1] += out.start[c];
-  reserveHuge(out.order, vertices.size());
-  out.order.resize(vertices.size());
+  out.blocks.resize(blockCount);
   std::vector<std::uint32_t> next(out.start.begin(), out.start.end() - 1);
-  for (std::size_t i = 0; i < vertices.size(); ++i) out.order[next[colour[i]]++] = std::uint32_t(i);
+  for (std::size_t b = 0; b < blockCount; ++b) out.blocks[next[colour[b]]++] = std::uint32_t(b);
   return out;
 }
 
@@ -213,10 +250,9 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
                       for (std::size_t t = r.begin(); t != r.end(); ++t)
                         sj[touched[t]] = scaledJacobian(cornersOf(mesh, pos, touched[t]));
                     });
-  auto minJacobian = [&] { return minOver(touched, sj); };
-  const double before = minJacobian();
+  const double before = minOver(touched, sj);
 
-  const Colouring colours = colourBySharedHexes(mesh, roles.vertices);
+  const BlockColouring colours = colourBlocks(mesh, roles.vertices, touched);
   std::vector<std::uint8_t> everMoved(roles.size(), 0);
   auto visit = [&](std::size_t i, LineSearch& ls) {
     const VertexId v = roles.vertices[i];
@@ -261,8 +297,17 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
       for (std::size_t j = 0; j < ls.hexes.size(); ++j) {
         std::array<Vec3, 8> corners = cornersOf(mesh, pos, ls.hexes[j]);
         corners[ls.corners[j]] = to;
+        // Never inverted (the kernel refuses that at commit), never below the bound. A
+        // hex at or above the floor keeps it when the samples the move changes do.
+        if (aboveFloor(sj[ls.hexes[j]], floor)) {
+          if (!samplesAtCornerAtLeast(corners, ls.corners[j], floor)) {
+            ok = false;
+            break;
+          }
+          ls.trial[j] = kAboveFloor;
+          continue;
+        }
         const double next = scaledJacobian(corners);
-        // Never inverted (the kernel refuses that at commit), never below the bound.
         if (!(next > 0 && next >= ls.bound[j])) {
           ok = false;
           break;
@@ -283,16 +328,20 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
     input.progress.checkpoint();
     input.progress.report(double(it) / iterations, "smoothing");
     std::atomic<bool> movedAny{false};
-    // Gauss–Seidel by colour: the vertices of one colour share no hex, so each one's step
-    // and line search read only positions that no other vertex of its colour changes —
-    // exact for the mesh as it then is, and the same whatever the order (or the threads)
-    // they run in. The colours go in ascending order.
+    // Gauss–Seidel: blocks by colour, ascending, each block's vertices in ascending order.
+    // Blocks of one colour share no hex, so each vertex's step and line search read only
+    // positions that no other block of its colour changes — exact for the mesh as it then
+    // is, and the same whatever the order (or the threads) the blocks run in.
     for (std::size_t c = 0; c + 1 < colours.start.size(); ++c) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(colours.start[c], colours.start[c + 1], 256),
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(colours.start[c], colours.start[c + 1], 1),
                         [&](const tbb::blocked_range<std::size_t>& r) {
                           LineSearch ls;
                           bool any = false;
-                          for (std::size_t k = r.begin(); k != r.end(); ++k) any |= visit(colours.order[k], ls);
+                          for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                            const std::size_t first = std::size_t(colours.blocks[k]) * colours.blockSize;
+                            const std::size_t last = std::min(roles.size(), first + colours.blockSize);
+                            for (std::size_t i = first; i < last; ++i) any |= visit(i, ls);
+                          }
                           if (any) movedAny.store(true, std::memory_order_relaxed);
                         });
     }
@@ -303,11 +352,28 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
     throw KernelError(std::string(kId) + ": no vertex could move without a hex dropping below min-quality " +
                       number(floor, "%.3f") + " (or the vertices are already smooth); lower min-quality or select others");
   input.progress.checkpoint();
-  tx.reserveMoves(moved);
-  for (std::size_t i = 0; i < roles.size(); ++i)
-    if (everMoved[i]) tx.moveVertex(roles.vertices[i], pos[roles.vertices[i]]);
+  // The transaction gets the final positions (one thread) while the least quality after
+  // is found (the others): the hexes only known to be at or above the floor are measured
+  // if one of them can be the least.
+  double after = minOver(touched, sj);
+  tbb::parallel_invoke(
+      [&] {
+        tx.reserveMoves(moved);
+        for (std::size_t i = 0; i < roles.size(); ++i)
+          if (everMoved[i]) tx.moveVertex(roles.vertices[i], pos[roles.vertices[i]]);
+      },
+      [&] {
+        if (after <= floor) return;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 1024),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                            for (std::size_t t = r.begin(); t != r.end(); ++t)
+                              if (sj[touched[t]] == kAboveFloor)
+                                sj[touched[t]] = scaledJacobian(cornersOf(mesh, pos, touched[t]));
+                          });
+        after = minOver(touched, sj);
+      });
   return {"Smooth " + count(moved, "vertex", "vertices") + ", " + count(std::size_t(passes), "pass", "passes") +
-          " (min scaled Jacobian " + number(before, "%.3f") + " → " + number(minJacobian(), "%.3f") + ")"};
+          " (min scaled Jacobian " + number(before, "%.3f") + " → " + number(after, "%.3f") + ")"};
 }
 
 std::optional<WorkEstimate> Smooth::estimate(const OperatorInput&, const Mesh& mesh) const {

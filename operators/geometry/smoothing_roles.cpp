@@ -10,6 +10,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
@@ -83,11 +84,12 @@ struct Part {
   }
 };
 
-void rolesOfBlock(const Mesh& mesh, std::span<const VertexId> candidates, const std::vector<VertexId>& pinned,
-                  double cosSharp, const SmoothingRolesOptions& options, Part& part) {
+// Every vertex of a non-conforming interface is on the boundary (a corner of an unpaired
+// face): the interface is left out when the blocks are joined.
+void rolesOfBlock(const Mesh& mesh, std::span<const VertexId> candidates, double cosSharp,
+                  const SmoothingRolesOptions& options, Part& part) {
   part.r.neighbourStart.push_back(0);
   for (VertexId v : candidates) {
-    if (std::binary_search(pinned.begin(), pinned.end(), v)) continue;
     if (!onBoundary(mesh, v)) {
       if (options.interior) part.addInterior(v);
       continue;
@@ -126,18 +128,23 @@ void edgeNeighbours(const Mesh& mesh, VertexId v, std::vector<VertexId>& out) {
 SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& candidates,
                               const SmoothingRolesOptions& options) {
   // A non-conforming interface stays as it is: what hangs on a face, and its corners.
-  const std::vector<VertexId> pinned = interfaceVertices(mesh);
+  // (One whole-boundary scan, while the blocks run.)
+  std::vector<VertexId> pinned;
   const double cosSharp = std::cos(options.sharpAngleDegrees * std::numbers::pi / 180.0);
-
   const std::size_t blocks = (candidates.size() + kBlock - 1) / kBlock;
   std::vector<Part> parts(blocks);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t b = range.begin(); b != range.end(); ++b) {
-      const std::size_t first = b * kBlock, last = std::min(candidates.size(), first + kBlock);
-      rolesOfBlock(mesh, std::span<const VertexId>(candidates.data() + first, last - first), pinned, cosSharp,
-                   options, parts[b]);
-    }
-  });
+  tbb::parallel_invoke([&] { pinned = interfaceVertices(mesh); },
+                       [&] {
+                         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1),
+                                           [&](const tbb::blocked_range<std::size_t>& range) {
+                                             for (std::size_t b = range.begin(); b != range.end(); ++b) {
+                                               const std::size_t first = b * kBlock;
+                                               const std::size_t last = std::min(candidates.size(), first + kBlock);
+                                               rolesOfBlock(mesh, std::span(candidates.data() + first, last - first),
+                                                            cosSharp, options, parts[b]);
+                                             }
+                                           });
+                       });
 
   // Joined in block order.
   SmoothingRoles out;
@@ -154,8 +161,12 @@ SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& can
   for (Part& p : parts) {
     const std::uint32_t slotBase = std::uint32_t(out.surfaceRoles.size());
     const std::uint32_t base = std::uint32_t(out.neighbourIds.size());
-    out.vertices.insert(out.vertices.end(), p.r.vertices.begin(), p.r.vertices.end());
-    for (std::uint32_t s : p.r.slots) out.slots.push_back(s == SmoothingRoles::kInterior ? s : slotBase + s);
+    for (std::size_t i = 0; i < p.r.vertices.size(); ++i) {
+      const std::uint32_t s = p.r.slots[i];
+      if (s != SmoothingRoles::kInterior && std::binary_search(pinned.begin(), pinned.end(), p.r.vertices[i])) continue;
+      out.vertices.push_back(p.r.vertices[i]);
+      out.slots.push_back(s == SmoothingRoles::kInterior ? s : slotBase + s);
+    }
     out.surfaceRoles.insert(out.surfaceRoles.end(), p.r.surfaceRoles.begin(), p.r.surfaceRoles.end());
     out.directions.insert(out.directions.end(), p.r.directions.begin(), p.r.directions.end());
     for (std::size_t i = 1; i < p.r.neighbourStart.size(); ++i) out.neighbourStart.push_back(base + p.r.neighbourStart[i]);

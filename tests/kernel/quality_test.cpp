@@ -92,3 +92,30 @@ TEST(ScaledJacobian, SharedEdgeLengthsGiveTheDefinitionsBits) {
     ASSERT_EQ(std::memcmp(&fast, &slow, sizeof fast), 0) << i << ": " << fast << " vs " << slow;
   }
 }
+
+// The cheap floor test decides as the scaled Jacobian does, also for floors at a sample's
+// exact value (where only normalising decides), and the test at one corner agrees with the
+// whole one after that corner moved from a hex that passed.
+TEST(ScaledJacobian, AtLeastDecidesAsTheValueDoes) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.35, 0.35), unit(0, 1);
+  int agreedAbove = 0, agreedBelow = 0;
+  for (int i = 0; i < 20000; ++i) {
+    auto p = unitCube();
+    for (auto& x : p) x = 2.0 * x + Vec3(jitter(rng), jitter(rng), jitter(rng));
+    const double sj = scaledJacobian(p);
+    for (double floor : {0.0, 0.2, 0.5, unit(rng), sj, std::nextafter(sj, 2.0), std::nextafter(sj, -2.0)}) {
+      if (floor < 0) continue;
+      const bool expected = sj >= floor && sj > 0;
+      ASSERT_EQ(scaledJacobianAtLeast(p, floor), expected) << i << " floor " << floor << " sj " << sj;
+      (expected ? agreedAbove : agreedBelow)++;
+      if (!expected) continue;
+      const int c = int(rng() % 8);
+      auto q = p;
+      q[c] += Vec3(jitter(rng), jitter(rng), jitter(rng));
+      ASSERT_EQ(samplesAtCornerAtLeast(q, c, floor), scaledJacobianAtLeast(q, floor)) << i << " corner " << c;
+    }
+  }
+  EXPECT_GT(agreedAbove, 1000);
+  EXPECT_GT(agreedBelow, 1000);
+}
