@@ -70,6 +70,32 @@ std::vector<HexId> Mesh::hexesAroundVertices(std::span<const VertexId> vertices)
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
+  // Vertices at as many corners as there are hexes: a bitmap of the vertices and one pass
+  // over the hexes (in order, no corner lists walked) is cheaper still.
+  if (vertices.size() * 8 > hexCount()) {
+    std::vector<std::uint64_t> marked((vertexCount() + 63) / 64, 0);
+    for (VertexId v : vertices)
+      if (hasVertex(v)) marked[v >> 6] |= std::uint64_t(1) << (v & 63);
+    std::size_t count = 0;
+    for (HexId h = 0; h < hexCount(); ++h) {
+      if (!hexLive_[h]) continue;
+      for (VertexId v : hexVertices_[h])
+        if (marked[v >> 6] >> (v & 63) & 1) {
+          ++count;
+          break;
+        }
+    }
+    reserveHuge(out, count);
+    for (HexId h = 0; h < hexCount(); ++h) {
+      if (!hexLive_[h]) continue;
+      for (VertexId v : hexVertices_[h])
+        if (marked[v >> 6] >> (v & 63) & 1) {
+          out.push_back(h);
+          break;
+        }
+    }
+    return out;
+  }
   std::vector<std::uint64_t> seen((hexCount() + 63) / 64, 0);
   std::size_t count = 0;
   for (VertexId v : vertices) {

@@ -29,7 +29,7 @@ constexpr auto kFrameEdges = [] {
 
 // normalisedDeterminant(a, b, c) >= floor && > 0, deciding without the square roots when
 // the sample is clearly on one side (see scaledJacobianAtLeast).
-bool normalisedAtLeast(const Vec3& a, const Vec3& b, const Vec3& c, double floor) {
+[[gnu::always_inline]] inline bool normalisedAtLeast(const Vec3& a, const Vec3& b, const Vec3& c, double floor) {
   const double det = a.dot(b.cross(c));
   // Not positive (a zero-length vector gives 0): the normalised value is not positive either.
   if (!(det > 0)) return false;
@@ -47,12 +47,12 @@ bool normalisedAtLeast(const Vec3& a, const Vec3& b, const Vec3& c, double floor
   return value >= floor && value > 0;
 }
 
-bool cornerAtLeast(const std::array<Vec3, 8>& p, int c, double floor) {
+[[gnu::always_inline]] inline bool cornerAtLeast(const std::array<Vec3, 8>& p, int c, double floor) {
   const auto& n = hex::kCornerFrame[c];
   return normalisedAtLeast(p[n[0]] - p[c], p[n[1]] - p[c], p[n[2]] - p[c], floor);
 }
 
-bool centreAtLeast(const std::array<Vec3, 8>& p, double floor) {
+[[gnu::always_inline]] inline bool centreAtLeast(const std::array<Vec3, 8>& p, double floor) {
   const Vec3 xi = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
   const Vec3 eta = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
   const Vec3 zeta = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <span>
 #include <vector>
@@ -49,8 +50,21 @@ constexpr double kAboveFloor = std::numeric_limits<double>::infinity();
 // only test the samples it changes (samplesAtCornerAtLeast).
 bool aboveFloor(double sj, double floor) { return floor > 0 ? sj >= floor : sj > 0; }
 
+// A big array left uninitialised, on huge pages where it can be: its pages are first
+// touched by whichever threads fill it (a first touch costs here as much as the work).
+template <class T>
+class HugeArray {
+ public:
+  explicit HugeArray(std::size_t n) : data_(new T[n]) { adviseHugePages(data_.get(), n * sizeof(T)); }
+  T& operator[](std::size_t i) { return data_[i]; }
+  const T& operator[](std::size_t i) const { return data_[i]; }
+
+ private:
+  std::unique_ptr<T[]> data_;
+};
+
 // The corners of h at the positions `pos` (the smoothing's copy).
-std::array<Vec3, 8> cornersOf(const Mesh& mesh, const std::vector<Vec3>& pos, HexId h) {
+std::array<Vec3, 8> cornersOf(const Mesh& mesh, const HugeArray<Vec3>& pos, HexId h) {
   const auto& ids = mesh.vertices(h);
   std::array<Vec3, 8> corners;
   for (int c = 0; c < 8; ++c) corners[c] = pos[ids[c]];
@@ -59,7 +73,7 @@ std::array<Vec3, 8> cornersOf(const Mesh& mesh, const std::vector<Vec3>& pos, He
 
 // The least of `values` at `ids` (NaN ignored, as a sequential std::min from +inf does);
 // a minimum is exact, so the parallel reduction gives the same bits for any split.
-double minOver(const std::vector<HexId>& ids, const std::vector<double>& values) {
+double minOver(const std::vector<HexId>& ids, const HugeArray<double>& values) {
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, ids.size(), 4096), std::numeric_limits<double>::infinity(),
       [&](const tbb::blocked_range<std::size_t>& r, double m) {
@@ -88,9 +102,11 @@ BlockColouring colourBlocks(const Mesh& mesh, std::span<const VertexId> vertices
   const std::size_t blockCount = (n + out.blockSize - 1) / out.blockSize;
   constexpr std::uint32_t kStill = std::numeric_limits<std::uint32_t>::max();
   // Each vertex's block (kStill: it does not move).
-  std::vector<std::uint32_t> blockOf;
-  reserveHuge(blockOf, mesh.vertexCount());
-  blockOf.resize(mesh.vertexCount(), kStill);
+  HugeArray<std::uint32_t> blockOf(mesh.vertexCount());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 16384),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::fill(&blockOf[r.begin()], &blockOf[r.begin()] + r.size(), kStill);
+                    });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) blockOf[vertices[i]] = std::uint32_t(i / out.blockSize);
   });
@@ -236,15 +252,15 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
 
   // The passes work on a copy of the positions; the transaction gets each moved vertex's
   // final position once, in ascending order, at the end.
-  std::vector<Vec3> pos;
-  reserveHuge(pos, mesh.vertexCount());
-  pos.assign(mesh.positions().begin(), mesh.positions().end());
+  HugeArray<Vec3> pos(mesh.vertexCount());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertexCount(), 16384),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::copy(mesh.positions().begin() + r.begin(), mesh.positions().begin() + r.end(), &pos[r.begin()]);
+                    });
   // Each hex's scaled Jacobian, computed once and then taken from the accepted trials:
   // the same bits as recomputing it from the mesh as it then is.
   const std::vector<HexId> touched = mesh.hexesAroundVertices(roles.vertices);
-  std::vector<double> sj;
-  reserveHuge(sj, mesh.hexCount());
-  sj.resize(mesh.hexCount(), 0.0);
+  HugeArray<double> sj(mesh.hexCount());  // only the touched hexes' entries are used
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 1024),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t t = r.begin(); t != r.end(); ++t)
@@ -274,8 +290,16 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
     });
     std::span<const VertexId> neighbours;
     if (slot == SmoothingRoles::kInterior) {
-      std::sort(ls.neighbours.begin(), ls.neighbours.end());
-      ls.neighbours.erase(std::unique(ls.neighbours.begin(), ls.neighbours.end()), ls.neighbours.end());
+      // Each once, in the order first met (the corners come in ascending hex order): a
+      // handful, so a scan beats sorting the two dozen.
+      std::size_t distinct = 0;
+      for (std::size_t a = 0; a < ls.neighbours.size(); ++a) {
+        const VertexId w = ls.neighbours[a];
+        std::size_t b = 0;
+        while (b < distinct && ls.neighbours[b] != w) ++b;
+        if (b == distinct) ls.neighbours[distinct++] = w;
+      }
+      ls.neighbours.resize(distinct);
       neighbours = ls.neighbours;
     } else {
       neighbours = roles.surfaceNeighbours(slot);
