@@ -4,6 +4,10 @@
 #include <array>
 #include <cmath>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
 
@@ -68,11 +72,87 @@ bool scaledJacobianAtLeast(const std::array<Vec3, 8>& p, double floor) {
   return true;
 }
 
-bool samplesAtCornerAtLeast(const std::array<Vec3, 8>& p, int corner, double floor) {
+namespace {
+
+bool samplesAtCornerAtLeastScalar(const std::array<Vec3, 8>& p, int corner, double floor) {
   if (!cornerAtLeast(p, corner, floor)) return false;
   for (int n : hex::kCornerFrame[corner])
     if (!cornerAtLeast(p, n, floor)) return false;
   return centreAtLeast(p, floor);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define HEXFORGE_AVX2_SAMPLES 1
+// The four corner samples at once, one per lane (AVX2). The lane arithmetic need not give
+// normalisedAtLeast's bits: a lane decides only where its value is clearly on one side
+// (at least 1e-10 from zero, the floor 0 or at least 1e-4, the margin 1e-9 far above the
+// rounding of either way to compute it); any other lane is decided by normalisedAtLeast.
+__attribute__((target("avx2"))) bool samplesAtCornerAtLeastAvx2(const std::array<Vec3, 8>& p, int corner,
+                                                                 double floor) {
+  const auto& nb = hex::kCornerFrame[corner];
+  const int samples[4] = {corner, nb[0], nb[1], nb[2]};
+  alignas(32) double sx[4], sy[4], sz[4], ax[4], ay[4], az[4], bx[4], by[4], bz[4], cx[4], cy[4], cz[4];
+  for (int k = 0; k < 4; ++k) {
+    const int s = samples[k];
+    const auto& f = hex::kCornerFrame[s];
+    sx[k] = p[s].x(), sy[k] = p[s].y(), sz[k] = p[s].z();
+    ax[k] = p[f[0]].x(), ay[k] = p[f[0]].y(), az[k] = p[f[0]].z();
+    bx[k] = p[f[1]].x(), by[k] = p[f[1]].y(), bz[k] = p[f[1]].z();
+    cx[k] = p[f[2]].x(), cy[k] = p[f[2]].y(), cz[k] = p[f[2]].z();
+  }
+  const __m256d SX = _mm256_load_pd(sx), SY = _mm256_load_pd(sy), SZ = _mm256_load_pd(sz);
+  const __m256d AX = _mm256_sub_pd(_mm256_load_pd(ax), SX), AY = _mm256_sub_pd(_mm256_load_pd(ay), SY),
+                AZ = _mm256_sub_pd(_mm256_load_pd(az), SZ);
+  const __m256d BX = _mm256_sub_pd(_mm256_load_pd(bx), SX), BY = _mm256_sub_pd(_mm256_load_pd(by), SY),
+                BZ = _mm256_sub_pd(_mm256_load_pd(bz), SZ);
+  const __m256d CX = _mm256_sub_pd(_mm256_load_pd(cx), SX), CY = _mm256_sub_pd(_mm256_load_pd(cy), SY),
+                CZ = _mm256_sub_pd(_mm256_load_pd(cz), SZ);
+  const __m256d KX = _mm256_sub_pd(_mm256_mul_pd(BY, CZ), _mm256_mul_pd(BZ, CY));
+  const __m256d KY = _mm256_sub_pd(_mm256_mul_pd(BZ, CX), _mm256_mul_pd(BX, CZ));
+  const __m256d KZ = _mm256_sub_pd(_mm256_mul_pd(BX, CY), _mm256_mul_pd(BY, CX));
+  const __m256d det =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(AX, KX), _mm256_mul_pd(AY, KY)), _mm256_mul_pd(AZ, KZ));
+#define HEXFORGE_NORM2(x, y, z) _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)), _mm256_mul_pd(z, z))
+  const __m256d l2 = _mm256_mul_pd(_mm256_mul_pd(HEXFORGE_NORM2(AX, AY, AZ), HEXFORGE_NORM2(BX, BY, BZ)),
+                                   HEXFORGE_NORM2(CX, CY, CZ));
+#undef HEXFORGE_NORM2
+  const __m256d d2 = _mm256_mul_pd(det, det);
+  // Normal, finite range: l2 in [1e-250, 1e250] and d2 at most 1e250.
+  const __m256d inRange = _mm256_and_pd(
+      _mm256_and_pd(_mm256_cmp_pd(l2, _mm256_set1_pd(1e-250), _CMP_GE_OQ), _mm256_cmp_pd(l2, _mm256_set1_pd(1e250), _CMP_LE_OQ)),
+      _mm256_cmp_pd(d2, _mm256_set1_pd(1e250), _CMP_LE_OQ));
+  // |value| >= 1e-10: its sign is not in doubt.
+  const __m256d farFromZero = _mm256_cmp_pd(d2, _mm256_mul_pd(_mm256_set1_pd(1e-20), l2), _CMP_GE_OQ);
+  const __m256d sure = _mm256_and_pd(inRange, farFromZero);
+  const __m256d positive = _mm256_cmp_pd(det, _mm256_setzero_pd(), _CMP_GT_OQ);
+  __m256d pass, fail;
+  if (floor == 0) {
+    pass = _mm256_and_pd(sure, positive);
+    fail = _mm256_andnot_pd(positive, sure);
+  } else {
+    const __m256d f2l2 = _mm256_mul_pd(_mm256_set1_pd(floor * floor), l2);
+    const __m256d above = _mm256_cmp_pd(d2, _mm256_mul_pd(f2l2, _mm256_set1_pd(1 + 1e-9)), _CMP_GE_OQ);
+    const __m256d below = _mm256_cmp_pd(d2, _mm256_mul_pd(f2l2, _mm256_set1_pd(1 - 1e-9)), _CMP_LE_OQ);
+    pass = _mm256_and_pd(sure, _mm256_and_pd(positive, above));
+    // Non-positive, or clearly below the floor.
+    fail = _mm256_and_pd(sure, _mm256_or_pd(_mm256_cmp_pd(det, _mm256_setzero_pd(), _CMP_LE_OQ), below));
+  }
+  const int passMask = _mm256_movemask_pd(pass), failMask = _mm256_movemask_pd(fail);
+  if (failMask) return false;
+  for (int k = 0; k < 4; ++k)
+    if (!(passMask >> k & 1) && !cornerAtLeast(p, samples[k], floor)) return false;
+  return centreAtLeast(p, floor);
+}
+#endif
+
+}  // namespace
+
+bool samplesAtCornerAtLeast(const std::array<Vec3, 8>& p, int corner, double floor) {
+#ifdef HEXFORGE_AVX2_SAMPLES
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2 && (floor == 0 || (floor >= 1e-4 && floor <= 1e100))) return samplesAtCornerAtLeastAvx2(p, corner, floor);
+#endif
+  return samplesAtCornerAtLeastScalar(p, corner, floor);
 }
 
 std::array<double, 8> cornerDeterminants(const std::array<Vec3, 8>& p) {
