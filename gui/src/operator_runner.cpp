@@ -134,17 +134,7 @@ bool OperatorRunner::preview(const Operator& op, const Parameters& parameters, c
   } catch (const std::exception& e) {
     previewError_ = e.what();
   }
-  // Document::preview reverted the open preview before it ran the refused one: the last
-  // one that worked comes back (it worked on this very state, so it works again).
-  if (lastShown_ && lastShown_->op == &op && lastShown_->selection == selection) {
-    try {
-      document.preview(*lastShown_->op, lastShown_->parameters, lastShown_->selection, options);
-    } catch (const std::exception&) {
-      lastShown_.reset();
-    }
-  } else {
-    lastShown_.reset();
-  }
+  // The document keeps the preview before a refused one open, as it was: still shown.
   emit previewChanged();
   return false;
 }

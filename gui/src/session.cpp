@@ -460,7 +460,6 @@ void Session::didChange(const Change& change) {
     // catches up now, from the delta in hand (previews run on the GUI thread).
     catchUp();
     scene_->update(change);  // a replaced preview: its old delta reverted, the new one applied
-    scene_->bvh().commit();
     // The selection names head's elements and stays as it is (a preview that kills a
     // selected hex must not lose it for the next preview or a cancel); the highlight
     // shows what of it the preview left.

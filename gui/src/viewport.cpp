@@ -60,6 +60,9 @@ void Viewport::onDocumentReplaced() {
 }
 
 void Viewport::repick() {
+  // A modal tool takes every event and shows no hover: picking each preview would only
+  // recommit the BVH (milliseconds per frame on a big drag) for nothing.
+  if (tool_) return;
   if (cursor_ && !session_.busy()) {
     hoverAt(*cursor_);
   } else {

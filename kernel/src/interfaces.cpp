@@ -103,6 +103,10 @@ std::vector<FaceRef> facesLyingOn(const Mesh& mesh, FaceRef face) {
 std::vector<VertexId> verticesOnFace(const Mesh& mesh, FaceRef face) {
   const auto corners = mesh.faceVertices(face);
   std::vector<VertexId> out;
+  // The first face lying on this one is met among the hexes at its corners, facing it:
+  // without such a face there is nothing to find, and the walk (hash sets, the probe's
+  // Newton solves) is skipped. Most faces asked about are plain surface.
+  if (!onInterface(mesh, face, faceNormal(mesh, face))) return out;
   for (FaceRef g : facesLyingOn(mesh, face))
     for (VertexId w : mesh.faceVertices(g))
       if (std::find(corners.begin(), corners.end(), w) == corners.end()) out.push_back(w);

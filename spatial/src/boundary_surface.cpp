@@ -139,6 +139,27 @@ std::vector<std::uint32_t> BoundarySurface::update(const std::vector<const kerne
     return d->addedVertices.empty() && d->killedHexes.empty() && d->bornHexes.empty();
   });
   if (movesOnly) {
+    std::size_t moves = 0;
+    for (const kernel::Delta* d : deltas) moves += d->moves.size();
+    if (moves * 8 > slotFace_.size()) {
+      // More corners to visit than there are slots: one pass over the slots with the
+      // moved vertices marked is cheaper (a big drag moves mostly interior vertices).
+      std::vector<std::uint64_t> moved((mesh_.vertexCount() + 63) / 64, 0);
+      for (const kernel::Delta* d : deltas)
+        for (const auto& m : d->moves)
+          if (m.vertex < mesh_.vertexCount()) moved[m.vertex >> 6] |= std::uint64_t(1) << (m.vertex & 63);
+      auto isMoved = [&](VertexId v) { return (moved[v >> 6] >> (v & 63)) & 1; };
+      for (std::uint32_t slot = 0; slot < slotFace_.size(); ++slot) {
+        const FaceRef f = slotFace_[slot];
+        if (!f.valid() || mark_[slot] == stamp_) continue;
+        const auto q = mesh_.faceVertices(f);
+        if (isMoved(q[0]) || isMoved(q[1]) || isMoved(q[2]) || isMoved(q[3])) {
+          mark_[slot] = stamp_;
+          changed.push_back(slot);
+        }
+      }
+      return changed;
+    }
     for (const kernel::Delta* d : deltas)
       for (const auto& m : d->moves) {
         if (!mesh_.hasVertex(m.vertex)) continue;
