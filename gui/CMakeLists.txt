@@ -21,6 +21,7 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/history_panel.hpp
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
+  include/hexforge/gui/project_files.hpp
   include/hexforge/gui/recent_sessions.hpp
   include/hexforge/gui/session.hpp
   include/hexforge/gui/start_dialog.hpp
@@ -31,6 +32,7 @@ add_library(hexforge_gui STATIC
   src/mesh_renderer.cpp
   src/offscreen_render.cpp
   src/operator_panel.cpp
+  src/project_files.cpp
   src/display_support.cpp
   src/elided_label.hpp
   src/recent_sessions.cpp

@@ -15,7 +15,6 @@
 #include <QToolTip>
 
 #include "hexforge/gui/session.hpp"
-#include "hexforge/storage/mesh_files.hpp"
 
 namespace hexforge::gui {
 
@@ -80,8 +79,7 @@ void HistoryPanel::reload() {
   document_ = &session_.document();
   names_.clear();
   followHead_ = true;
-  if (const auto* project = session_.project())
-    for (const auto& [e, name] : project->bookmarks()) names_[e] = QString::fromStdString(name);
+  for (const auto& [e, name] : session_.bookmarks()) names_[e] = QString::fromStdString(name);
   refresh();
 }
 
@@ -364,11 +362,7 @@ void HistoryPanel::redoAlongBranch(EventId e) {
 }
 
 void HistoryPanel::nameState(EventId e, const QString& name) {
-  storage::Project* project = session_.project();
-  if (!project) throw std::runtime_error("no project to store the name in");
-  // The project's connection is the worker's while it writes an event.
-  if (session_.busy()) throw std::runtime_error("wait for the running operator to finish");
-  project->setBookmark(e, name.toStdString());
+  session_.setBookmark(e, name.toStdString());  // throws, naming nothing, while the worker runs
   if (name.isEmpty()) names_.erase(e);
   else names_[e] = name;
   viewport()->update();
@@ -385,19 +379,7 @@ std::vector<EventId> HistoryPanel::namedEvents() const {
   return out;
 }
 
-Mesh HistoryPanel::meshOf(EventId e) const {
-  if (session_.busy()) throw std::runtime_error("wait for the running operator to finish");
-  const Document& doc = session_.document();
-  const Route route = doc.history().routeTo(e);
-  Mesh mesh = doc.mesh();
-  for (EventId r : route.revert) mesh.revert(doc.history().event(r).delta);
-  for (EventId a : route.apply) mesh.apply(doc.history().event(a).delta);
-  return mesh;
-}
-
-void HistoryPanel::exportState(EventId e, const std::filesystem::path& path) const {
-  storage::saveMesh(path, meshOf(e), {.overwrite = true});
-}
+void HistoryPanel::exportState(EventId e, const std::filesystem::path& path) const { session_.exportMesh(path, e); }
 
 void HistoryPanel::toggleRun(EventId e) {
   if (layout_.node(e).hiddenCount > 0) layout_.expandRun(e);

@@ -1,6 +1,7 @@
 #include "hexforge/gui/main_window.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
@@ -291,10 +292,9 @@ void MainWindow::buildMenus() {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), {}, tr("Hexforge projects (*.hexf)"));
         if (p.isEmpty()) return;
         QString path = p.endsWith(".hexf") ? p : p + ".hexf";
-        if (session_.project() && QFileInfo(path) == QFileInfo(QString::fromStdString(session_.project()->path().string())))
-          throw std::invalid_argument("that is the open project itself; every action is already in it");
-        // The dialog asked before replacing; the project is copied beside the old file and
-        // renamed over it only once complete.
+        // The dialog asked before replacing; storage refuses what must not be replaced
+        // (the open project itself, another window's, a file that is no project) and
+        // renames the complete copy over the old file.
         session_.saveProjectAs(path.toStdString());
         addRecent(path);
       }));
@@ -516,51 +516,43 @@ void MainWindow::refreshInspector() {
 void MainWindow::refreshSummary(bool now) {
   if (session_.busy()) return;
   const Mesh& mesh = session_.document().mesh();
-  // Without a clip the shown quads are the boundary faces (kept from deltas); with one,
-  // count them.
-  std::size_t boundary = session_.scene().surface().quadCount();
-  if (session_.scene().surface().clip().axis >= 0) {
-    boundary = 0;
-    for (HexId h = 0; h < mesh.hexCount(); ++h)
-      if (mesh.isLive(h))
-        for (int f = 0; f < 6; ++f) boundary += mesh.isBoundaryFace({h, std::uint8_t(f)});
-  }
+  // Without a clip the shown quads are the boundary faces (kept from deltas); with one
+  // the quality scan counts them, and a mesh too big for it is counted here (one pass
+  // over the face table, no geometry).
+  const bool clipped = session_.scene().surface().clip().axis >= 0;
   const bool scan = mesh.liveHexCount() <= kLiveSummaryLimit;
-  const QString counts = tr("%1 hexes · %2 boundary faces").arg(mesh.liveHexCount()).arg(boundary);
+  const std::size_t hexes = mesh.liveHexCount();
+  auto counts = [this, hexes](const QString& boundary) { return tr("%1 hexes · %2 boundary faces").arg(hexes).arg(boundary); };
+  const QString shownQuads = QString::number(session_.scene().surface().quadCount());
   if (!scan) {
-    counts_->setText(counts + tr(" · — hanging vertices · min SJ —"));
+    counts_->setText(counts(clipped ? QString::number(mesh.boundaryFaces().size()) : shownQuads) +
+                     tr(" · — hanging vertices · min SJ —"));
     viewport_->setHangingVertices({});
     return;
   }
-  // The quality scan (O(hexes)): here when asked for now, else on the background reader,
-  // shown if the state is still the one scanned.
-  struct Quality {
-    std::vector<VertexId> hanging;
-    double minSj = 1;
-  };
-  auto measure = [](const Mesh& m) {
-    Quality q;
-    for (HexId h = 0; h < m.hexCount(); ++h)
-      if (m.isLive(h)) q.minSj = std::min(q.minSj, scaledJacobian(m, h));
-    q.hanging = findHangingVertices(m);
-    return q;
-  };
-  auto show = [this, counts](Quality q, EventId head) {
-    counts_->setText(counts + tr(" · %1 hanging vertices · min SJ %2").arg(q.hanging.size()).arg(q.minSj, 0, 'f', 3));
-    history_->rememberQuality(head, q.hanging.size(), q.minSj);
-    viewport_->setHangingVertices(std::move(q.hanging));
+  // The kernel's quality summary (O(hexes), computeStatistics' own figures): here when
+  // asked for now, else on the background reader, shown if the state is still the one
+  // scanned.
+  auto show = [this, clipped, shownQuads, counts](QualitySummary q, EventId head) {
+    const std::size_t hanging = q.hangingVertices.size();
+    // No finite scaled Jacobian at all (every hex collapsed): nothing to call a minimum.
+    const QString sj = std::isfinite(q.sjMin) ? QString::number(q.sjMin, 'f', 3) : tr("—");
+    counts_->setText(counts(clipped ? QString::number(q.boundaryFaces) : shownQuads) +
+                     tr(" · %1 hanging vertices · min SJ %2").arg(hanging).arg(sj));
+    history_->rememberQuality(head, hanging, std::isfinite(q.sjMin) ? q.sjMin : 0.0);
+    viewport_->setHangingVertices(std::move(q.hangingVertices));
   };
   const EventId head = session_.document().head();
   if (now) {
-    show(measure(mesh), head);
+    show(computeQualitySummary(mesh), head);
     return;
   }
-  counts_->setText(counts + tr(" · … hanging vertices · min SJ …"));
+  counts_->setText(counts(clipped ? tr("…") : shownQuads) + tr(" · … hanging vertices · min SJ …"));
   const std::uint64_t serial = documentSerial_;
   const Mesh* scanned = &mesh;
   QPointer<MainWindow> self(this);
   session_.reader().post([=, this]() -> BackgroundReader::Continuation {
-    auto q = std::make_shared<Quality>(measure(*scanned));
+    auto q = std::make_shared<QualitySummary>(computeQualitySummary(*scanned));
     return [=, this] {
       // The window may be gone, the document replaced or head moved meanwhile.
       if (!self || documentSerial_ != serial || session_.busy() || session_.document().head() != head) return;

@@ -1,21 +1,12 @@
 #include "hexforge/gui/session.hpp"
 
-#include "hexforge/kernel/journal.hpp"
-#include "hexforge/storage/atomic_write.hpp"
-
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <stdexcept>
 
 #include <QCoreApplication>
 #include <QMetaObject>
-#include <QStandardPaths>
 #include <QTimer>
-#include <unistd.h>
-
-#include "hexforge/kernel/grid.hpp"
-#include "hexforge/storage/mesh_files.hpp"
 
 namespace hexforge::gui {
 
@@ -76,61 +67,17 @@ Session::~Session() {
   delete reader_;
   reader_ = nullptr;
   scene_.reset();
-  closeProject();
+  files_.close();
   if (document_) document_->unsubscribe(this);
-}
-
-bool Session::untouched() const {
-  return unnamed_ && fromCube_ && document_ && document_->history().size() == 1 && project_ &&
-         project_->bookmarks().empty();
-}
-
-void Session::closeProject() {
-  const bool discard = untouched() && !unnamedPath_.empty();
-  project_.reset();  // closes the connection first: its WAL is folded in or left beside it
-  if (!discard) return;
-  std::error_code ignored;
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(unnamedPath_.string() + suffix, ignored);
-}
-
-std::filesystem::path Session::unnamedFolder() {
-  if (const char* dir = std::getenv("HEXFORGE_UNNAMED_DIR"); dir && *dir) return dir;
-  const QString data = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
-  return std::filesystem::path(data.toStdString()) / "hexforge" / "unnamed";
-}
-
-std::pair<std::unique_ptr<storage::Project>, std::filesystem::path> Session::createUnnamed(Document& document) {
-  const auto folder = unnamedFolder();
-  std::filesystem::create_directories(folder);
-  // Time + pid: two windows never share a file, and sorting by name sorts by age.
-  const auto path = folder / ("unnamed-" + std::to_string(nowMs()) + "-" + std::to_string(::getpid()) + ".hexf");
-  auto project = storage::Project::create(path, document);
-  return {std::move(project), path};
-}
-
-storage::Project* Session::project() {
-  reader_->wait();
-  return project_.get();
-}
-
-std::string Session::finishProject() {
-  if (!project_) return {};
-  try {
-    project_->finish();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return {};
 }
 
 std::string Session::finish() {
   waitForWorker();
   reader_->wait();
-  return finishProject();
+  return files_.finish();
 }
 
-void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storage::Project> project, bool unnamed,
-                      std::filesystem::path unnamedPath, std::unique_ptr<Scene> scene, bool fromCube) {
+void Session::replace(ProjectFiles::Loaded loaded, std::unique_ptr<Scene> scene) {
   // Changes still deferred were asked for on the old document: its selections name its
   // elements, not the new one's.
   deferred_.clear();
@@ -138,14 +85,11 @@ void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storag
   reader_->wait();  // its jobs read the old document
   if (document_) emit aboutToReplace();  // the window records the session it leaves
   scene_.reset();
-  closeProject();
+  // The old project closes while its document still exists (it unsubscribes from it).
+  std::unique_ptr<Document> document = files_.install(std::move(loaded));
   if (document_) document_->unsubscribe(this);
   document_ = std::move(document);
-  project_ = std::move(project);
-  unnamed_ = unnamed;
-  unnamedPath_ = unnamed ? std::move(unnamedPath) : std::filesystem::path();
   ++serial_;
-  fromCube_ = fromCube;
   document_->subscribe(this);
   scene_ = scene ? std::move(scene) : std::make_unique<Scene>(document_->mesh());
   selection_ = {};
@@ -157,60 +101,41 @@ void Session::replace(std::unique_ptr<Document> document, std::unique_ptr<storag
   scheduleIdleWork();
 }
 
-void Session::replaceWith(bool big, const QString& title, const QString& done, std::function<Replacement()> make) {
+void Session::replaceWith(bool big, const QString& title, const QString& done,
+                          std::function<ProjectFiles::Loaded()> make) {
   if (busy()) throw std::runtime_error(title.toStdString() + ": wait until the running operator ends (or cancel it)");
   reader_->wait();
   if (!big) {
-    if (const std::string error = finishProject(); !error.empty()) emit message(QString::fromStdString(error), true);
-    Replacement r = make();
-    replace(std::move(r.document), std::move(r.project), r.unnamed, std::move(r.unnamedPath), std::move(r.scene),
-            r.fromCube);
-    if (r.after) r.after();
+    if (const std::string error = files_.finish(); !error.empty()) emit message(QString::fromStdString(error), true);
+    replace(make());
     return;
   }
   workerProgress_.reset();
   startWorker(title, [this, make = std::move(make), done = done.toStdString()] {
     // The worker owns the document now: the old project's checkpoint is written here, not
     // when it is destroyed on the GUI thread.
-    const std::string finishError = finishProject();
-    auto r = std::make_shared<Replacement>(make());
+    const std::string finishError = files_.finish();
+    auto loaded = std::make_shared<ProjectFiles::Loaded>(make());
     // The new scene (surface, vertex data, BVH) is built here too, on the new mesh.
-    r->scene = std::make_unique<Scene>(r->document->mesh());
-    r->scene->bvh().commit();
+    auto scene = std::make_shared<std::unique_ptr<Scene>>(std::make_unique<Scene>(loaded->document->mesh()));
+    (*scene)->bvh().commit();
     std::string label = finishError.empty() ? done : finishError;
-    return WorkerResult{label, [this, r] {
-                          replace(std::move(r->document), std::move(r->project), r->unnamed, std::move(r->unnamedPath),
-                                  std::move(r->scene), r->fromCube);
-                          if (r->after) r->after();
-                        }};
+    return WorkerResult{label, [this, loaded, scene] { replace(std::move(*loaded), std::move(*scene)); }};
   });
 }
 
 void Session::newUnitCube() {
   const bool big = document_ && document_->mesh().liveHexCount() >= kBigMeshHexes;
-  replaceWith(big, tr("Closing the project …"), tr("New project: the unit cube"), [] {
-    Replacement r;
-    r.document = std::make_unique<Document>(makeGrid(1, 1, 1), "Unit cube");
-    std::tie(r.project, r.unnamedPath) = createUnnamed(*r.document);
-    r.unnamed = true;
-    r.fromCube = true;
-    return r;
-  });
+  replaceWith(big, tr("Closing the project …"), tr("New project: the unit cube"), &ProjectFiles::unitCube);
 }
 
 void Session::openProject(const std::filesystem::path& path) {
   // The project already open here: it is the one asked for (opening it twice would wait
   // for its own writer lock).
   std::error_code ec;
-  if (project_ && std::filesystem::equivalent(path, project_->path(), ec)) return;
+  if (project() && std::filesystem::equivalent(path, project()->path(), ec)) return;
   replaceWith(fileSize(path) >= fileThreshold_, tr("Opening %1 …").arg(fileName(path)),
-              tr("Opened %1").arg(fileName(path)), [path] {
-    auto opened = storage::Project::open(path);
-    Replacement r;
-    r.document = std::move(opened.document);
-    r.project = std::move(opened.project);
-    return r;
-  });
+              tr("Opened %1").arg(fileName(path)), [path] { return ProjectFiles::open(path); });
 }
 
 void Session::requireIdle(const char* what) const {
@@ -222,59 +147,31 @@ void Session::saveProjectAs(const std::filesystem::path& path) {
   requireIdle("Save As");
   if (path.extension() != storage::kProjectExtension)
     throw std::invalid_argument("project files end in .hexf: " + path.string());
-  // Its content will live under the new name; nothing left to recover (removed once the
-  // old project is closed, when the replacement is installed).
-  const auto oldUnnamed = unnamed_ ? unnamedPath_ : std::filesystem::path();
-  auto removeOld = [oldUnnamed] {
-    if (oldUnnamed.empty()) return;
-    std::error_code ignored;
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(oldUnnamed.string() + suffix, ignored);
-  };
-  storage::Project* current = project_.get();
-  const bool big = fileSize(current->path()) >= fileThreshold_;
+  const bool big = fileSize(project()->path()) >= fileThreshold_;
+  // Copied on the worker (for a big file) while the document is its: nothing writes the
+  // project meanwhile, so the copy is of the state on screen.
   replaceWith(big, tr("Saving as %1 …").arg(fileName(path)), tr("Saved as %1").arg(fileName(path)),
-              [path, current, removeOld] {
-    // An existing file is replaced only once the copy is complete: copy beside it, then
-    // rename over it, then drop the replaced file's journal files.
-    std::filesystem::path scratch = path;
-    scratch += ".saving.hexf";
-    std::error_code ignored;
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(scratch.string() + suffix, ignored);
-    current->saveAs(scratch);  // closes the copy: its journal is checkpointed into it
-    std::filesystem::rename(scratch, path);
-    // The replaced file's WAL and shared-memory files would be read as the new file's.
-    for (const char* suffix : {"-wal", "-shm"}) std::filesystem::remove(path.string() + suffix, ignored);
-    auto opened = storage::Project::open(path);
-    Replacement r;
-    r.document = std::move(opened.document);
-    r.project = std::move(opened.project);
-    r.after = removeOld;
-    return r;
-  });
+              [this, path] { return files_.saveAs(path); });
 }
 
 void Session::importMesh(const std::filesystem::path& path) {
   replaceWith(fileSize(path) >= fileThreshold_, tr("Importing %1 …").arg(fileName(path)),
-              tr("Imported %1").arg(fileName(path)), [path] {
-    auto loaded = storage::loadMesh(path);
-    Replacement r;
-    r.document = std::make_unique<Document>(storage::compactSoup(loaded.mesh), "Import " + path.filename().string());
-    std::tie(r.project, r.unnamedPath) = createUnnamed(*r.document);
-    r.unnamed = true;
-    return r;
-  });
+              tr("Imported %1").arg(fileName(path)), [path] { return ProjectFiles::import(path); });
 }
 
-void Session::exportMesh(const std::filesystem::path& path) {
+void Session::exportMesh(const std::filesystem::path& path, EventId state) {
   requireIdle("Export");
   reader_->wait();
-  if (document_->mesh().liveHexCount() < kBigMeshHexes) {
-    storage::saveMesh(path, document_->mesh(), {.overwrite = true});
+  if (state == kNone) state = document_->head();
+  // Another state costs what meshAt replays besides the mesh written; both by elements.
+  const std::size_t replay = state == document_->head() ? 0 : document_->planMeshAt(state).deltaElements;
+  if (document_->mesh().liveHexCount() < kBigMeshHexes && replay < asyncThreshold_) {
+    ProjectFiles::exportMesh(path, *document_, state);
     return;
   }
   workerProgress_.reset();
-  startWorker(tr("Exporting %1 …").arg(fileName(path)), [this, path] {
-    storage::saveMesh(path, document_->mesh(), {.overwrite = true});
+  startWorker(tr("Exporting %1 …").arg(fileName(path)), [this, path, state] {
+    ProjectFiles::exportMesh(path, *document_, state);
     return WorkerResult{"Exported " + path.filename().string(), {}};
   });
 }
@@ -282,10 +179,21 @@ void Session::exportMesh(const std::filesystem::path& path) {
 void Session::exportJournal(const std::filesystem::path& path) const {
   requireIdle("Export journal");
   reader_->wait();  // the bookmarks come from the connection a checkpoint may be writing on
-  const kernel::JournalOptions options{kernel::journalRootLine(document_->history().event(0)),
-                                       project_ ? project_->bookmarks() : std::vector<std::pair<EventId, std::string>>{},
-                                       false};
-  storage::writeFileAtomically(path, kernel::formatJournal(document_->history(), registry_, options));
+  files_.exportJournal(path, *document_, registry_);
+}
+
+void Session::setBookmark(EventId event, const std::string& name) {
+  // The project's connection is the worker's while it writes an event, the reader's
+  // while it writes a checkpoint.
+  requireIdle("Naming a state");
+  reader_->wait();
+  files_.setBookmark(event, name);
+}
+
+std::vector<std::pair<EventId, std::string>> Session::bookmarks() const {
+  if (busy()) return {};
+  reader_->wait();
+  return files_.bookmarks();
 }
 
 // ---- selection --------------------------------------------------------------------
@@ -644,12 +552,12 @@ void Session::catchUp(bool sceneRebuilt) {
 void Session::scheduleIdleWork() { idleTimer_->start(); }
 
 void Session::idleWork() {
-  if (busy() || !project_) return;  // the worker's end schedules it again
-  storage::Project* project = project_.get();
+  if (busy() || !project()) return;  // the worker's end schedules it again
   const EventId head = document_->head();
-  reader_->post([this, project, head]() -> BackgroundReader::Continuation {
+  // Replacing the project waits for the reader first: files_ holds this project until then.
+  reader_->post([this, head]() -> BackgroundReader::Continuation {
     try {
-      if (!project->writeCheckpointIfDue()) return {};
+      if (!files_.writeCheckpointIfDue()) return {};
     } catch (const std::exception& e) {
       return [this, text = std::string(e.what())] { emit message(QString::fromStdString(text), true); };
     }

@@ -333,6 +333,52 @@ void Document::redo(std::optional<EventId> child) {
   moveHead(target, ChangeKind::Redone);
 }
 
+namespace {
+
+// Elements a delta touches: what replaying it costs, whichever way.
+std::size_t deltaElements(const Delta& d) {
+  return d.addedVertices.size() + d.moves.size() + d.killedHexes.size() + d.bornHexes.size();
+}
+
+}  // namespace
+
+Document::MeshAtPlan Document::planMeshAt(EventId e) const {
+  const Route route = history_.routeTo(e);  // throws for an unknown event
+  std::size_t fromHead = preview_ ? deltaElements(preview_->event.delta) : 0;
+  for (EventId r : route.revert) fromHead += deltaElements(history_.event(r).delta);
+  for (EventId a : route.apply) fromHead += deltaElements(history_.event(a).delta);
+  std::size_t fromRoot = 0;
+  for (EventId x = e; x != kNone; x = history_.event(x).parent) fromRoot += deltaElements(history_.event(x).delta);
+  // Ties go to head: its copy is a memory copy, the bulk build sorts faces.
+  if (fromRoot < fromHead) return {.source = MeshAtPlan::Source::FromRoot, .deltaElements = fromRoot};
+  return {.source = MeshAtPlan::Source::FromHead, .deltaElements = fromHead};
+}
+
+Mesh Document::meshAt(EventId e) const {
+  const MeshAtPlan plan = planMeshAt(e);
+  if (plan.source == MeshAtPlan::Source::FromHead) {
+    Mesh mesh = mesh_;
+    if (preview_) mesh.revert(preview_->event.delta);
+    const Route route = history_.routeTo(e);
+    for (EventId r : route.revert) mesh.revert(history_.event(r).delta);
+    for (EventId a : route.apply) mesh.apply(history_.event(a).delta);
+    return mesh;
+  }
+  const std::vector<EventId> path = history_.pathFromRoot(e);
+  StateArrays state;
+  std::size_t vertices = 0, hexes = 0;
+  for (EventId x : path) {
+    vertices += history_.event(x).delta.addedVertices.size();
+    hexes += history_.event(x).delta.bornHexes.size();
+  }
+  // One allocation per array, as restore() does.
+  reserveHuge(state.positions, vertices);
+  reserveHuge(state.hexes, hexes);
+  reserveHuge(state.live, hexes);
+  for (EventId x : path) applyToArrays(history_.event(x).delta, state);
+  return std::move(state).build();
+}
+
 void Document::checkout(EventId target) {
   refuseWhilePreviewing("check out");
   if (!history_.contains(target))

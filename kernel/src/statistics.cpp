@@ -108,6 +108,35 @@ std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh) {
   return out;
 }
 
+QualitySummary computeQualitySummary(const Mesh& mesh) {
+  QualitySummary q;
+  q.hexes = mesh.liveHexCount();
+  if (q.hexes == 0) return q;
+  q.sjMin = std::numeric_limits<double>::infinity();
+  q.sjMax = -std::numeric_limits<double>::infinity();
+  double sjSum = 0;
+  for (HexId h = 0; h < mesh.hexCount(); ++h) {
+    if (!mesh.isLive(h)) continue;
+    const auto corners = mesh.cornerPositions(h);
+    const double sj = scaledJacobian(corners);
+    if (std::isfinite(sj)) {
+      q.sjMin = std::min(q.sjMin, sj);
+      q.sjMax = std::max(q.sjMax, sj);
+      sjSum += sj;
+    } else {
+      ++q.degenerateHexes;
+    }
+    const auto det = cornerDeterminants(corners);
+    if (std::any_of(det.begin(), det.end(), [](double d) { return !(d > 0); })) ++q.invertedHexes;
+    for (int f = 0; f < 6; ++f) q.boundaryFaces += mesh.isBoundaryFace({h, std::uint8_t(f)});
+  }
+  const std::size_t measured = q.hexes - q.degenerateHexes;
+  q.sjAvg = measured ? sjSum / double(measured) : std::numeric_limits<double>::quiet_NaN();
+  if (!measured) q.sjMin = q.sjMax = std::numeric_limits<double>::quiet_NaN();
+  q.hangingVertices = findHangingVertices(mesh);
+  return q;
+}
+
 MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report) {
   MeshStatistics s;
   s.hexes = mesh.liveHexCount();
@@ -115,37 +144,27 @@ MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report) {
   if (report) s.nonManifoldFaces = report->overfullQuads;
   if (s.hexes == 0) return s;
 
-  // ---- quality and boundary faces
-  s.sjMin = std::numeric_limits<double>::infinity();
-  s.sjMax = -std::numeric_limits<double>::infinity();
-  double sjSum = 0;
+  // ---- quality, boundary faces, hanging vertices: what the window's status bar shows
+  const QualitySummary quality = computeQualitySummary(mesh);
+  s.sjMin = quality.sjMin, s.sjMax = quality.sjMax, s.sjAvg = quality.sjAvg;
+  s.degenerateHexes = quality.degenerateHexes;
+  s.invertedHexes = quality.invertedHexes;
+  s.boundaryFaces = quality.boundaryFaces;
+  s.hangingVertices = quality.hangingVertices.size();
+  s.faces = (6 * s.hexes + s.boundaryFaces) / 2;
+
+  // ---- solid and surface connectivity
   detail::UnionFind solid(mesh.vertexCount()), surface(mesh.vertexCount());
   for (HexId h = 0; h < mesh.hexCount(); ++h) {
     if (!mesh.isLive(h)) continue;
-    const auto corners = mesh.cornerPositions(h);
-    const double sj = scaledJacobian(corners);
-    if (std::isfinite(sj)) {
-      s.sjMin = std::min(s.sjMin, sj);
-      s.sjMax = std::max(s.sjMax, sj);
-      sjSum += sj;
-    } else {
-      ++s.degenerateHexes;
-    }
-    const auto det = cornerDeterminants(corners);
-    if (std::any_of(det.begin(), det.end(), [](double d) { return !(d > 0); })) ++s.invertedHexes;
     const auto& hv = mesh.vertices(h);
     for (int c = 1; c < 8; ++c) solid.unite(hv[0], hv[c]);
     for (int f = 0; f < 6; ++f) {
       if (!mesh.isBoundaryFace({h, std::uint8_t(f)})) continue;
-      ++s.boundaryFaces;
       const auto q = mesh.faceVertices({h, std::uint8_t(f)});
       for (int k = 1; k < 4; ++k) surface.unite(q[0], q[k]);
     }
   }
-  const std::size_t measured = s.hexes - s.degenerateHexes;
-  s.sjAvg = measured ? sjSum / double(measured) : std::numeric_limits<double>::quiet_NaN();
-  if (!measured) s.sjMin = s.sjMax = std::numeric_limits<double>::quiet_NaN();
-  s.faces = (6 * s.hexes + s.boundaryFaces) / 2;
 
   // ---- edges, valences, singularities: each vertex looks at its own edges
   std::vector<std::uint8_t> onBoundary(mesh.vertexCount(), 0);
@@ -248,7 +267,6 @@ MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report) {
   for (HexId h = 0; h < mesh.hexCount(); ++h)
     if (mesh.isLive(h) && blocks.find(h) == h) ++s.blocks;
 
-  s.hangingVertices = findHangingVertices(mesh).size();
   s.coincidentVertexPairs = findCoincidentVertices(mesh).size();
   if (s.hangingVertices || s.coincidentVertexPairs || s.nonManifoldFaces) {
     s.genusUndefined = std::to_string(s.hangingVertices) + " hanging vertices, " + std::to_string(s.coincidentVertexPairs) +

@@ -4,6 +4,8 @@
 #include "hexforge/storage/project.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -236,15 +238,93 @@ Project::HistoryInfo Project::readHistory(const fs::path& path) {
   return info;
 }
 
-void Project::saveAs(const fs::path& target) const {
-  refuseExisting(target);
+namespace {
+
+// How long Save As waits for another writer of a project it is to replace.
+constexpr int kReplaceWaitMs = 200;
+
+bool isNonEmpty(const fs::path& path) {
+  std::error_code ec;
+  return fs::exists(path, ec) && fs::file_size(path, ec) > 0 && !ec;
+}
+
+// Folds an existing project's journal files (a crashed session's "-wal", a hot rollback
+// "-journal") into it, so that none is left to be replayed into the file that replaces
+// it. Throws ProjectError when some remain.
+void foldJournals(const fs::path& target) {
+  const std::string wal = target.string() + "-wal", journal = target.string() + "-journal";
+  if (!isNonEmpty(wal) && !isNonEmpty(journal)) return;
+  try {
+    sql::Database db(target.string(), SQLITE_OPEN_READWRITE);
+    db.harden();
+    // The first read rolls a hot journal back; the checkpoint folds the WAL (a no-op
+    // for a file not in WAL mode); closing the last connection removes both files.
+    db.exec("SELECT count(*) FROM sqlite_master");
+    db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    db.close();
+  } catch (const std::exception& e) {
+    throw ProjectError(target.string(), 0,
+                       std::string("cannot replace it: its journal (a crashed session's changes) could not be folded "
+                                   "in: ") + e.what());
+  }
+  for (const std::string& side : {wal, journal})
+    if (isNonEmpty(side))
+      throw ProjectError(target.string(), 0,
+                         "cannot replace it: " + fs::path(side).filename().string() +
+                             " beside it could not be folded in (another program is reading it?); it would be "
+                             "read as part of the copy");
+}
+
+// An existing target of Save As from `project` (holding `projectLock`, or none when
+// read-only): what the checks below refuse, else the target's writer lock, held until
+// the copy has replaced it (so no other Hexforge starts editing it meanwhile).
+WriterLock lockForReplacing(const fs::path& target, const fs::path& project, const WriterLock& projectLock) {
+  const std::string name = target.string();
+  std::error_code ec;
+  if (identityOf(target) == identityOf(project) || projectLock.stillNamedBy(target))
+    throw ProjectError(name, 0, "is the open project itself; every action is already saved in it");
+  if (!fs::is_regular_file(fs::status(target, ec)))
+    throw ProjectError(name, 0, "is not a regular file (a folder?); refusing to replace it");
+  if (isProtected(target))
+    throw ProjectError(name, 0, "is a file this program is using (an open project or an input); refusing to replace it");
+  if (isNonEmpty(target)) {
+    char header[16] = {};
+    std::ifstream in(target, std::ios::binary);
+    if (!in.read(header, sizeof header) || std::memcmp(header, "SQLite format 3", 16) != 0)
+      throw ProjectError(name, 0, "is not a Hexforge project; refusing to replace it with one");
+  }
+  WriterLock lock;
+  try {
+    lock = WriterLock(target, kReplaceWaitMs);
+  } catch (const ProjectError& e) {
+    throw ProjectError(name, 0, "cannot replace it: " + e.problem());
+  }
+  foldJournals(target);
+  return lock;
+}
+
+}  // namespace
+
+void Project::saveAs(const fs::path& requested, SaveAsOptions options) const {
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(requested, ec));
+  if (exists && !options.replaceExisting) refuseExisting(requested);
+  // A link is followed: the file it names is replaced, as writeFileAtomically does.
+  fs::path target = requested;
+  if (exists && fs::is_symlink(fs::symlink_status(requested, ec))) {
+    target = fs::canonical(requested, ec);
+    if (ec) throw ProjectError(requested.string(), 0, "is a link to nothing; refusing to replace it");
+  }
   requireCreatablePath(target);
+  WriterLock lock;
+  if (exists) lock = lockForReplacing(target, path_, connection_->lock);
   const fs::path scratch = scratchPathFor(target);
   removeScratch(scratch);
   try {
     project_open::guarded(target, [&] {
       sql::Database copy(scratch.string(), SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
       copy.harden();
+      // One step: one read transaction on this project, so the copy is one state of it.
       sqlite3_backup* backup = sqlite3_backup_init(copy.get(), "main", connection_->db.get(), "main");
       if (!backup) throw sql::Error(sqlite3_errmsg(copy.get()), sqlite3_errcode(copy.get()));
       const int stepped = sqlite3_backup_step(backup, -1);
@@ -253,7 +333,12 @@ void Project::saveAs(const fs::path& target) const {
       copy.check(finished, "backup");
       copy.exec("PRAGMA journal_mode = WAL");
       copy.close();
-      publishFile(scratch, target);
+      if (fs::exists(scratch.string() + "-wal", ec)) throw std::runtime_error("SQLite left a WAL file behind");
+      if (!exists) return publishFile(scratch, target);
+      // Replaced or renamed by someone else while we copied: that file is not the one
+      // the user agreed to replace.
+      if (!lock.stillNamedBy(target)) throw ProjectError(target.string(), 0, "changed while the copy was written; nothing replaced");
+      publishReplacing(scratch, target);
     });
   } catch (...) {
     removeScratch(scratch);

@@ -46,13 +46,17 @@ ProtectedFile::~ProtectedFile() {
   if (it != registry().end() && --it->second == 0) registry().erase(it);
 }
 
+bool isProtected(const std::filesystem::path& path) {
+  Key key;
+  if (!keyOf(path, key)) return false;
+  const std::lock_guard lock(mutex());
+  return registry().count(key) != 0;
+}
+
 std::optional<std::string> replacementProblem(const std::filesystem::path& target) {
+  if (isProtected(target)) return "is a file this command is using (an open project or an input); refusing to replace it";
   Key key;
   if (!keyOf(target, key)) return std::nullopt;  // nothing there to lose
-  {
-    const std::lock_guard lock(mutex());
-    if (registry().count(key)) return "is a file this command is using (an open project or an input); refusing to replace it";
-  }
   char header[16] = {};
   std::ifstream in(target, std::ios::binary);
   if (in.read(header, sizeof header) && std::memcmp(header, "SQLite format 3", 16) == 0)

@@ -45,10 +45,13 @@ void removeScratch(const fs::path& scratch) {
   for (const char* suffix : {"", "-journal", "-wal", "-shm"}) ::unlink((scratch.string() + suffix).c_str());
 }
 
-void publishFile(const fs::path& scratch, const fs::path& target) {
+namespace {
+
+void publish(const fs::path& scratch, const fs::path& target, bool replace) {
   const std::string name = target.string();
   if (const int error = syncPath(scratch, O_RDONLY)) throw FileError(name, 0, "cannot write (fsync): " + errnoText(error));
-  if (const int error = renameNoReplace(scratch, target)) {
+  const int error = replace ? (::rename(scratch.c_str(), target.c_str()) == 0 ? 0 : errno) : renameNoReplace(scratch, target);
+  if (error) {
     if (error == EEXIST) throw FileError(name, 0, "already exists (it appeared while it was being written)");
     throw FileError(name, 0, "cannot rename " + scratch.filename().string() + " into place: " + errnoText(error));
   }
@@ -56,5 +59,11 @@ void publishFile(const fs::path& scratch, const fs::path& target) {
   // Best effort, as in writeFileAtomically: some file systems cannot sync a directory.
   syncPath(dir, O_RDONLY | O_DIRECTORY);
 }
+
+}  // namespace
+
+void publishFile(const fs::path& scratch, const fs::path& target) { publish(scratch, target, false); }
+
+void publishReplacing(const fs::path& scratch, const fs::path& target) { publish(scratch, target, true); }
 
 }  // namespace hexforge::storage

@@ -17,4 +17,8 @@ void removeScratch(const std::filesystem::path& scratch);
 // the directory. Throws FileError(target, ...) on failure; the scratch file then stays.
 void publishFile(const std::filesystem::path& scratch, const std::filesystem::path& target);
 
+// The same, but replacing an existing `target` (rename(2): the path names the old file or
+// the new one at every moment). For a replacement the caller has checked and locked.
+void publishReplacing(const std::filesystem::path& scratch, const std::filesystem::path& target);
+
 }  // namespace hexforge::storage

@@ -10,6 +10,7 @@ add_executable(kernel_tests
   quality_test.cpp
   statistics_test.cpp
   growth_limit_test.cpp
+  mesh_at_test.cpp
 )
 target_link_libraries(kernel_tests PRIVATE hexforge_kernel GTest::gtest_main)
 target_include_directories(kernel_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)

@@ -12,6 +12,7 @@ add_executable(storage_tests
   project_crash_test.cpp
   project_migration_test.cpp
   project_persistence_test.cpp
+  project_save_as_test.cpp
   project_verify_test.cpp
   project_filesystem_test.cpp
   vtk_meshio_test.cpp

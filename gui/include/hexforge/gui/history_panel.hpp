@@ -18,7 +18,6 @@
 
 #include "hexforge/gui/history_layout.hpp"
 #include "hexforge/kernel/document.hpp"
-#include "hexforge/kernel/mesh.hpp"
 
 class QMenu;
 
@@ -59,10 +58,9 @@ class HistoryPanel : public QAbstractScrollArea {
   void redoAlongBranch(kernel::EventId e);
   void nameState(kernel::EventId e, const QString& name);  // empty: remove the name
   QString stateName(kernel::EventId e) const;
+  // Session::exportMesh of state `e` (Document::meshAt: head is not moved; a big state
+  // is written on the worker).
   void exportState(kernel::EventId e, const std::filesystem::path& path) const;
-  // The mesh of state `e`, from a copy of the head mesh moved along the route: the
-  // document and its head are not touched.
-  kernel::Mesh meshOf(kernel::EventId e) const;
   void toggleRun(kernel::EventId e);
   void collapseLongRuns();
 

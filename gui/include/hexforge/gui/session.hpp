@@ -1,6 +1,6 @@
 #pragma once
 // The GUI's model: the operators (plugin host + registry), the document and its project
-// file, the Scene shown in the viewport, the selection and what is hovered. The window,
+// file (ProjectFiles), the Scene shown in the viewport, the selection and what is hovered. The window,
 // its docks and the viewport talk to the kernel only through this object, which in
 // turn uses only the document API and its change notifications (DESIGN.md, gui/).
 //
@@ -26,13 +26,13 @@
 #include <QString>
 
 #include "hexforge/gui/background_reader.hpp"
+#include "hexforge/gui/project_files.hpp"
 #include "hexforge/gui/scene.hpp"
 #include "hexforge/kernel/growth_limit.hpp"
 #include "hexforge/kernel/statistics.hpp"
 #include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/registry.hpp"
 #include "hexforge/plugins/host.hpp"
-#include "hexforge/storage/project.hpp"
 
 class QTimer;
 
@@ -55,16 +55,15 @@ class Session : public QObject, public kernel::DocumentObserver {
   const plugins::PluginHost& plugins() const { return *host_; }
   const kernel::Document& document() const { return *document_; }
   Scene& scene() { return *scene_; }
-  const storage::Project* project() const { return project_.get(); }
-  // For writing to the project (bookmarks: the history panel): first waits for a
-  // background checkpoint, which uses the same SQLite connection.
-  storage::Project* project();
-  bool unnamed() const { return unnamed_; }
+  // The project file, for reading its path; everything else goes through the functions
+  // below (ProjectFiles does the work).
+  const storage::Project* project() const { return files_.project(); }
+  bool unnamed() const { return files_.unnamed(); }
   // An unnamed unit cube nobody edited: closing it deletes its file (it holds nothing
   // worth recovering, and would only crowd the recent sessions).
-  bool untouched() const;
+  bool untouched() const { return files_.untouched(); }
   // Folder of unnamed projects: $HEXFORGE_UNNAMED_DIR, else the per-user data folder.
-  static std::filesystem::path unnamedFolder();
+  static std::filesystem::path unnamedFolder() { return ProjectFiles::unnamedFolder(); }
 
   // ---- projects (errors: std::exception with a message for the user) ----
   // Big files (fileWorkThreshold() bytes) and big meshes are opened, imported, saved
@@ -72,9 +71,14 @@ class Session : public QObject, public kernel::DocumentObserver {
   // and the result (or the error, as message()) follows when busy() ends.
   void newUnitCube();
   void openProject(const std::filesystem::path& path);
+  // Copies the project to `path` (replacing a project there: the window's dialog asked;
+  // storage::Project::saveAs refuses the open project itself, a file in use, another
+  // window's project and files that are no project) and continues in the copy.
   void saveProjectAs(const std::filesystem::path& path);
   void importMesh(const std::filesystem::path& path);  // a new unnamed project rooted at the mesh
-  void exportMesh(const std::filesystem::path& path);
+  // The mesh of `state` (default: head; another state through Document::meshAt, head not
+  // moved) to a mesh file.
+  void exportMesh(const std::filesystem::path& path, kernel::EventId state = kernel::kNone);
   // Ends the session with the project: waits for the threads, writes a due checkpoint
   // and folds the WAL into the file (Project::finish). Returns the error to show, or "".
   // Called on quit; the destructor does it too.
@@ -83,6 +87,10 @@ class Session : public QObject, public kernel::DocumentObserver {
   void requireIdle(const char* what) const;
   // The journal of the root→head path (docs/journal.md), with the project's bookmarks.
   void exportJournal(const std::filesystem::path& path) const;
+  // Names of states, stored in the project. Throws (a message for the user) while the
+  // worker runs, for a bad name or an unknown event; an empty name removes one.
+  void setBookmark(kernel::EventId event, const std::string& name);
+  std::vector<std::pair<kernel::EventId, std::string>> bookmarks() const;
 
   // ---- selection and hover ----
   const kernel::Selection& selection() const { return selection_; }
@@ -178,12 +186,8 @@ class Session : public QObject, public kernel::DocumentObserver {
     std::string label;
     std::function<void()> then;
   };
-  // `fromCube`: the document is New's unit cube (an untouched one is deleted on close).
-  void replace(std::unique_ptr<kernel::Document> document, std::unique_ptr<storage::Project> project, bool unnamed,
-               std::filesystem::path unnamedPath = {}, std::unique_ptr<Scene> scene = nullptr, bool fromCube = false);
-  static std::pair<std::unique_ptr<storage::Project>, std::filesystem::path> createUnnamed(kernel::Document& document);
-  // Closes the project; deletes its file when untouched().
-  void closeProject();
+  // Installs a new document and its project (`scene`: built on the worker, else here).
+  void replace(ProjectFiles::Loaded loaded, std::unique_ptr<Scene> scene = nullptr);
   void catchUp(bool sceneRebuilt = false);
   void pollWorker();
   bool applyWith(const kernel::Operator& op, const kernel::Parameters& parameters, const kernel::Selection& selection,
@@ -194,19 +198,10 @@ class Session : public QObject, public kernel::DocumentObserver {
   // Runs `change` now, or once the reader is idle; returns false if it was refused now.
   bool whenReaderIdle(std::function<void()> change);
   void runDeferred();
-  // Replaces the document by `make()`'s, on the worker when `big`; the old project is
-  // finished first (its due checkpoint, the WAL folded) where the work runs.
-  struct Replacement {
-    std::unique_ptr<kernel::Document> document;
-    std::unique_ptr<storage::Project> project;
-    bool unnamed = false;
-    std::filesystem::path unnamedPath;
-    std::unique_ptr<Scene> scene;
-    bool fromCube = false;
-    std::function<void()> after;  // on the GUI thread once installed
-  };
-  void replaceWith(bool big, const QString& title, const QString& done, std::function<Replacement()> make);
-  std::string finishProject();  // a due checkpoint and the WAL folded; the error, or ""
+  // Replaces the document by `make()`'s (a ProjectFiles function), on the worker when
+  // `big`; the old project is finished first (its due checkpoint, the WAL folded) where
+  // the work runs.
+  void replaceWith(bool big, const QString& title, const QString& done, std::function<ProjectFiles::Loaded()> make);
   void scheduleIdleWork();
   void idleWork();
   std::pair<std::uint64_t, kernel::EventId> stateKey() const { return {serial_, document_->head()}; }
@@ -214,10 +209,7 @@ class Session : public QObject, public kernel::DocumentObserver {
   kernel::Registry registry_;
   std::unique_ptr<plugins::PluginHost> host_;
   std::unique_ptr<kernel::Document> document_;
-  std::unique_ptr<storage::Project> project_;
-  std::filesystem::path unnamedPath_;  // the temporary file while unnamed
-  bool unnamed_ = true;
-  bool fromCube_ = false;  // the document started as New's unit cube (not an import)
+  ProjectFiles files_;  // after document_: its project, which observes the document, goes first
   std::unique_ptr<Scene> scene_;
   kernel::Selection selection_;
   std::optional<spatial::SurfaceHit> hover_;

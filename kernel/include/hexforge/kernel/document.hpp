@@ -85,6 +85,27 @@ class Document {
   const History& history() const { return history_; }
   EventId head() const { return history_.head(); }
 
+  // ---- the mesh of any state, head left where it is ----
+  // Bit for bit the mesh checkout(e) would give (same ids, coordinates, liveness and
+  // adjacency), built without moving head, notifying anyone or touching an open preview
+  // (it is left out: the state is the event's). Two ways, the cheaper taken:
+  //  - FromHead: a copy of head's mesh (flat arrays: a memory copy) moved along the
+  //    route to `e`, delta by delta, as checkout would — costs the copy plus the route's
+  //    deltas (an open preview's included);
+  //  - FromRoot: the root→e path's deltas applied to plain arrays and the adjacency built
+  //    once (Document::restore's way) — costs the path's deltas plus a bulk build of the
+  //    state, whatever head is.
+  // Costs are counted in delta elements (vertices added and moved, hexes born and
+  // killed); FromRoot is taken when the path weighs less than the route, e.g. an early
+  // state of a history that later refined everything. Throws KernelError for an unknown
+  // event. Safe beside other readers of the document (const, no shared scratch state).
+  struct MeshAtPlan {
+    enum class Source { FromHead, FromRoot } source = Source::FromHead;
+    std::size_t deltaElements = 0;  // what the chosen way replays
+  };
+  MeshAtPlan planMeshAt(EventId e) const;
+  Mesh meshAt(EventId e) const;
+
   struct ApplyResult {
     EventId event = kNone;  // kNone: the operator changed nothing, no event was made
     std::string label;      // the operator's description of what it did (or why not)

@@ -50,6 +50,20 @@ struct MeshStatistics {
 
 MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report = nullptr);
 
+// The part of computeStatistics a window shows after every edit: the scaled Jacobian
+// range, the boundary faces and the hanging vertices, by the same code (computeStatistics
+// takes these figures from it), without edges, valences, genus and blocks — a fraction
+// of its time, still O(hexes).
+struct QualitySummary {
+  std::size_t hexes = 0;
+  std::size_t boundaryFaces = 0;
+  double sjMin = 0, sjMax = 0, sjAvg = 0;  // as MeshStatistics (NaN: no finite one)
+  std::size_t degenerateHexes = 0;
+  std::size_t invertedHexes = 0;
+  std::vector<VertexId> hangingVertices;  // ascending (findHangingVertices)
+};
+QualitySummary computeQualitySummary(const Mesh& mesh);
+
 // Vertices lying on a boundary quad (interior or edge) of which they are not a corner:
 // the T-junctions left by local refinement. Ascending ids.
 std::vector<VertexId> findHangingVertices(const Mesh& mesh);

@@ -94,10 +94,26 @@ class Project final : public kernel::DocumentObserver {
   // are safe in "<path>-wal", which must stay beside the file). The project stays usable.
   void finish();
 
-  // Copies the whole project to a new file through SQLite's backup API (refuses an
-  // existing file; written as "<target>.part", then renamed). This project keeps writing
-  // to its own path.
-  void saveAs(const std::filesystem::path& target) const;
+  // Copies the whole project to `target` (Save As): one consistent snapshot through
+  // SQLite's backup API — every event, head move, checkpoint and bookmark — written as
+  // "<target>.part", switched to WAL, closed, fsynced and only then renamed into place,
+  // so `target` is at every moment what it was or the whole copy, even across a crash
+  // (which leaves at most the .part, removed by the next attempt). This project is only
+  // read and keeps writing to its own path. Throws ProjectError naming the problem; the
+  // target is then unchanged.
+  //
+  // An existing target is refused unless `replaceExisting` (the user confirmed it), and
+  // even then when it is this project itself, a file this process has open (a project,
+  // an input), a project another Hexforge has open for editing (its writer lock), a
+  // folder or anything but a regular file, or a non-empty file that is no SQLite database
+  // (not a project: never overwritten by one). A replaced project's WAL (a crashed
+  // session's changes) is folded into it first, under its writer lock, so that no stale
+  // "-wal" is left to be replayed into the copy; if that cannot be done it is refused.
+  struct SaveAsOptions {
+    bool replaceExisting = false;
+  };
+  void saveAs(const std::filesystem::path& target, SaveAsOptions options) const;
+  void saveAs(const std::filesystem::path& target) const { saveAs(target, SaveAsOptions{}); }
 
   // Bookmarks: names for states, stored in the project (schema 2). An empty name removes
   // the bookmark. Throws ProjectError for an event the history does not have.

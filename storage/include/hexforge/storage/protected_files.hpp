@@ -23,6 +23,9 @@ class ProtectedFile {
   unsigned long long device_ = 0, inode_ = 0;
 };
 
+// Whether `path` (links followed) names a protected file now.
+bool isProtected(const std::filesystem::path& path);
+
 // Why `target` (resolved: links followed) must not be replaced, or nullopt: it is a
 // protected file, or an SQLite database.
 std::optional<std::string> replacementProblem(const std::filesystem::path& target);
