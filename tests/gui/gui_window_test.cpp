@@ -638,6 +638,36 @@ TEST_F(GuiTest, ProjectSaveAsReopensAndExportWrites) {
   EXPECT_EQ(session->document().head(), 0u);
 }
 
+TEST_F(GuiTest, SaveAsReplacesAnotherProjectButNeverTheOpenOne) {
+  hoverCentre();
+  key(Qt::Key_E);
+  ASSERT_EQ(hexes(), 2u);
+  const auto dir = std::filesystem::path(std::getenv("HEXFORGE_UNNAMED_DIR")).parent_path();
+  const auto first = dir / "first.hexf", second = dir / "second.hexf";
+  for (const auto& p : {first, second})
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(p.string() + suffix);
+  session->saveProjectAs(second);  // an older project the next Save As replaces
+  session->saveProjectAs(first);
+  ASSERT_EQ(session->project()->path(), first);
+  // The open project itself: refused, everything as it was and still recording.
+  const std::size_t events = session->document().history().size();
+  EXPECT_THROW(session->saveProjectAs(first), std::exception);
+  EXPECT_EQ(session->project()->path(), first);
+  hoverCentre();
+  key(Qt::Key_E);
+  ASSERT_EQ(hexes(), 3u);
+  EXPECT_EQ(session->document().history().size(), events + 1);
+  // The dialog asked: the other project is replaced by the whole copy.
+  session->saveProjectAs(second);
+  EXPECT_EQ(session->project()->path(), second);
+  EXPECT_EQ(hexes(), 3u);
+  for (const char* suffix : {"-wal", ".part"}) EXPECT_FALSE(std::filesystem::exists(second.string() + suffix)) << suffix;
+  session->newUnitCube();
+  session->openProject(first);  // the one it came from kept its events
+  EXPECT_EQ(hexes(), 3u);
+  EXPECT_EQ(session->document().history().size(), events + 1);
+}
+
 TEST_F(GuiTest, ScreenshotAfterAScriptedSessionShowsTheMesh) {
   hoverCentre();
   key(Qt::Key_E);

@@ -33,7 +33,9 @@ void expectSameMesh(const Mesh& expected, const Mesh& actual) {
     for (int f = 0; f < 6; ++f) {
       const FaceRef a = expected.neighbor({h, std::uint8_t(f)}), b = actual.neighbor({h, std::uint8_t(f)});
       ASSERT_EQ(a.valid(), b.valid()) << "hex " << h << " face " << f;
-      if (a.valid()) ASSERT_TRUE(a.hex == b.hex && a.face == b.face) << "hex " << h << " face " << f;
+      if (a.valid()) {
+        ASSERT_TRUE(a.hex == b.hex && a.face == b.face) << "hex " << h << " face " << f;
+      }
     }
   }
   for (VertexId v = 0; v < expected.vertexCount(); ++v) {

@@ -7,6 +7,7 @@
 
 #include "hexforge/kernel/grid.hpp"
 #include "hexforge/kernel/invariants.hpp"
+#include "hexforge/kernel/quality.hpp"
 #include "hexforge/kernel/statistics.hpp"
 #include "mesh_edits.hpp"
 
@@ -160,3 +161,39 @@ TEST(Statistics, CoordinatesNearOverflowMakeDegenerateHexesNotNonsense) {
 }
 
 }  // namespace
+
+TEST(Statistics, QualitySummaryIsComputeStatisticsOwnFigures) {
+  // A refined, bent grid with one hex squashed: hanging vertices, a spread of scaled
+  // Jacobians and an inverted hex; each figure checked against a plain per-hex scan.
+  auto soup = makeGrid(3, 2, 1);
+  for (auto& p : soup.points) p.z() += 0.1 * p.x() * p.x();
+  soup.points[soup.hexes[5][6]] += Vec3(-1.8, -1.8, -1.8);
+  Mesh mesh = Mesh::fromSoup(soup);
+  {
+    Transaction tx(mesh);
+    hexforge::test::refine3Raw(tx, 1);
+    tx.commit();
+  }
+  const QualitySummary q = computeQualitySummary(mesh);
+  const MeshStatistics s = computeStatistics(mesh);
+  double minSj = 1;
+  std::size_t boundary = 0;
+  for (HexId h = 0; h < mesh.hexCount(); ++h) {
+    if (!mesh.isLive(h)) continue;
+    minSj = std::min(minSj, scaledJacobian(mesh, h));
+    for (int f = 0; f < 6; ++f) boundary += mesh.isBoundaryFace({h, std::uint8_t(f)});
+  }
+  EXPECT_EQ(q.hexes, mesh.liveHexCount());
+  EXPECT_EQ(q.sjMin, minSj);
+  EXPECT_EQ(q.boundaryFaces, boundary);
+  EXPECT_EQ(q.hangingVertices, findHangingVertices(mesh));
+  EXPECT_GT(q.hangingVertices.size(), 0u);
+  EXPECT_EQ(q.invertedHexes, 1u);
+  EXPECT_EQ(s.sjMin, q.sjMin);
+  EXPECT_EQ(s.sjMax, q.sjMax);
+  EXPECT_EQ(s.sjAvg, q.sjAvg);
+  EXPECT_EQ(s.boundaryFaces, q.boundaryFaces);
+  EXPECT_EQ(s.invertedHexes, q.invertedHexes);
+  EXPECT_EQ(s.degenerateHexes, q.degenerateHexes);
+  EXPECT_EQ(s.hangingVertices, q.hangingVertices.size());
+}

@@ -90,10 +90,10 @@ TEST(ProjectSaveAs, ACrashedSessionsWalIsFoldedIntoTheReplacedFileNotReplayedInt
       auto crashed = Project::open(target);
       RandomEditor editor(13);
       for (int i = 0; i < 30; ++i) editor.edit(*crashed.document);
+      ::_exit(0);  // no destructor: the WAL stays, unfolded
     } catch (...) {
       ::_exit(2);
     }
-    ::_exit(0);  // no destructor: the WAL stays, unfolded
   }
   int status = 0;
   ::waitpid(child, &status, 0);
@@ -123,7 +123,9 @@ TEST(ProjectSaveAs, RefusesToReplaceWhatIsNotSafeToReplace) {
     } catch (const ProjectError& e) {
       EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
     }
-    if (existed && fs::is_regular_file(target)) EXPECT_EQ(readText(target), before);
+    if (existed && fs::is_regular_file(target)) {
+      EXPECT_EQ(readText(target), before);
+    }
     EXPECT_FALSE(fs::exists(target.string() + ".part"));
   };
   refused(source, "the open project itself");
