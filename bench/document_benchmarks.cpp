@@ -143,5 +143,39 @@ Register checkoutLeaves("project.checkout_leaves", [](const Context& ctx) {
   return std::vector<Result>{r};
 });
 
+Register meshAt("document.mesh_at", [](const Context& ctx) {
+  // Document::meshAt on a 1M-hex history (the history panel's "Export this state"):
+  //  - mesh_at.other_branch: two branches of 100 local edits from a 100³ grid, head at
+  //    one leaf, the other leaf asked for: a copy of head's mesh moved along the route;
+  //  - mesh_at.before_subdivision: a 50³ grid subdivided once (1M hexes), the state
+  //    before it asked for: rebuilt from the root's path, not reached by reverting the
+  //    subdivision (mesh_at.by_revert: what that costs — the copy-and-replay the history
+  //    panel did before).
+  const std::size_t n = ctx.quick ? 20 : 100, edits = ctx.quick ? 10 : 100;
+  Document doc(makeGrid(int(n), int(n), int(n)), "grid", 0);
+  for (int b = 0; b < 2; ++b) {
+    doc.checkout(0);
+    for (std::size_t i = 0; i < edits; ++i) doc.apply(kExtrude, {{"distance", 0.1 + 0.1 * b}}, topFace(doc.mesh(), n, i));
+  }
+  const auto leaves = doc.history().leaves();
+  const EventId other = leaves[0] == doc.head() ? leaves[1] : leaves[0];
+  Result branch{"document.mesh_at.other_branch", doc.mesh().liveHexCount(), "ms", {}};
+  branch.samples = timeRuns(ctx.quick ? 3 : 7, nullptr, [&] { (void)doc.meshAt(other); });
+  Result copyOnly{"document.mesh_at.copy_only", doc.mesh().liveHexCount(), "ms", {}};
+  copyOnly.samples = timeRuns(ctx.quick ? 3 : 7, nullptr, [&] { Mesh c = doc.mesh(); (void)c; });
+
+  const int m = ctx.quick ? 10 : 50;  // 50³ = 125K hexes, subdivided: 1M
+  Document sub(makeGrid(m, m, m), "grid", 0);
+  sub.apply(kSubdivide, {}, {});
+  Result root{"document.mesh_at.before_subdivision", sub.mesh().liveHexCount(), "ms", {}};
+  root.samples = timeRuns(ctx.quick ? 3 : 7, nullptr, [&] { (void)sub.meshAt(0); });
+  Result revert{"document.mesh_at.by_revert", sub.mesh().liveHexCount(), "ms", {}};
+  revert.samples = timeRuns(ctx.quick ? 3 : 5, nullptr, [&] {
+    Mesh copy = sub.mesh();
+    copy.revert(sub.history().event(1).delta);
+  });
+  return std::vector<Result>{branch, copyOnly, root, revert};
+});
+
 }  // namespace
 }  // namespace hexforge::bench
