@@ -1,8 +1,9 @@
 #pragma once
 // The GUI's model: the operators (plugin host + registry), the document and its project
-// file (ProjectFiles), the Scene shown in the viewport, the selection and what is hovered. The window,
-// its docks and the viewport talk to the kernel only through this object, which in
-// turn uses only the document API and its change notifications (DESIGN.md, gui/).
+// file (ProjectFiles), the Scene shown in the viewport, the selection and what is
+// hovered. The window, its docks and the viewport talk to the kernel only through this
+// object, which in turn uses only the document API and its change notifications
+// (DESIGN.md, gui/).
 //
 // Big work runs on a worker thread, decided by the work itself (see apply(), moveHead(),
 // the project functions): while it runs the document belongs to it, so busy() is true
