@@ -23,6 +23,7 @@
 
 #include "harness.hpp"
 #include "hexforge/gui/main_window.hpp"
+#include "hexforge/gui/operator_runner.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/viewport.hpp"
 #include "hexforge/kernel/grid.hpp"
@@ -189,6 +190,42 @@ Register localRefine("gui.e2e.local_refine", [](const Context& ctx) {
   for (auto* r : {&undo, &redo})
     for (auto& x : r->all()) out.push_back(x);
   return out;
+});
+
+// G on 100K selected vertices (a 47³ corner block of the 1M grid), then mouse moves: each
+// move until the frame showing its preview is on screen (the preview's transaction, the
+// scene following it, the paint). Esc at the end: nothing was recorded.
+Register grabDrag("gui.e2e.grab_drag", [](const Context& ctx) {
+  const int n = gridEdge(ctx), block = ctx.quick ? 6 : 47;
+  Window w(n);
+  const std::size_t hexes = w.session->document().mesh().liveHexCount();
+  kernel::Selection selection;
+  for (int k = n - block + 1; k <= n; ++k)
+    for (int j = n - block + 1; j <= n; ++j)
+      for (int i = n - block + 1; i <= n; ++i)
+        selection.vertices.push_back(kernel::VertexId(i + (n + 1) * (j + (n + 1) * k)));
+  w.session->setSelection(selection);
+  Clock::time_point shown;
+  QObject::connect(&w.session->runner(), &OperatorRunner::previewChanged, [&] { shown = Clock::now(); });
+  w.hoverCentre();
+  w.settle();
+  QTest::keyClick(w.viewport(), Qt::Key_G);
+  if (!w.viewport()->tool()) throw std::runtime_error("G started no tool");
+  Result total{"gui.e2e.grab_drag", hexes, "ms", {}}, paint{"gui.e2e.grab_drag.paint", hexes, "ms", {}};
+  const std::size_t events = w.session->document().history().size();
+  for (int i = 0; i < (ctx.quick ? 3 : 21); ++i) {
+    const auto t0 = Clock::now();
+    QTest::mouseMove(w.viewport(), w.centre() + QPoint(8 + 4 * (i % 10), 2 * (i % 5)));
+    runUntil([&] { return shown > t0; }, "the preview");
+    const auto t1 = w.waitForFrame(shown);
+    total.samples.push_back(msBetween(t0, t1));
+    paint.samples.push_back(w.viewport()->lastFrameMs());
+  }
+  if (!w.session->document().previewing()) throw std::runtime_error("the drag shows no preview");
+  QTest::keyClick(w.viewport(), Qt::Key_Escape);
+  if (w.session->document().previewing() || w.session->document().history().size() != events)
+    throw std::runtime_error("Esc did not cancel the drag");
+  return std::vector<Result>{total, paint};
 });
 
 // Orbiting: one frame of the whole boundary after a camera move (no mesh change).

@@ -1,5 +1,6 @@
 #include "hexforge/gui/operator_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include <QTimer>
@@ -122,6 +123,7 @@ bool OperatorRunner::preview(const Operator& op, const Parameters& parameters, c
     return false;
   }
   session_.reader_->wait();  // it may be reading the mesh the preview changes
+  lastPreview_ = std::chrono::steady_clock::now();
   Document& document = *session_.document_;
   const ApplyOptions options{.plugin = session_.registry_.pluginOf(op)};
   try {
@@ -142,7 +144,12 @@ bool OperatorRunner::preview(const Operator& op, const Parameters& parameters, c
 void OperatorRunner::schedulePreview(const Operator& op, const Parameters& parameters, const Selection& selection,
                                      const QObject* owner) {
   pending_ = Request{.op = &op, .parameters = parameters, .selection = selection, .owner = owner};
-  if (!frame_->isActive()) frame_->start();
+  if (frame_->isActive()) return;
+  // The first move after a pause previews on the next pass of the event loop (the moves
+  // queued meanwhile coalesce into it); later ones wait out the rest of the frame.
+  const auto since = std::chrono::steady_clock::now() - lastPreview_;
+  const int waited = int(std::chrono::duration_cast<std::chrono::milliseconds>(since).count());
+  frame_->start(std::clamp(kFrameMs - waited, 0, kFrameMs));
 }
 
 void OperatorRunner::runPending() {
@@ -152,7 +159,7 @@ void OperatorRunner::runPending() {
     return;
   }
   if (!session_.reader_->idle()) {
-    frame_->start();  // next frame, rather than blocking the event loop on the reader
+    frame_->start(kFrameMs);  // next frame, rather than blocking the event loop on the reader
     return;
   }
   flushPreview();

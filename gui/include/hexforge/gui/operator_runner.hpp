@@ -13,6 +13,7 @@
 // previewError() says why until a preview succeeds again. Any other change — apply,
 // undo, redo, checkout, a project replaced — cancels the open preview first.
 
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -101,6 +102,7 @@ class OperatorRunner : public QObject {
   std::string previewError_;
   const QObject* owner_ = nullptr;  // of the open (or refused) preview
   QTimer* frame_ = nullptr;
+  std::chrono::steady_clock::time_point lastPreview_;  // when the last preview ran
 };
 
 }  // namespace hexforge::gui
