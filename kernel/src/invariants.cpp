@@ -5,7 +5,6 @@
 #include <limits>
 #include <map>
 #include <string>
-#include <unordered_set>
 
 #include "hexforge/kernel/delta.hpp"
 #include "hexforge/kernel/interfaces.hpp"
@@ -50,30 +49,31 @@ std::string coincidenceText(const Mesh& mesh, const CoincidentPair& p) {
 std::vector<CoincidentPair> newVerticesOnSurroundings(const Mesh& mesh, const Delta& d) {
   if (d.killedHexes.empty() || d.addedVertices.empty()) return {};
   // The surroundings: pre-existing live hexes at a vertex of a removed hex.
-  std::unordered_set<HexId> around;
   double edgeSum = 0, shortest = std::numeric_limits<double>::infinity();
+  std::vector<VertexId> killedCorners;
+  killedCorners.reserve(8 * d.killedHexes.size());
   for (HexId k : d.killedHexes) {
     const auto p = mesh.cornerPositions(k);
     for (const auto& e : hex::kEdgeCorners) {
       const double l = (p[e[0]] - p[e[1]]).norm();
       edgeSum += l, shortest = std::min(shortest, l);
     }
-    for (VertexId v : mesh.vertices(k))
-      mesh.forEachCorner(v, [&](HexId h, int) {
-        if (h < d.firstHex) around.insert(h);
-      });
+    for (VertexId v : mesh.vertices(k)) killedCorners.push_back(v);
   }
-  if (around.empty()) return {};
+  std::vector<HexId> sorted = mesh.hexesAroundVertices(killedCorners);
+  std::erase_if(sorted, [&](HexId h) { return h >= d.firstHex; });
+  if (sorted.empty()) return {};
   const double cell = edgeSum / (12.0 * double(d.killedHexes.size()));
   const double tol = kCoincidenceRelative * shortest;
   if (!(cell > 0) || !std::isfinite(cell)) return {};
-  std::vector<HexId> sorted(around.begin(), around.end());
-  std::sort(sorted.begin(), sorted.end());
-  detail::SortedGrid grid(cell);
-  std::unordered_set<VertexId> seen;
+  std::vector<VertexId> surroundings;
+  surroundings.reserve(8 * sorted.size());
   for (HexId h : sorted)
-    for (VertexId v : mesh.vertices(h))
-      if (seen.insert(v).second) grid.add(mesh.position(v), v);
+    for (VertexId v : mesh.vertices(h)) surroundings.push_back(v);
+  std::sort(surroundings.begin(), surroundings.end());
+  surroundings.erase(std::unique(surroundings.begin(), surroundings.end()), surroundings.end());
+  detail::SortedGrid grid(cell);
+  for (VertexId v : surroundings) grid.add(mesh.position(v), v);
   grid.build();
   std::vector<CoincidentPair> out;
   for (std::size_t i = 0; i < d.addedVertices.size(); ++i) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
@@ -62,12 +63,45 @@ std::vector<VertexId> verticesHangingOn(const Mesh& mesh, FaceRef face) {
 
 namespace {
 
+struct Region {
+  Vec3 lo, hi;
+  bool holds(const Vec3& p) const { return !((p.array() < lo.array()).any() || (p.array() > hi.array()).any()); }
+};
+
+// A quad's box, widened by the tolerance of its probe (QuadProbe).
+Region boxOf(const Mesh& mesh, FaceRef f) {
+  const auto q = mesh.faceVertices(f);
+  Region box{mesh.position(q[0]), mesh.position(q[0])};
+  double longest = 0;
+  for (int k = 0; k < 4; ++k) {
+    box.lo = box.lo.cwiseMin(mesh.position(q[k])), box.hi = box.hi.cwiseMax(mesh.position(q[k]));
+    longest = std::max(longest, (mesh.position(q[k]) - mesh.position(q[(k + 1) % 4])).norm());
+  }
+  const Vec3 eps = Vec3::Constant(2 * kCoincidenceRelative * longest);
+  return {box.lo - eps, box.hi + eps};
+}
+
 // fn(face, vertex) for every vertex hanging on a boundary quad: a sorted spatial grid of
-// the boundary vertices, each quad probing the cells its box touches.
+// the boundary vertices, each quad probing the cells its box touches. With a region,
+// only the quads whose box meets it probe, and only the vertices within their reach
+// are bucketed (a hanging vertex lies on its quad); the cell size stays that of the
+// whole boundary, so both scans decide alike.
 template <class Fn>
-void scanHangingVertices(const Mesh& mesh, Fn&& fn) {
+void scanHangingVertices(const Mesh& mesh, Fn&& fn, const std::optional<Region>& region = std::nullopt) {
   const auto faces = mesh.boundaryFaces();
   if (faces.empty()) return;
+  std::vector<FaceRef> near;
+  std::optional<Region> reach;
+  if (region) {
+    for (FaceRef f : faces) {
+      const Region box = boxOf(mesh, f);
+      if ((box.hi.array() < region->lo.array()).any() || (box.lo.array() > region->hi.array()).any()) continue;
+      near.push_back(f);
+      reach = reach ? Region{reach->lo.cwiseMin(box.lo), reach->hi.cwiseMax(box.hi)} : box;
+    }
+    if (near.empty()) return;
+  }
+  const std::vector<FaceRef>& probed = region ? near : faces;
   std::vector<std::uint8_t> isCandidate(mesh.vertexCount(), 0);
   double edgeSum = 0;
   for (FaceRef f : faces) {
@@ -81,9 +115,9 @@ void scanHangingVertices(const Mesh& mesh, Fn&& fn) {
   if (!(cell > 0) || !std::isfinite(cell)) return;
   detail::SortedGrid grid(cell);
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
-    if (isCandidate[v]) grid.add(mesh.position(v), v);
+    if (isCandidate[v] && (!reach || reach->holds(mesh.position(v)))) grid.add(mesh.position(v), v);
   grid.build();
-  for (FaceRef f : faces) {
+  for (FaceRef f : probed) {
     const QuadProbe probe(mesh, f);
     grid.forEachIn(probe.lo - Vec3::Constant(probe.eps), probe.hi + Vec3::Constant(probe.eps), [&](VertexId v) {
       if (!probe.isCorner(v) && probe.holds(mesh.position(v))) fn(f, v);
@@ -105,6 +139,12 @@ std::vector<VertexId> findHangingVertices(const Mesh& mesh) {
 std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh) {
   std::vector<HangingVertex> out;
   scanHangingVertices(mesh, [&](FaceRef f, VertexId v) { out.push_back({v, f}); });
+  return out;
+}
+
+std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh, const Vec3& lo, const Vec3& hi) {
+  std::vector<HangingVertex> out;
+  scanHangingVertices(mesh, [&](FaceRef f, VertexId v) { out.push_back({v, f}); }, Region{lo, hi});
   return out;
 }
 

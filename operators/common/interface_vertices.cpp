@@ -20,9 +20,17 @@ std::vector<VertexId> interfaceVertices(const Mesh& mesh) {
   return sortedUnique(std::move(out));
 }
 
-void refuseAtNonConformingInterface(const Mesh& mesh, const std::function<bool(VertexId)>& touches,
+void refuseAtNonConformingInterface(const Mesh& mesh, const std::vector<VertexId>& touched,
                                     const std::string& operatorId, const std::string& subject) {
-  for (const HangingVertex& hv : findHangingVertexFaces(mesh)) {
+  if (touched.empty()) return;
+  std::vector<std::uint8_t> isTouched(mesh.vertexCount(), 0);
+  Vec3 lo = mesh.position(touched.front()), hi = lo;
+  for (VertexId v : touched) {
+    isTouched[v] = 1;
+    lo = lo.cwiseMin(mesh.position(v)), hi = hi.cwiseMax(mesh.position(v));
+  }
+  auto touches = [&](VertexId v) { return isTouched[v] != 0; };
+  for (const HangingVertex& hv : findHangingVertexFaces(mesh, lo, hi)) {
     const auto q = mesh.faceVertices(hv.face);
     if (touches(hv.vertex) || std::any_of(q.begin(), q.end(), touches))
       throw KernelError(operatorId + ": " + subject + " a non-conforming interface (vertex " +

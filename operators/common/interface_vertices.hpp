@@ -4,7 +4,6 @@
 // them) or refuse to touch them (loop cut, pad). One whole-mesh scan of the boundary
 // (kernel findHangingVertexFaces).
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,8 +16,9 @@ std::vector<kernel::VertexId> interfaceVertices(const kernel::Mesh& mesh);
 
 // Throws KernelError "<operatorId>: <subject> a non-conforming interface (vertex V hangs on
 // face H:F); run make-conforming first" (subject: "the sheet meets") for the first hanging
-// vertex whose vertex or face corner `touches` says is used.
-void refuseAtNonConformingInterface(const kernel::Mesh& mesh, const std::function<bool(kernel::VertexId)>& touches,
+// vertex that is, or whose face has a corner, among `touched`. Scans only the boundary
+// quads near them (their bounding box).
+void refuseAtNonConformingInterface(const kernel::Mesh& mesh, const std::vector<kernel::VertexId>& touched,
                                     const std::string& operatorId, const std::string& subject);
 
 }  // namespace hexforge::operators

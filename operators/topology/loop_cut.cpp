@@ -158,10 +158,10 @@ OperatorResult LoopCut::run(const OperatorInput& input, Transaction& tx) const {
                       "the same side); use ratio=0.5");
 
   // A non-conforming interface on the sheet would get new hanging points: refuse.
-  std::vector<std::uint8_t> onSheet(mesh.vertexCount(), 0);
-  for (const SheetHex& s : sheet)
-    for (VertexId v : mesh.vertices(s.hex)) onSheet[v] = 1;
-  refuseAtNonConformingInterface(mesh, [&](VertexId v) { return onSheet[v] != 0; }, kId, "the sheet meets");
+  std::vector<VertexId> onSheet;
+  onSheet.reserve(2 * forward.size());
+  for (const auto& entry : forward) onSheet.push_back(entry.first.first), onSheet.push_back(entry.first.second);
+  refuseAtNonConformingInterface(mesh, onSheet, kId, "the sheet meets");
 
   tx.reserve(forward.size(), 2 * sheet.size());
   std::map<Edge, VertexId> cutPoint;

@@ -128,7 +128,10 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
   }
 
   // A padded vertex on a non-conforming interface would leave what hangs there behind.
-  refuseAtNonConformingInterface(mesh, [&](VertexId v) { return normals.count(v) != 0; }, kId, "the padded faces meet");
+  std::vector<VertexId> padded;
+  padded.reserve(normals.size());
+  for (const auto& entry : normals) padded.push_back(entry.first);
+  refuseAtNonConformingInterface(mesh, padded, kId, "the padded faces meet");
 
   // Every hex at a padded vertex moves onto the copies: all of them, so faces they share
   // stay shared.

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <set>
+
+#include "hexforge/kernel/statistics.hpp"
+
 #include "operator_test_support.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
@@ -88,6 +93,52 @@ TEST(LoopCut, RefusalsSayWhyAndChangeNothing) {
   EXPECT_NE(w.find("select one edge"), std::string::npos) << w;
   w = why(edge(o, x));
   EXPECT_NE(w.find("run make-conforming first"), std::string::npos) << w;
+}
+
+
+// The loop cut's (and pad's) interface check scans only the quads near what it touches:
+// that scan must report every pair whose vertex or quad corner lies in its box, and only
+// pairs the whole-mesh scan reports.
+TEST(HangingVerticesInARegion, FindEveryPairTouchingTheBoxAndNoOther) {
+  Document doc = Document::withUnitCube();
+  applyChecked(doc, Subdivide2(), {}, {});
+  applyChecked(doc, Subdivide2(), {}, {});
+  std::vector<HexId> live;
+  for (HexId h = 0; h < doc.mesh().hexCount(); ++h)
+    if (doc.mesh().isLive(h)) live.push_back(h);
+  ASSERT_EQ(live.size(), 64u);
+  applyChecked(doc, Refine3(), {}, hexes({live[5], live[40]}));
+  const Mesh& mesh = doc.mesh();
+  const auto all = findHangingVertexFaces(mesh);
+  ASSERT_FALSE(all.empty());
+  auto key = [](const HangingVertex& h) { return std::pair(h.vertex, packFace(h.face.hex, h.face.face)); };
+  std::set<std::pair<VertexId, std::uint64_t>> whole;
+  for (const auto& h : all) whole.insert(key(h));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> at(-0.1, 1.1), size(0, 0.4);
+  std::size_t nonEmpty = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 lo(at(rng), at(rng), at(rng));
+    const Vec3 hi = lo + Vec3(size(rng), size(rng), size(rng));
+    auto inBox = [&](VertexId v) {
+      const Vec3& p = mesh.position(v);
+      return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+    };
+    std::set<std::pair<VertexId, std::uint64_t>> near;
+    for (const auto& h : findHangingVertexFaces(mesh, lo, hi)) {
+      EXPECT_TRUE(whole.count(key(h))) << "a pair the whole-mesh scan does not report";
+      near.insert(key(h));
+    }
+    nonEmpty += !near.empty();
+    for (const auto& h : all) {
+      const auto q = mesh.faceVertices(h.face);
+      if (inBox(h.vertex) || std::any_of(q.begin(), q.end(), inBox)) {
+        EXPECT_TRUE(near.count(key(h))) << "vertex " << h.vertex << " on face " << h.face.hex << ":" << int(h.face.face)
+                                        << " touches the box but was not found";
+      }
+    }
+  }
+  EXPECT_GT(nonEmpty, 10u);  // the boxes did meet the interfaces
 }
 
 }  // namespace

@@ -73,6 +73,10 @@ struct HangingVertex {
   FaceRef face;
 };
 std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh);
+// Only the pairs whose quad meets the box [lo, hi]: every pair with the vertex, or a corner
+// of the quad, inside the box is among them. For an operator asking whether what it
+// touches meets an interface: the scan then probes the quads near it, not all.
+std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh, const Vec3& lo, const Vec3& hi);
 
 // The same test for one face, local (interfaces.hpp: the finer faces lying on it and
 // the vertices on its edges, walked from its corners): what an operator that promises
