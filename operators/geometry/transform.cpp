@@ -46,6 +46,28 @@ Affine affineFor(const Parameters& p, const Vec3& centroid, std::string& what) {
   return a;
 }
 
+// Rotating or scaling about a point far from what moves computes every new position as
+// a difference of large numbers: past kFarPivot times the selection's size the rounding
+// (1e-16 of the distance) reaches 1e-10 of its size, and the result is mostly a huge
+// jump that a pivot typed in the wrong units gives. Refused, saying how far it is.
+constexpr double kFarPivot = 1e6;
+
+void refuseDistantPivot(const Mesh& mesh, const std::vector<VertexId>& vertices, const Affine& map, const std::string& mode) {
+  if (mode == "translate") return;
+  Vec3 lo = mesh.position(vertices.front()), hi = lo;
+  for (VertexId v : vertices) lo = lo.cwiseMin(mesh.position(v)), hi = hi.cwiseMax(mesh.position(v));
+  if (vertices.size() == 1)  // one vertex: the size of the hexes around it
+    mesh.forEachCorner(vertices.front(), [&](HexId h, int) {
+      for (VertexId w : mesh.vertices(h)) lo = lo.cwiseMin(mesh.position(w)), hi = hi.cwiseMax(mesh.position(w));
+    });
+  const double size = (hi - lo).norm(), distance = (map.pivot - 0.5 * (lo + hi)).norm();
+  if (!(size > 0) || distance <= kFarPivot * size) return;
+  throw KernelError(std::string(kId) + ": the pivot " + vectorText(map.pivot) + " is " + number(distance, "%.3g") +
+                    " from the selection, " + number(distance / size, "%.2g") +
+                    " times its size: rounding would distort it and it would jump far away. Give a point near the "
+                    "selection, or pivot=centroid");
+}
+
 }  // namespace
 
 const OperatorDeclaration& Transform::declaration() const {
@@ -117,6 +139,7 @@ OperatorResult Transform::run(const OperatorInput& input, Transaction& tx) const
   centroid /= double(vertices.size());
   std::string what;
   const Affine map = affineFor(p, centroid, what);
+  refuseDistantPivot(mesh, vertices, map, std::get<std::string>(p.at("mode")));
 
   std::vector<VertexMove> moves;
   for (VertexId v : vertices)

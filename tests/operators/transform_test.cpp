@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -101,6 +103,34 @@ TEST(Transform, AMoveOfNothingIsRefusedSayingWhat) {
   why = refusal(doc, {{"mode", std::string("rotate")}, {"angle", 45.0}, {"axis", Vec3(0, 0, 0)}}, hexes({0}));
   EXPECT_NE(why.find("axis=0,0,0 has no direction"), std::string::npos) << why;
   EXPECT_THROW(doc.apply(kTransform, {{"by", Vec3(1, 0, 0)}}, {}), KernelError);  // a selection is required
+}
+
+TEST(Transform, BadValuesAreRefusedSayingWhyAndMakeNoEvent) {
+  Document doc = Document::withUnitCube();
+  const Mesh before = doc.mesh();
+  auto refused = [&](const Parameters& p, const Selection& s, const char* says) {
+    const std::string why = refusal(doc, p, s);
+    EXPECT_NE(why.find(says), std::string::npos) << why;
+    EXPECT_TRUE(doc.mesh() == before);
+    EXPECT_EQ(doc.history().size(), 1u);
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  refused({{"by", Vec3(nan, 0, 0)}}, hexes({0}), "by");
+  refused({{"by", Vec3(0, inf, 0)}}, hexes({0}), "by");
+  refused({{"by", Vec3(0, 0, 1e300)}}, hexes({0}), "maximum");
+  // Scaling a whole hex by zero flattens it: refused as an inversion, naming the hex.
+  refused({{"mode", std::string("scale")}, {"factor", Vec3(0, 0, 0)}}, hexes({0}), "would invert hex 0");
+  // A pivot 1e8 away from a unit cube: refused, saying how far.
+  refused({{"mode", std::string("rotate")}, {"angle", 45.0}, {"pivot", std::string("point")}, {"point", Vec3(1e8, 0, 0)}},
+          hexes({0}), "times its size");
+  refused({{"mode", std::string("scale")}, {"factor", Vec3(2, 2, 2)}, {"pivot", std::string("point")},
+           {"point", Vec3(0, 3e6, 0)}},
+          vertices({0}), "times its size");
+  // Near enough is fine: 1000 sizes away.
+  EXPECT_NE(doc.apply(kTransform, {{"mode", std::string("rotate")}, {"angle", 1.0}, {"pivot", std::string("point")},
+                                   {"point", Vec3(1000, 0, 0)}},
+                      hexes({0})).event,
+            kNone);
 }
 
 TEST(Transform, RefusesToCrackANonConformingInterfaceButMovesAllOfIt) {
