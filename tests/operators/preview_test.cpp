@@ -8,7 +8,9 @@
 
 #include <filesystem>
 
+#include "core/core_operators.hpp"
 #include "geometry/geometry_operators.hpp"
+#include "hexforge/kernel/journal.hpp"
 #include "hexforge/storage/project.hpp"
 #include "operator_test_support.hpp"
 #include "topology/topology_operators.hpp"
@@ -113,6 +115,25 @@ TEST(Preview, NothingElseMovesHeadWhileAPreviewIsOpenAndARefusalOpensNone) {
   EXPECT_THROW(doc.preview(kTransform, by(-5), vertices(middle)), KernelError);  // inverts: refused like apply
   EXPECT_FALSE(doc.previewing());
   EXPECT_TRUE(doc.mesh() == before);
+}
+
+TEST(Preview, AConfirmedPreviewsJournalLineReplaysToTheSameMesh) {
+  const Registry& registry = coreRegistry("test");
+  Document doc = Document::withUnitCube();
+  doc.apply(Extrude(), {}, faces({{0, 1}}));
+  // A drag: three previews of a rotation, the last one confirmed.
+  const Selection top = faces({{1, 1}});
+  for (double angle : {5.0, 12.5, 33.3333333333333})
+    doc.preview(kTransform, {{"mode", std::string("rotate")}, {"angle", angle}, {"axis", Vec3(0.3, 0.1, 1)}}, top);
+  const EventId confirmed = doc.confirmPreview().event;
+  const std::string line = formatEventLine(doc.history().event(confirmed), registry);
+  EXPECT_NE(line.find("angle=33.3333333333333"), std::string::npos) << line;
+  Document replay = Document::withUnitCube();
+  replay.apply(Extrude(), {}, faces({{0, 1}}));
+  const auto command = parseJournalLine(line, 1, registry);
+  ASSERT_TRUE(command && command->op);
+  replay.apply(*command->op, command->parameters, command->selection);
+  EXPECT_TRUE(replay.mesh() == doc.mesh()) << line;  // bit for bit
 }
 
 TEST(Preview, TheProjectWritesNothingUntilConfirmed) {
