@@ -6,7 +6,11 @@
 #include <random>
 #include <set>
 
+#include <filesystem>
+
+#include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/statistics.hpp"
+#include "hexforge/storage/mesh_files.hpp"
 
 #include "operator_test_support.hpp"
 #include "refine/refine_operators.hpp"
@@ -95,6 +99,37 @@ TEST(LoopCut, RefusalsSayWhyAndChangeNothing) {
   EXPECT_NE(w.find("run make-conforming first"), std::string::npos) << w;
 }
 
+
+// On the paper's models (the val prisms, the CAD parts, the torus): every edge of a few
+// hexes spread over the model, cut. Each cut splits its whole sheet, so the live hexes
+// grow by exactly the sheet's size (the estimate's, from a walk alone), nothing hangs
+// anywhere, and the invariants hold on the whole mesh.
+TEST(LoopCut, OnThePaperModelsDoublesExactlyTheSheetAndLeavesNothingHanging) {
+  for (const char* file : {"val3.mesh", "val5.mesh", "val11.mesh", "CAD2.mesh", "SGP.mesh", "Torus.mesh"}) {
+    SCOPED_TRACE(file);
+    const auto loaded = storage::loadMesh(std::filesystem::path(HEXFORGE_MODELS_DIR) / file);
+    Document doc(storage::compactSoup(loaded.mesh), file, 0);
+    const Mesh& m = doc.mesh();
+    ASSERT_TRUE(findHangingVertices(m).empty());
+    std::size_t cuts = 0;
+    for (HexId h : {HexId(0), HexId(m.hexCount() / 2), HexId(m.hexCount() - 1)})
+      for (const auto& e : hex::kEdgeCorners) {
+        const auto& v = m.vertices(h);
+        const Selection s{.edges = {{v[e[0]], v[e[1]]}}};
+        const std::size_t before = m.liveHexCount();
+        const auto estimate = doc.estimate(kLoopCut, {}, s);
+        ASSERT_TRUE(estimate);
+        const std::size_t sheet = estimate->newHexes / 2;
+        applyChecked(doc, kLoopCut, {{"ratio", 0.25}}, s);
+        EXPECT_EQ(m.liveHexCount(), before + sheet);
+        EXPECT_TRUE(findHangingVertices(m).empty());
+        doc.undo();
+        ++cuts;
+      }
+    EXPECT_EQ(cuts, 36u);
+    EXPECT_TRUE(doc.mesh() == Document(storage::compactSoup(loaded.mesh), file, 0).mesh());
+  }
+}
 
 // The loop cut's (and pad's) interface check scans only the quads near what it touches:
 // that scan must report every pair whose vertex or quad corner lies in its box, and only
