@@ -2,11 +2,11 @@
 #include <array>
 #include <cstdio>
 #include <deque>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "common/flat_hash_map.hpp"
 #include "common/interface_vertices.hpp"
 #include "common/labels.hpp"
 #include "hexforge/kernel/errors.hpp"
@@ -71,18 +71,27 @@ struct SheetHex {
 // Every edge parallel to `seed` (around it in a hex, opposite it there, and so on),
 // oriented consistently where the sheet allows, and the hexes they cross.
 struct Sheet {
-  std::map<Edge, bool> forward;  // key(a, b) -> whether a→b is the sheet's direction
+  // (key(a, b), whether a→b is the sheet's direction), ascending by key.
+  std::vector<std::pair<Edge, bool>> forward;
   std::vector<SheetHex> hexes;
   bool oneSided = false;
 };
 
+std::uint64_t packed(const Edge& e) { return (std::uint64_t(e.first) << 32) | e.second; }
+constexpr std::uint64_t kNoEdge = ~std::uint64_t(0);
+
 Sheet walkSheet(const Mesh& mesh, const Edge& seed) {
   Sheet out;
-  auto& forward = out.forward;
   auto& sheet = out.hexes;
-  std::map<HexId, int> axisOf;
+  // Hash maps, not ordered ones: a 100×100 sheet makes ~10K of each lookup; the result's
+  // order comes from sorting the edges at the end.
+  FlatHashMap<std::uint64_t, std::uint8_t, IdHash> forward(kNoEdge);
+  FlatHashMap<std::uint64_t, std::int8_t, IdHash> axisOf(kNoEdge);
+  std::vector<std::pair<Edge, bool>> edges;
   std::deque<Edge> queue;
-  forward[key(seed.first, seed.second)] = seed.first < seed.second;
+  const Edge first = key(seed.first, seed.second);
+  forward.insert(packed(first), seed.first < seed.second);
+  edges.push_back({first, seed.first < seed.second});
   queue.push_back(seed);
   while (!queue.empty()) {
     const auto [u, v] = queue.front();
@@ -97,12 +106,13 @@ Sheet walkSheet(const Mesh& mesh, const Edge& seed) {
           if ((e[0] == cu && e[1] == cv) || (e[0] == cv && e[1] == cu)) axis = a, slot = i, lowerFirst = e[0] == cu;
         }
       if (axis < 0) throw KernelError(std::string(kId) + ": " + std::to_string(u) + "-" + std::to_string(v) + " is not an edge of hex " + std::to_string(h));
-      if (auto [it, fresh] = axisOf.try_emplace(h, axis); !fresh) {
-        if (it->second != axis)
+      if (const std::int8_t* seen = axisOf.find(h)) {
+        if (*seen != axis)
           throw KernelError(std::string(kId) + ": the sheet crosses hex " + std::to_string(h) +
                             " twice, in two directions (it intersects itself); a loop cut cannot split it");
         continue;
       }
+      axisOf.insert(h, std::int8_t(axis));
       sheet.push_back({h, axis});
       const auto& corners = mesh.vertices(h);
       for (int i = 0; i < 4; ++i) {
@@ -110,12 +120,19 @@ Sheet walkSheet(const Mesh& mesh, const Edge& seed) {
         const auto& e = kAxisCuts[axis].edges[i];
         // u→v runs lower→upper in this hex exactly when lowerFirst: its parallels too.
         const VertexId a = corners[lowerFirst ? e[0] : e[1]], b = corners[lowerFirst ? e[1] : e[0]];
-        const auto [it, fresh] = forward.try_emplace(key(a, b), a < b);
-        if (fresh) queue.push_back({a, b});
-        else if (it->second != (a < b)) out.oneSided = true;
+        const Edge k = key(a, b);
+        if (const std::uint8_t* known = forward.find(packed(k))) {
+          if ((*known != 0) != (a < b)) out.oneSided = true;
+          continue;
+        }
+        forward.insert(packed(k), a < b);
+        edges.push_back({k, a < b});
+        queue.push_back({a, b});
       }
     }
   }
+  std::sort(edges.begin(), edges.end());
+  out.forward = std::move(edges);
   return out;
 }
 
@@ -164,11 +181,12 @@ OperatorResult LoopCut::run(const OperatorInput& input, Transaction& tx) const {
   refuseAtNonConformingInterface(mesh, onSheet, kId, "the sheet meets");
 
   tx.reserve(forward.size(), 2 * sheet.size());
-  std::map<Edge, VertexId> cutPoint;
+  FlatHashMap<std::uint64_t, VertexId, IdHash> cutPoint(kNoEdge);
+  cutPoint.reserve(forward.size());
   for (const auto& [e, isForward] : forward) {
     const VertexId from = isForward ? e.first : e.second, to = isForward ? e.second : e.first;
     const Vec3 at = mesh.position(from) + ratio * (mesh.position(to) - mesh.position(from));
-    cutPoint[e] = tx.addVertex(at);
+    cutPoint.insert(packed(e), tx.addVertex(at));
   }
   std::sort(sheet.begin(), sheet.end(), [](const SheetHex& a, const SheetHex& b) { return a.hex < b.hex; });
   for (const SheetHex& s : sheet) {
@@ -177,7 +195,7 @@ OperatorResult LoopCut::run(const OperatorInput& input, Transaction& tx) const {
     for (int c = 0; c < 8; ++c) ids[c] = corners[c];
     for (int i = 0; i < 4; ++i) {
       const auto& e = kAxisCuts[s.axis].edges[i];
-      ids[8 + i] = cutPoint.at(key(corners[e[0]], corners[e[1]]));
+      ids[8 + i] = *cutPoint.find(packed(key(corners[e[0]], corners[e[1]])));
     }
     tx.removeHex(s.hex);
     std::vector<HexId> children;
