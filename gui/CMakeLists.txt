@@ -24,6 +24,7 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
   include/hexforge/gui/operator_runner.hpp
+  include/hexforge/gui/project_files.hpp
   include/hexforge/gui/recent_sessions.hpp
   include/hexforge/gui/selection_model.hpp
   include/hexforge/gui/session.hpp
@@ -38,6 +39,7 @@ add_library(hexforge_gui STATIC
   src/offscreen_render.cpp
   src/operator_panel.cpp
   src/operator_runner.cpp
+  src/project_files.cpp
   src/display_support.cpp
   src/elided_label.hpp
   src/recent_sessions.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
@@ -62,12 +63,45 @@ std::vector<VertexId> verticesHangingOn(const Mesh& mesh, FaceRef face) {
 
 namespace {
 
+struct Region {
+  Vec3 lo, hi;
+  bool holds(const Vec3& p) const { return !((p.array() < lo.array()).any() || (p.array() > hi.array()).any()); }
+};
+
+// A quad's box, widened by the tolerance of its probe (QuadProbe).
+Region boxOf(const Mesh& mesh, FaceRef f) {
+  const auto q = mesh.faceVertices(f);
+  Region box{mesh.position(q[0]), mesh.position(q[0])};
+  double longest = 0;
+  for (int k = 0; k < 4; ++k) {
+    box.lo = box.lo.cwiseMin(mesh.position(q[k])), box.hi = box.hi.cwiseMax(mesh.position(q[k]));
+    longest = std::max(longest, (mesh.position(q[k]) - mesh.position(q[(k + 1) % 4])).norm());
+  }
+  const Vec3 eps = Vec3::Constant(2 * kCoincidenceRelative * longest);
+  return {box.lo - eps, box.hi + eps};
+}
+
 // fn(face, vertex) for every vertex hanging on a boundary quad: a sorted spatial grid of
-// the boundary vertices, each quad probing the cells its box touches.
+// the boundary vertices, each quad probing the cells its box touches. With a region,
+// only the quads whose box meets it probe, and only the vertices within their reach
+// are bucketed (a hanging vertex lies on its quad); the cell size stays that of the
+// whole boundary, so both scans decide alike.
 template <class Fn>
-void scanHangingVertices(const Mesh& mesh, Fn&& fn) {
+void scanHangingVertices(const Mesh& mesh, Fn&& fn, const std::optional<Region>& region = std::nullopt) {
   const auto faces = mesh.boundaryFaces();
   if (faces.empty()) return;
+  std::vector<FaceRef> near;
+  std::optional<Region> reach;
+  if (region) {
+    for (FaceRef f : faces) {
+      const Region box = boxOf(mesh, f);
+      if ((box.hi.array() < region->lo.array()).any() || (box.lo.array() > region->hi.array()).any()) continue;
+      near.push_back(f);
+      reach = reach ? Region{reach->lo.cwiseMin(box.lo), reach->hi.cwiseMax(box.hi)} : box;
+    }
+    if (near.empty()) return;
+  }
+  const std::vector<FaceRef>& probed = region ? near : faces;
   std::vector<std::uint8_t> isCandidate(mesh.vertexCount(), 0);
   double edgeSum = 0;
   for (FaceRef f : faces) {
@@ -81,9 +115,9 @@ void scanHangingVertices(const Mesh& mesh, Fn&& fn) {
   if (!(cell > 0) || !std::isfinite(cell)) return;
   detail::SortedGrid grid(cell);
   for (VertexId v = 0; v < mesh.vertexCount(); ++v)
-    if (isCandidate[v]) grid.add(mesh.position(v), v);
+    if (isCandidate[v] && (!reach || reach->holds(mesh.position(v)))) grid.add(mesh.position(v), v);
   grid.build();
-  for (FaceRef f : faces) {
+  for (FaceRef f : probed) {
     const QuadProbe probe(mesh, f);
     grid.forEachIn(probe.lo - Vec3::Constant(probe.eps), probe.hi + Vec3::Constant(probe.eps), [&](VertexId v) {
       if (!probe.isCorner(v) && probe.holds(mesh.position(v))) fn(f, v);
@@ -108,6 +142,41 @@ std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh) {
   return out;
 }
 
+std::vector<HangingVertex> findHangingVertexFaces(const Mesh& mesh, const Vec3& lo, const Vec3& hi) {
+  std::vector<HangingVertex> out;
+  scanHangingVertices(mesh, [&](FaceRef f, VertexId v) { out.push_back({v, f}); }, Region{lo, hi});
+  return out;
+}
+
+QualitySummary computeQualitySummary(const Mesh& mesh) {
+  QualitySummary q;
+  q.hexes = mesh.liveHexCount();
+  if (q.hexes == 0) return q;
+  q.sjMin = std::numeric_limits<double>::infinity();
+  q.sjMax = -std::numeric_limits<double>::infinity();
+  double sjSum = 0;
+  for (HexId h = 0; h < mesh.hexCount(); ++h) {
+    if (!mesh.isLive(h)) continue;
+    const auto corners = mesh.cornerPositions(h);
+    const double sj = scaledJacobian(corners);
+    if (std::isfinite(sj)) {
+      q.sjMin = std::min(q.sjMin, sj);
+      q.sjMax = std::max(q.sjMax, sj);
+      sjSum += sj;
+    } else {
+      ++q.degenerateHexes;
+    }
+    const auto det = cornerDeterminants(corners);
+    if (std::any_of(det.begin(), det.end(), [](double d) { return !(d > 0); })) ++q.invertedHexes;
+    for (int f = 0; f < 6; ++f) q.boundaryFaces += mesh.isBoundaryFace({h, std::uint8_t(f)});
+  }
+  const std::size_t measured = q.hexes - q.degenerateHexes;
+  q.sjAvg = measured ? sjSum / double(measured) : std::numeric_limits<double>::quiet_NaN();
+  if (!measured) q.sjMin = q.sjMax = std::numeric_limits<double>::quiet_NaN();
+  q.hangingVertices = findHangingVertices(mesh);
+  return q;
+}
+
 MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report) {
   MeshStatistics s;
   s.hexes = mesh.liveHexCount();
@@ -115,37 +184,27 @@ MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report) {
   if (report) s.nonManifoldFaces = report->overfullQuads;
   if (s.hexes == 0) return s;
 
-  // ---- quality and boundary faces
-  s.sjMin = std::numeric_limits<double>::infinity();
-  s.sjMax = -std::numeric_limits<double>::infinity();
-  double sjSum = 0;
+  // ---- quality, boundary faces, hanging vertices: what the window's status bar shows
+  const QualitySummary quality = computeQualitySummary(mesh);
+  s.sjMin = quality.sjMin, s.sjMax = quality.sjMax, s.sjAvg = quality.sjAvg;
+  s.degenerateHexes = quality.degenerateHexes;
+  s.invertedHexes = quality.invertedHexes;
+  s.boundaryFaces = quality.boundaryFaces;
+  s.hangingVertices = quality.hangingVertices.size();
+  s.faces = (6 * s.hexes + s.boundaryFaces) / 2;
+
+  // ---- solid and surface connectivity
   detail::UnionFind solid(mesh.vertexCount()), surface(mesh.vertexCount());
   for (HexId h = 0; h < mesh.hexCount(); ++h) {
     if (!mesh.isLive(h)) continue;
-    const auto corners = mesh.cornerPositions(h);
-    const double sj = scaledJacobian(corners);
-    if (std::isfinite(sj)) {
-      s.sjMin = std::min(s.sjMin, sj);
-      s.sjMax = std::max(s.sjMax, sj);
-      sjSum += sj;
-    } else {
-      ++s.degenerateHexes;
-    }
-    const auto det = cornerDeterminants(corners);
-    if (std::any_of(det.begin(), det.end(), [](double d) { return !(d > 0); })) ++s.invertedHexes;
     const auto& hv = mesh.vertices(h);
     for (int c = 1; c < 8; ++c) solid.unite(hv[0], hv[c]);
     for (int f = 0; f < 6; ++f) {
       if (!mesh.isBoundaryFace({h, std::uint8_t(f)})) continue;
-      ++s.boundaryFaces;
       const auto q = mesh.faceVertices({h, std::uint8_t(f)});
       for (int k = 1; k < 4; ++k) surface.unite(q[0], q[k]);
     }
   }
-  const std::size_t measured = s.hexes - s.degenerateHexes;
-  s.sjAvg = measured ? sjSum / double(measured) : std::numeric_limits<double>::quiet_NaN();
-  if (!measured) s.sjMin = s.sjMax = std::numeric_limits<double>::quiet_NaN();
-  s.faces = (6 * s.hexes + s.boundaryFaces) / 2;
 
   // ---- edges, valences, singularities: each vertex looks at its own edges
   std::vector<std::uint8_t> onBoundary(mesh.vertexCount(), 0);
@@ -248,7 +307,6 @@ MeshStatistics computeStatistics(const Mesh& mesh, const BuildReport* report) {
   for (HexId h = 0; h < mesh.hexCount(); ++h)
     if (mesh.isLive(h) && blocks.find(h) == h) ++s.blocks;
 
-  s.hangingVertices = findHangingVertices(mesh).size();
   s.coincidentVertexPairs = findCoincidentVertices(mesh).size();
   if (s.hangingVertices || s.coincidentVertexPairs || s.nonManifoldFaces) {
     s.genusUndefined = std::to_string(s.hangingVertices) + " hanging vertices, " + std::to_string(s.coincidentVertexPairs) +
