@@ -258,7 +258,8 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
                       std::copy(mesh.positions().begin() + r.begin(), mesh.positions().begin() + r.end(), &pos[r.begin()]);
                     });
   // Each hex's scaled Jacobian, computed once and then taken from the accepted trials:
-  // the same bits as recomputing it from the mesh as it then is.
+  // the same bits as recomputing it from the mesh as it then is — or kAboveFloor, once a
+  // step has only checked that the hex stays at or above the floor.
   const std::vector<HexId> touched = mesh.hexesAroundVertices(roles.vertices);
   HugeArray<double> sj(mesh.hexCount());  // only the touched hexes' entries are used
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, touched.size(), 1024),
