@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <string>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -20,6 +20,7 @@
 #include "geometry/smoothing_roles.hpp"
 #include "geometry/vertex_moves.hpp"
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/mesh.hpp"
@@ -179,6 +180,42 @@ struct LineSearch {
   std::vector<VertexId> neighbours;  // an interior vertex's
 };
 
+// The closest point to p on the boundary faces at v as they were before smoothing
+// (bilinear patches); p itself when none can say.
+Vec3 ontoStar(const Mesh& mesh, VertexId v, const Vec3& p) {
+  Vec3 best = p;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  mesh.forEachCorner(v, [&](HexId h, int c) {
+    for (int f : hex::kCornerFaces[c]) {
+      const FaceRef face{h, std::uint8_t(f)};
+      if (!mesh.isBoundaryFace(face)) continue;
+      std::array<Vec3, 4> q;
+      const auto ids = mesh.faceVertices(face);
+      for (int k = 0; k < 4; ++k) q[k] = mesh.position(ids[k]);
+      const auto uv = closestBilinearParameters(q, p);
+      if (!uv) continue;
+      const Vec3 x = bilinearPoint(q, std::clamp((*uv)[0], 0.0, 1.0), std::clamp((*uv)[1], 0.0, 1.0));
+      if (const double d = (x - p).squaredNorm(); d < bestDistance) bestDistance = d, best = x;
+    }
+  });
+  return best;
+}
+
+// The closest point to p on the crease's two edges at v (to its two crease neighbours),
+// as they were before smoothing.
+Vec3 ontoCrease(const Mesh& mesh, VertexId v, std::span<const VertexId> ends, const Vec3& p) {
+  const Vec3& o = mesh.position(v);
+  Vec3 best = o;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (VertexId e : ends) {
+    const Vec3 d = mesh.position(e) - o;
+    const double t = std::clamp((p - o).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const Vec3 x = o + t * d;
+    if (const double dist = (x - p).squaredNorm(); dist < bestDistance) bestDistance = dist, best = x;
+  }
+  return best;
+}
+
 }  // namespace
 
 const OperatorDeclaration& Smooth::declaration() const {
@@ -315,9 +352,16 @@ OperatorResult Smooth::run(const OperatorInput& input, Transaction& tx) const {
       if (roles.surfaceRoles[slot] == SmoothingRole::Crease) step = direction * direction.dot(step);
     }
     if (!(step.norm() > 1e-12 * (mean - at).norm()) || !(step.norm() > 0)) return false;
+    // On a curved star or a bent crease, each trial is put back onto the surface as it
+    // was (mesh, not pos: the positions before smoothing), so the surface never drifts.
+    const bool settle = slot != SmoothingRoles::kInterior && !roles.flat[slot];
     ls.trial.resize(ls.hexes.size());
     for (int k = 0; k < kHalvings; ++k, step *= 0.5) {
-      const Vec3 to = at + step;
+      const Vec3 to = !settle ? Vec3(at + step)
+                      : roles.surfaceRoles[slot] == SmoothingRole::Crease
+                          ? ontoCrease(mesh, v, roles.surfaceNeighbours(slot), at + step)
+                          : ontoStar(mesh, v, at + step);
+      if (to == at) continue;
       bool ok = true;
       for (std::size_t j = 0; j < ls.hexes.size(); ++j) {
         std::array<Vec3, 8> corners = cornersOf(mesh, pos, ls.hexes[j]);

@@ -67,6 +67,10 @@ BoundaryStar boundaryStar(const Mesh& mesh, VertexId v) {
   return star;
 }
 
+// Below this (relative to the lengths involved) a star is planar and a crease straight:
+// rounding, not shape.
+constexpr double kFlat = 1e-12;
+
 // One block's share of the result, slots and neighbour offsets relative to the block.
 struct Part {
   SmoothingRoles r;
@@ -74,11 +78,13 @@ struct Part {
     r.vertices.push_back(v);
     r.slots.push_back(SmoothingRoles::kInterior);
   }
-  void addSurface(VertexId v, SmoothingRole role, const Vec3& direction, const std::vector<VertexId>& neighbours) {
+  void addSurface(VertexId v, SmoothingRole role, const Vec3& direction, const std::vector<VertexId>& neighbours,
+                  bool flat) {
     r.vertices.push_back(v);
     r.slots.push_back(std::uint32_t(r.surfaceRoles.size()));
     r.surfaceRoles.push_back(role);
     r.directions.push_back(direction);
+    r.flat.push_back(flat ? 1 : 0);
     r.neighbourIds.insert(r.neighbourIds.end(), neighbours.begin(), neighbours.end());
     r.neighbourStart.push_back(std::uint32_t(r.neighbourIds.size()));
   }
@@ -102,14 +108,28 @@ void rolesOfBlock(const Mesh& mesh, std::span<const VertexId> candidates, double
       surfaceNeighbours.push_back(w);
       if (normals.size() != 2 || normals[0].dot(normals[1]) < cosSharp) creaseEnds.push_back(w);
     }
+    const Vec3& at = mesh.position(v);
     if (creaseEnds.empty()) {
       Vec3 n = Vec3::Zero();
       for (const Vec3& x : star.normals) n += x;
       const Vec3 direction = n.normalized();
-      if (direction.allFinite()) part.addSurface(v, SmoothingRole::Surface, direction, surfaceNeighbours);
+      // Planar: every corner of the star's faces in the plane through v.
+      bool flat = true;
+      mesh.forEachCorner(v, [&](HexId h, int c) {
+        for (int f : hex::kCornerFaces[c]) {
+          if (!flat || !mesh.isBoundaryFace({h, std::uint8_t(f)})) continue;
+          for (VertexId w : mesh.faceVertices({h, std::uint8_t(f)})) {
+            const Vec3 d = mesh.position(w) - at;
+            if (std::abs(d.dot(direction)) > kFlat * d.norm()) flat = false;
+          }
+        }
+      });
+      if (direction.allFinite()) part.addSurface(v, SmoothingRole::Surface, direction, surfaceNeighbours, flat);
     } else if (creaseEnds.size() == 2) {
       const Vec3 t = mesh.position(creaseEnds[1]) - mesh.position(creaseEnds[0]);
-      if (t.norm() > 0) part.addSurface(v, SmoothingRole::Crease, t.normalized(), creaseEnds);
+      const Vec3 a = mesh.position(creaseEnds[0]) - at, b = mesh.position(creaseEnds[1]) - at;
+      const bool straight = a.cross(b).norm() <= kFlat * a.norm() * b.norm() && a.dot(b) < 0;
+      if (t.norm() > 0) part.addSurface(v, SmoothingRole::Crease, t.normalized(), creaseEnds, straight);
     }
   }
 }
@@ -155,6 +175,7 @@ SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& can
   reserveHuge(out.slots, n);
   out.surfaceRoles.reserve(surface);
   out.directions.reserve(surface);
+  out.flat.reserve(surface);
   out.neighbourStart.reserve(surface + 1);
   out.neighbourIds.reserve(neighbours);
   out.neighbourStart.push_back(0);
@@ -169,6 +190,7 @@ SmoothingRoles smoothingRoles(const Mesh& mesh, const std::vector<VertexId>& can
     }
     out.surfaceRoles.insert(out.surfaceRoles.end(), p.r.surfaceRoles.begin(), p.r.surfaceRoles.end());
     out.directions.insert(out.directions.end(), p.r.directions.begin(), p.r.directions.end());
+    out.flat.insert(out.flat.end(), p.r.flat.begin(), p.r.flat.end());
     for (std::size_t i = 1; i < p.r.neighbourStart.size(); ++i) out.neighbourStart.push_back(base + p.r.neighbourStart[i]);
     out.neighbourIds.insert(out.neighbourIds.end(), p.r.neighbourIds.begin(), p.r.neighbourIds.end());
     p = Part{};

@@ -30,6 +30,10 @@ struct SmoothingRoles {
   // Surface and crease vertices, by slot.
   std::vector<SmoothingRole> surfaceRoles;
   std::vector<kernel::Vec3> directions;       // Surface: normal (removed); Crease: the crease's tangent
+  // 1 when moving along `direction` keeps the vertex on the surface (a planar star of
+  // faces, a straight crease); 0 when each step is put back onto the star's faces or the
+  // crease's two edges as they were before smoothing.
+  std::vector<std::uint8_t> flat;
   std::vector<std::uint32_t> neighbourStart;  // size surfaceRoles.size() + 1
   std::vector<kernel::VertexId> neighbourIds;  // whose mean each moves towards, ascending per vertex
 

@@ -17,6 +17,7 @@ add_executable(operator_tests
   pad_test.cpp
   preview_test.cpp
   smooth_test.cpp
+  smooth_property_test.cpp
   transform_test.cpp
   vec3_parameters_test.cpp
 )
