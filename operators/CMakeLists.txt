@@ -67,6 +67,8 @@ hexforge_operator_library(hexforge_ops_geometry
 # core.smooth runs its passes with oneTBB (deterministic: the same bits for any thread count).
 hexforge_require_tbb()
 target_link_libraries(hexforge_ops_geometry PUBLIC hexforge_ops_common PRIVATE TBB::tbb)
+# core.pad smooths its new layer with core.smooth's passes (one smoothing in the code base).
+target_link_libraries(hexforge_ops_topology PUBLIC hexforge_ops_geometry)
 hexforge_add_plugin(geometry geometry/plugin.cpp)
 target_link_libraries(hexforge_plugin_geometry PRIVATE hexforge_ops_geometry)
 

@@ -13,6 +13,7 @@
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
+#include "geometry/geometry_operators.hpp"
 #include "topology/topology_operators.hpp"
 
 namespace hexforge::operators {
@@ -68,7 +69,14 @@ const OperatorDeclaration& Pad::declaration() const {
                       .defaultValue = 0.0,
                       .min = 0.0,
                       .max = 1e6,
-                      .help = "layer thickness; 0 = a quarter of the padded faces' mean edge length"}},
+                      .help = "layer thickness; 0 = a quarter of the padded faces' mean edge length"},
+                     {.name = "smoothing",
+                      .type = ParamType::Int,
+                      .defaultValue = std::int64_t(0),
+                      .min = 0.0,
+                      .max = 1000.0,
+                      .help = "passes of core.smooth over the new layer's inner vertices (same line search: never "
+                              "inverts, never below min-quality 0.2 or what a hex had); 0 = none"}},
       .accepts = kSelectBoundaryFaces,
       .selectionRequired = false,
       .shortcut = "P",
@@ -164,7 +172,26 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
                         " (too thick for the hexes under the faces, or a padded vertex where the surface folds); use "
                         "a smaller thickness");
     }
-  return {"Pad " + count(patch.size(), "face", "faces")};
+  std::string label = "Pad " + count(patch.size(), "face", "faces");
+  if (const auto passes = std::get<std::int64_t>(input.parameters.at("smoothing")); passes > 0) {
+    // The layer's inner side and the core around it relax together (the copies alone would
+    // only be pulled back towards the faces above them); the surface stays where it is.
+    std::vector<VertexId> copies;
+    for (const auto& entry : copy) copies.push_back(entry.second);
+    Selection inner;
+    for (HexId h : mesh.hexesAroundVertices(copies))
+      for (VertexId v : mesh.vertices(h)) inner.vertices.push_back(v);
+    inner.vertices = sortedUnique(std::move(inner.vertices));
+    const Smooth smooth;
+    const Parameters p =
+        completeParameters(smooth.declaration(), {{"iterations", passes}, {"part", std::string("interior")}});
+    try {
+      label += ", " + smooth.run(OperatorInput{p, inner, input.dag, input.progress}, tx).label;
+    } catch (const KernelError&) {
+      label += ", the layer already as smooth as the line search allows";  // nothing could move: as padded
+    }
+  }
+  return {label};
 }
 
 std::optional<WorkEstimate> Pad::estimate(const OperatorInput& input, const Mesh& mesh) const {

@@ -35,6 +35,36 @@ TEST(Pad, ACubeGetsACoreAndSixPillowsAndNoValenceOneEdge) {
   EXPECT_TRUE(doc.mesh() == before);
 }
 
+TEST(Pad, SmoothingRelaxesTheLayerAndTheCoreButNotTheSurface) {
+  // A sheared, jittered block: its padded layer is far from ideal.
+  HexSoup soup = shearedGrid(4, 3, 3);
+  for (std::size_t i = 0; i < soup.points.size(); ++i) soup.points[i].z() += 0.07 * double((i * 7919) % 5) / 5.0;
+  Document plain(soup, "block", 0), smoothed(soup, "block", 0);
+  applyChecked(plain, kPad, {{"thickness", 0.3}}, {});
+  const auto r = applyChecked(smoothed, kPad, {{"thickness", 0.3}, {"smoothing", std::int64_t(8)}}, {});
+  EXPECT_NE(r.label.find("Pad 66 faces, Smooth "), std::string::npos) << r.label;
+  const Mesh &a = plain.mesh(), &b = smoothed.mesh();
+  ASSERT_EQ(a.vertexCount(), b.vertexCount());
+  ASSERT_EQ(a.hexCount(), b.hexCount());
+  // The surface stays (every vertex of a boundary face); the layer's inner side and the
+  // core relax.
+  std::vector<std::uint8_t> onSurface(a.vertexCount(), 0);
+  for (FaceRef f : a.boundaryFaces())
+    for (VertexId v : a.faceVertices(f)) onSurface[v] = 1;
+  std::size_t movedCopies = 0;
+  for (VertexId v = 0; v < a.vertexCount(); ++v) {
+    if (onSurface[v]) EXPECT_EQ(a.position(v), b.position(v)) << "surface vertex " << v << " moved";
+    else if (v >= soup.points.size()) movedCopies += a.position(v) != b.position(v);
+  }
+  EXPECT_GT(movedCopies, 0u);
+  const auto sa = computeStatistics(a), sb = computeStatistics(b);
+  EXPECT_EQ(sb.singularBoundaryEdges, sa.singularBoundaryEdges);
+  EXPECT_GE(sb.sjMin, std::min(0.2, sa.sjMin));
+  EXPECT_GT(sb.sjAvg, sa.sjAvg);
+  smoothed.undo();
+  EXPECT_TRUE(smoothed.mesh() == Document(soup, "block", 0).mesh());
+}
+
 TEST(Pad, OneFaceGetsALayerFlushWithTheSidesAround) {
   Document doc(makeGrid(2, 2, 1), "grid", 0);
   std::vector<FaceRef> top;
