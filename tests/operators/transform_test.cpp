@@ -43,7 +43,7 @@ std::string refusal(Document& doc, const Parameters& params, const Selection& s)
   return {};
 }
 
-TEST(Transform, TranslatesTheTopFaceAndUndoRestoresTheBits) {
+TEST(Transform, TranslatesTheTopFaceAndUndoRedoCheckoutRestoreTheBits) {
   Document doc = Document::withUnitCube();
   const Mesh before = doc.mesh();
   const auto top = verticesWhere(doc.mesh(), [](const Vec3& p) { return p.z() == 1.0; });
@@ -54,7 +54,22 @@ TEST(Transform, TranslatesTheTopFaceAndUndoRestoresTheBits) {
   EXPECT_DOUBLE_EQ(meshVolume(doc.mesh()), 1.5);
   for (VertexId v : top) EXPECT_EQ(doc.mesh().position(v).z(), 1.5);
   EXPECT_FALSE(doc.history().event(doc.head()).invertsElements);
+  const Mesh moved = doc.mesh();
+  const EventId up = doc.head();
   doc.undo();
+  EXPECT_TRUE(doc.mesh() == before);
+  doc.redo();
+  EXPECT_TRUE(doc.mesh() == moved);
+  // A sibling branch (a rotation of the same face), then checkout between the two leaves.
+  doc.undo();
+  applyChecked(doc, kTransform, {{"mode", std::string("rotate")}, {"angle", 30.0}}, vertices(top));
+  const Mesh rotated = doc.mesh();
+  const EventId turn = doc.head();
+  doc.checkout(up);
+  EXPECT_TRUE(doc.mesh() == moved);
+  doc.checkout(turn);
+  EXPECT_TRUE(doc.mesh() == rotated);
+  doc.checkout(0);
   EXPECT_TRUE(doc.mesh() == before);
 }
 
