@@ -75,8 +75,9 @@ const OperatorDeclaration& Pad::declaration() const {
                       .defaultValue = std::int64_t(0),
                       .min = 0.0,
                       .max = 1000.0,
-                      .help = "passes of core.smooth over the new layer's inner vertices (same line search: never "
-                              "inverts, never below min-quality 0.2 or what a hex had); 0 = none"}},
+                      .help = "passes of core.smooth (part=interior) over the layer's inner side and the core around "
+                              "it (same line search: never inverts, never below 0.2 or what a hex had; the surface "
+                              "stays); 0 = none"}},
       .accepts = kSelectBoundaryFaces,
       .selectionRequired = false,
       .shortcut = "P",
