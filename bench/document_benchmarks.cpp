@@ -2,7 +2,6 @@
 // project, opening a long history, checkout between distant leaves, bytes per event.
 
 #include <filesystem>
-#include <unistd.h>
 
 #include "harness.hpp"
 #include "hexforge/kernel/document.hpp"
@@ -21,14 +20,6 @@ const test::ExtrudeFacesOperator kExtrude;
 const test::MoveVerticesOperator kMove;
 const operators::Subdivide2 kSubdivide;
 
-fs::path scratch(const std::string& name) {
-  return fs::temp_directory_path() / ("hexforge-bench-" + std::to_string(::getpid()) + "-" + name);
-}
-
-void removeProject(const fs::path& p) {
-  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(p.string() + suffix);
-}
-
 // A local edit: one hex extruded on a boundary face of the grid's top layer.
 Selection topFace(const Mesh& m, std::size_t n, std::size_t i) {
   Selection s;
@@ -40,8 +31,8 @@ Selection topFace(const Mesh& m, std::size_t n, std::size_t i) {
 
 Register appendEvent("project.append_event", [](const Context& ctx) {
   const std::size_t n = ctx.quick ? 10 : 100;
-  const auto path = scratch("append.hexf");
-  removeProject(path);
+  const auto path = scratchPath("append.hexf");
+  removeProjectFiles(path);
   Document doc(makeGrid(int(n), int(n), int(n)), "grid", 0);
   auto project = storage::Project::create(path, doc);
   std::size_t i = 0;
@@ -63,7 +54,7 @@ Register appendEvent("project.append_event", [](const Context& ctx) {
       opened.project->writeCheckpointIfDue();
     });
   }
-  removeProject(path);
+  removeProjectFiles(path);
   return std::vector<Result>{r, undo, checkpoint};
 });
 
@@ -71,8 +62,8 @@ Register openLong("project.open", [](const Context& ctx) {
   // 10,000 events on a ~100K-hex state (46×46×47 grid), mostly small moves and extrusions.
   const int n = ctx.quick ? 10 : 46;
   const std::size_t events = ctx.quick ? 200 : 10000;
-  const auto path = scratch("open.hexf");
-  removeProject(path);
+  const auto path = scratchPath("open.hexf");
+  removeProjectFiles(path);
   std::size_t sizeAfterRoot = 0;
   {
     Document doc(makeGrid(n, n, n + 1), "grid", 0);
@@ -96,7 +87,7 @@ Register openLong("project.open", [](const Context& ctx) {
   r.samples = timeRuns(ctx.quick ? 3 : 5, nullptr, [&] { (void)storage::Project::open(path); });
   Result bytes{"project.bytes_per_event", hexes, "bytes/event",
                {double(fs::file_size(path) - sizeAfterRoot) / double(events)}};
-  removeProject(path);
+  removeProjectFiles(path);
   return std::vector<Result>{r, bytes};
 });
 
@@ -105,8 +96,8 @@ Register openSubdivided("project.open_subdivided", [](const Context& ctx) {
   // global refinement. Opening must cost about a load of the head state; reading the
   // history (log) must not build the mesh at all.
   const int times = ctx.quick ? 3 : 7;
-  const auto path = scratch("subdivided.hexf");
-  removeProject(path);
+  const auto path = scratchPath("subdivided.hexf");
+  removeProjectFiles(path);
   {
     Document doc = Document::withUnitCube();
     auto project = storage::Project::create(path, doc);
@@ -119,15 +110,15 @@ Register openSubdivided("project.open_subdivided", [](const Context& ctx) {
   Result open{"project.open_subdivided", hexes, "ms", {}}, history{"project.read_history", hexes, "ms", {}};
   open.samples = timeRuns(ctx.quick ? 2 : 3, nullptr, [&] { (void)storage::Project::openForReading(path); });
   history.samples = timeRuns(ctx.quick ? 3 : 11, nullptr, [&] { (void)storage::Project::readHistory(path); });
-  removeProject(path);
+  removeProjectFiles(path);
   return std::vector<Result>{open, history};
 });
 
 Register checkoutLeaves("project.checkout_leaves", [](const Context& ctx) {
   // Two branches of 500 events each from the root: the leaves are 1,000 events apart.
   const std::size_t branch = ctx.quick ? 50 : 500;
-  const auto path = scratch("checkout.hexf");
-  removeProject(path);
+  const auto path = scratchPath("checkout.hexf");
+  removeProjectFiles(path);
   Document doc(makeGrid(20, 20, 20), "grid", 0);
   auto project = storage::Project::create(path, doc);
   for (int b = 0; b < 2; ++b) {
@@ -139,7 +130,7 @@ Register checkoutLeaves("project.checkout_leaves", [](const Context& ctx) {
   Result r{"project.checkout_leaves", doc.mesh().liveHexCount(), "ms", {}};
   r.samples = timeRuns(ctx.quick ? 3 : 11, nullptr, [&] { doc.checkout(leaves[k++ % 2]); });
   project.reset();
-  removeProject(path);
+  removeProjectFiles(path);
   return std::vector<Result>{r};
 });
 

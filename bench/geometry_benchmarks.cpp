@@ -3,9 +3,6 @@
 // and a loop cut through a 100×100 sheet. The preview of a big translate, which includes
 // the viewport's buffer update, is in gui_benchmarks.cpp (gui.preview_translate).
 
-#include <filesystem>
-#include <unistd.h>
-
 #include "geometry/geometry_operators.hpp"
 #include "harness.hpp"
 #include "hexforge/kernel/document.hpp"
@@ -16,7 +13,6 @@
 namespace hexforge::bench {
 namespace {
 
-namespace fs = std::filesystem;
 using namespace hexforge::kernel;
 
 const operators::Transform kTransform;
@@ -25,16 +21,12 @@ const operators::LoopCut kLoopCut;
 
 int edge(const Context& ctx) { return ctx.quick ? 12 : 100; }
 
-// The grid's vertex (i, j, k), as makeGrid numbers them.
-VertexId gridVertex(int n, int i, int j, int k) { return VertexId(i + (n + 1) * (j + (n + 1) * k)); }
+VertexId gridVertex(int n, int i, int j, int k) { return gridVertexId(n, n, i, j, k); }
 
 Register moveVertexEvent("geometry.move_vertex_event", [](const Context& ctx) {
   const int n = edge(ctx);
-  const fs::path path = fs::temp_directory_path() / ("hexforge-bench-" + std::to_string(::getpid()) + "-move.hexf");
-  auto removeProject = [&] {
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
-  };
-  removeProject();
+  const auto path = scratchPath("move.hexf");
+  removeProjectFiles(path);
   Document doc(makeGrid(n, n, n), "grid", 0);
   auto project = storage::Project::create(path, doc);
   // Interior vertices, a new one each time, nudged by a hundredth of the spacing: each
@@ -48,7 +40,7 @@ Register moveVertexEvent("geometry.move_vertex_event", [](const Context& ctx) {
     doc.apply(kTransform, by, Selection{.vertices = {gridVertex(n, a, b, n / 2)}});
   });
   project.reset();
-  removeProject();
+  removeProjectFiles(path);
   return std::vector<Result>{r};
 });
 

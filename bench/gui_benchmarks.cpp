@@ -113,11 +113,7 @@ Register previewTranslate("gui.preview_translate", [](const Context& ctx) {
   gui::Scene scene(doc.mesh());
   ChangeCollector collector;
   doc.subscribe(&collector);
-  Selection selection;
-  for (int k = n - block + 1; k <= n; ++k)
-    for (int j = n - block + 1; j <= n; ++j)
-      for (int i = n - block + 1; i <= n; ++i)
-        selection.vertices.push_back(VertexId(i + (n + 1) * (j + (n + 1) * k)));
+  const Selection selection{.vertices = cornerBlockVertices(n, block)};
   const operators::Transform transform;
   auto drain = [&] {
     bool resized = false;

@@ -199,12 +199,7 @@ Register grabDrag("gui.e2e.grab_drag", [](const Context& ctx) {
   const int n = gridEdge(ctx), block = ctx.quick ? 6 : 47;
   Window w(n);
   const std::size_t hexes = w.session->document().mesh().liveHexCount();
-  kernel::Selection selection;
-  for (int k = n - block + 1; k <= n; ++k)
-    for (int j = n - block + 1; j <= n; ++j)
-      for (int i = n - block + 1; i <= n; ++i)
-        selection.vertices.push_back(kernel::VertexId(i + (n + 1) * (j + (n + 1) * k)));
-  w.session->setSelection(selection);
+  w.session->setSelection(kernel::Selection{.vertices = cornerBlockVertices(n, block)});
   Clock::time_point shown;
   QObject::connect(&w.session->runner(), &OperatorRunner::previewChanged, [&] { shown = Clock::now(); });
   w.hoverCentre();

@@ -8,6 +8,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "hexforge/kernel/grid.hpp"
+
 namespace hexforge::bench {
 
 std::vector<RegisteredCase>& registry() {
@@ -90,6 +92,22 @@ std::string toJsonLine(const Result& r) {
                 r.name.c_str(), r.size, r.unit.c_str(), median, s.empty() ? 0 : s.front(), s.empty() ? 0 : s.back(),
                 s.size(), peakRssMb());
   return buf;
+}
+
+std::filesystem::path scratchPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("hexforge-bench-" + std::to_string(::getpid()) + "-" + name);
+}
+
+void removeProjectFiles(const std::filesystem::path& project) {
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(project.string() + suffix);
+}
+
+std::vector<kernel::VertexId> cornerBlockVertices(int n, int block) {
+  std::vector<kernel::VertexId> out;
+  for (int k = n - block + 1; k <= n; ++k)
+    for (int j = n - block + 1; j <= n; ++j)
+      for (int i = n - block + 1; i <= n; ++i) out.push_back(kernel::gridVertexId(n, n, i, j, k));
+  return out;
 }
 
 }  // namespace hexforge::bench

@@ -1,9 +1,12 @@
 #pragma once
 // A minimal benchmark harness: named cases, repeated timing, JSON lines out.
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "hexforge/kernel/ids.hpp"
 
 namespace hexforge::bench {
 
@@ -55,5 +58,13 @@ double bytesPerElementInFreshProcess(const std::string& name, const Context& ctx
 int runMemoryProbe(const std::string& name, const Context& ctx);
 
 std::string toJsonLine(const Result& r);
+
+// A file name in the temporary folder, unique to this process.
+std::filesystem::path scratchPath(const std::string& name);
+// A project file and its SQLite companions (-wal, -shm), where they exist.
+void removeProjectFiles(const std::filesystem::path& project);
+// The vertices of the block×block×block corner (the highest i, j, k) of makeGrid(n, n, n):
+// the 100K-vertex selection of the drag benchmarks (block 47 in the 1M grid).
+std::vector<kernel::VertexId> cornerBlockVertices(int n, int block);
 
 }  // namespace hexforge::bench

@@ -13,7 +13,7 @@ HexSoup makeGrid(int nx, int ny, int nz, double spacing) {
   for (std::size_t k = 0; k < pz; ++k)
     for (std::size_t j = 0; j < py; ++j)
       for (std::size_t i = 0; i < px; ++i) soup.points.emplace_back(i * spacing, j * spacing, k * spacing);
-  auto id = [&](std::size_t i, std::size_t j, std::size_t k) { return VertexId(i + px * (j + py * k)); };
+  auto id = [&](int i, int j, int k) { return gridVertexId(nx, ny, i, j, k); };
   reserveHuge(soup.hexes, std::size_t(nx) * ny * nz);
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)

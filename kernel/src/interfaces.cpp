@@ -236,7 +236,6 @@ std::vector<CoincidentPair> coincidentVerticesAround(const Mesh& mesh, std::span
     for (int f = 0; f < hex::kFaces; ++f) {
       const FaceRef face{h, std::uint8_t(f)};
       if (!mesh.isBoundaryFace(face)) continue;
-      if (!onInterface(mesh, face, faceNormal(mesh, face))) continue;
       const auto corners = mesh.faceVertices(face);
       const double tol = kCoincidenceRelative * shortestEdge(mesh, corners);
       for (VertexId w : verticesOnFace(mesh, face))

@@ -68,17 +68,11 @@ struct Region {
   bool holds(const Vec3& p) const { return !((p.array() < lo.array()).any() || (p.array() > hi.array()).any()); }
 };
 
-// A quad's box, widened by the tolerance of its probe (QuadProbe).
+// The box within which a quad's probe (QuadProbe::holds) finds points.
 Region boxOf(const Mesh& mesh, FaceRef f) {
-  const auto q = mesh.faceVertices(f);
-  Region box{mesh.position(q[0]), mesh.position(q[0])};
-  double longest = 0;
-  for (int k = 0; k < 4; ++k) {
-    box.lo = box.lo.cwiseMin(mesh.position(q[k])), box.hi = box.hi.cwiseMax(mesh.position(q[k]));
-    longest = std::max(longest, (mesh.position(q[k]) - mesh.position(q[(k + 1) % 4])).norm());
-  }
-  const Vec3 eps = Vec3::Constant(2 * kCoincidenceRelative * longest);
-  return {box.lo - eps, box.hi + eps};
+  const QuadProbe probe(mesh, f);
+  const Vec3 eps = Vec3::Constant(probe.eps);
+  return {probe.lo - eps, probe.hi + eps};
 }
 
 // fn(face, vertex) for every vertex hanging on a boundary quad: a sorted spatial grid of
