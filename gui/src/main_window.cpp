@@ -56,7 +56,8 @@ const std::map<QString, QString>& reservedKeys() {
   static const std::map<QString, QString> keys = {
       {"G", "the grab tool"},         {"R", "the rotate tool"},        {"S", "the scale tool"},
       {"0", "pick as the operator wants"}, {"1", "pick vertices"}, {"2", "pick edges"},
-      {"3", "pick faces"},            {"4", "pick hexes"},
+      {"3", "pick faces"},            {"4", "pick hexes"},             {"L", "the face loop under the cursor"},
+      {"Shift+L", "adding the face loop under the cursor"},
   };
   return keys;
 }
@@ -367,6 +368,12 @@ void MainWindow::buildMenus() {
   auto* through = add(select, "select:through", tr("Rectangle selects &through"), QKeySequence(Qt::Key_T),
                       [this](bool on) { viewport_->setSelectThrough(on); });
   through->setCheckable(true);
+  // Alt+click's twin on the keyboard: window managers (openbox, most X ones) take
+  // Alt+click for moving the window, so the loop must not depend on it.
+  add(select, "select:face-loop", tr("Face &loop under the cursor"), QKeySequence(Qt::Key_L),
+      [this] { viewport_->faceLoopUnderCursor(false); });
+  add(select, "select:face-loop-add", tr("Add the face loop under the cursor"), QKeySequence(Qt::SHIFT | Qt::Key_L),
+      [this] { viewport_->faceLoopUnderCursor(true); });
 
   // What clicks pick: Blender's 1/2/3 select modes, and hexes; 0 follows the operator.
   auto* pick = select->addMenu(tr("&Pick"));

@@ -348,6 +348,10 @@ void Viewport::faceLoopAt(QPointF pixel, bool add) {
   });
 }
 
+void Viewport::faceLoopUnderCursor(bool add) {
+  if (cursor_) faceLoopAt(*cursor_, add);
+}
+
 bool Viewport::startTool(std::unique_ptr<ToolMode> tool, QString* why) {
   cancelTool();
   if (!tool->begin()) {

@@ -249,6 +249,16 @@ TEST_F(TransformToolTest, AltClickSelectsTheFaceLoopAroundTheCube) {
   EXPECT_EQ(session->selection().vertices.size(), 8u);
 }
 
+// The same loop from the keyboard: window managers take Alt+click for moving windows.
+TEST_F(TransformToolTest, TheLKeySelectsTheFaceLoopUnderTheCursorAndShiftLAddsOne) {
+  hoverCentre();
+  key(Qt::Key_L);
+  EXPECT_EQ(session->selection().faces.size(), 4u);
+  EXPECT_EQ(session->selection().vertices.size(), 8u);
+  key(Qt::Key_L, Qt::ShiftModifier);  // the same loop again: nothing new
+  EXPECT_EQ(session->selection().faces.size(), 4u);
+}
+
 TEST_F(TransformToolTest, PanelPreviewsWhileItsFieldsChangeAndApplyConfirmsIt) {
   auto* tools = window->findChild<QListWidget*>("tools");
   for (int i = 0; i < tools->count(); ++i)

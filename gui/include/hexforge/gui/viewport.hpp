@@ -59,6 +59,8 @@ class Viewport : public QOpenGLWidget {
   void clickAt(QPointF pixel, bool toggle);
   // Alt+click: the face loop across the hit's edge (on the shown surface) and its vertices.
   void faceLoopAt(QPointF pixel, bool add);
+  void faceLoopUnderCursor(bool add);  // at the last cursor position (the L key); none outside
+
 
   // ---- modal tools ----
   // Makes `tool` the active one (cancelling a running one first) and takes the keyboard
