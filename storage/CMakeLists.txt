@@ -19,10 +19,13 @@ add_library(hexforge_storage STATIC
   src/creatable_path.cpp
   src/event_digest.cpp
   src/file_error.cpp
+  src/format_medit.cpp
+  src/format_vtk.cpp
   src/medit_compare.cpp
   src/medit_reader.cpp
   src/medit_writer.cpp
   src/mesh_files.cpp
+  src/mesh_formats.cpp
   src/parameters_json.cpp
   src/project.cpp
   src/project_load.cpp

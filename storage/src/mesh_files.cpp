@@ -4,11 +4,8 @@
 #include <cctype>
 
 #include "hexforge/kernel/errors.hpp"
-#include "hexforge/kernel/quality.hpp"
-#include "hexforge/storage/atomic_write.hpp"
 #include "hexforge/storage/file_error.hpp"
-#include "hexforge/storage/medit.hpp"
-#include "hexforge/storage/vtk.hpp"
+#include "mesh_formats.hpp"
 
 namespace hexforge::storage {
 
@@ -26,39 +23,85 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
-}  // namespace
+enum class Use { Read, Write };
 
-std::vector<std::string> readableMeshExtensions() { return {".mesh"}; }
-std::vector<std::string> writableMeshExtensions() { return {".mesh", ".vtk", ".vtu"}; }
+bool supports(const MeshFormat& f, Use use) { return use == Use::Read ? f.read != nullptr : f.write != nullptr; }
 
-void requireWritableMeshPath(const std::filesystem::path& path) {
-  const std::string ext = extensionOf(path);
-  const auto writable = writableMeshExtensions();
-  if (std::find(writable.begin(), writable.end(), ext) == writable.end())
-    throw FileError(path.string(), 0, "cannot write '" + ext + "' files (writable: " + joined(writable) + ")");
+std::vector<std::string> extensions(Use use) {
+  std::vector<std::string> out;
+  for (const auto& f : meshFormats())
+    if (supports(f, use))
+      for (const auto& e : f.extensions)
+        if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
+  return out;
 }
 
-LoadedMesh loadMesh(const std::filesystem::path& path, kernel::BuildPolicy policy) {
+// The format that reads or writes `path`: the named one, else the first by extension.
+const MeshFormat& formatFor(const std::filesystem::path& path, const std::string& format, Use use) {
+  const char* verb = use == Use::Read ? "read" : "write";
+  if (!format.empty()) {
+    for (const auto& f : meshFormats())
+      if (f.name == format) {
+        if (!supports(f, use))
+          throw FileError(path.string(), 0, "Hexforge cannot " + std::string(verb) + " " + f.description + " files");
+        return f;
+      }
+    throw FileError(path.string(), 0, "unknown mesh format '" + format + "' (formats: " + joined(meshFormatNames()) + ")");
+  }
   const std::string ext = extensionOf(path);
-  if (ext != ".mesh")
-    throw FileError(path.string(), 0,
-                    "cannot read '" + ext + "' files (readable: " + joined(readableMeshExtensions()) + ")");
-  MeditMesh file = readMedit(path);
-  kernel::HexSoup soup;
-  soup.points.reserve(file.vertices.size());
-  for (const auto& p : file.vertices) soup.points.emplace_back(p[0], p[1], p[2]);
-  soup.hexes = std::move(file.hexes);
+  for (const auto& f : meshFormats())
+    if (supports(f, use) && std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end()) return f;
+  throw FileError(path.string(), 0,
+                  "cannot " + std::string(verb) + " '" + ext + "' files (" + (use == Use::Read ? "readable" : "writable") +
+                      ": " + joined(extensions(use)) + "; or name a format with --format)");
+}
+
+}  // namespace
+
+const char* toString(FileGroupKind kind) {
+  switch (kind) {
+    case FileGroupKind::Hexes: return "hexes";
+    case FileGroupKind::Faces: return "faces";
+    case FileGroupKind::Vertices: return "vertices";
+  }
+  return "?";
+}
+
+std::vector<std::string> readableMeshExtensions() { return extensions(Use::Read); }
+std::vector<std::string> writableMeshExtensions() { return extensions(Use::Write); }
+
+std::vector<std::string> meshFormatNames() {
+  std::vector<std::string> out;
+  for (const auto& f : meshFormats()) out.push_back(f.name);
+  return out;
+}
+
+std::string describeMeshFormats() {
+  std::string out;
+  for (const auto& f : meshFormats()) {
+    std::string name = f.name;
+    name.resize(std::max<std::size_t>(name.size(), 12), ' ');
+    out += "  " + name + f.description + " (" + joined(f.extensions) + ")" + (f.read ? "" : ", write only") +
+           (f.write ? "" : ", read only") + "\n";
+  }
+  return out;
+}
+
+void requireWritableMeshPath(const std::filesystem::path& path, const std::string& format) {
+  formatFor(path, format, Use::Write);
+}
+
+LoadedMesh loadMesh(const std::filesystem::path& path, kernel::BuildPolicy policy, const std::string& format) {
+  GroupedSoup file = formatFor(path, format, Use::Read).read(path);
   LoadedMesh loaded;
   try {
-    loaded.mesh = kernel::Mesh::fromSoup(std::move(soup), policy, &loaded.report);
+    loaded.mesh = kernel::Mesh::fromSoup(std::move(file.soup), policy, &loaded.report);
   } catch (const kernel::KernelError& e) {
     // Kernel messages count hexes from 0; the file's records count from 1.
     throw FileError(path.string(), 0, std::string(e.what()) + " (hexes counted from 0 in file order)");
   }
-  for (const auto& s : file.skippedSections) loaded.notes.push_back("skipped " + s + ": recomputed from the hexes");
-  if (!file.hexRefs.empty() &&
-      std::any_of(file.hexRefs.begin(), file.hexRefs.end(), [](std::int32_t r) { return r != 0; }))
-    loaded.notes.push_back("hexahedron references (material ids) are not kept by Hexforge yet");
+  loaded.notes = std::move(file.notes);
+  loaded.groups = std::move(file.groups);
   return loaded;
 }
 
@@ -80,35 +123,19 @@ kernel::HexSoup compactSoup(const kernel::Mesh& mesh) {
   return soup;
 }
 
-void saveMesh(const std::filesystem::path& path, const kernel::Mesh& mesh, const SaveOptions& options) {
-  requireWritableMeshPath(path);
-  const std::string ext = extensionOf(path);
+void saveMesh(const std::filesystem::path& path, const GroupedSoup& mesh, const SaveOptions& options) {
+  const MeshFormat& format = formatFor(path, options.format, Use::Write);
   std::error_code ec;
   if (!options.overwrite && std::filesystem::exists(path, ec))
     throw FileError(path.string(), 0, "file exists; refusing to overwrite it (use --force to replace it)");
-  const kernel::HexSoup soup = compactSoup(mesh);
-  std::string text;
-  if (ext == ".mesh") {
-    MeditMesh file;
-    file.vertices.reserve(soup.points.size());
-    for (const auto& p : soup.points) file.vertices.push_back({p.x(), p.y(), p.z()});
-    file.vertexRefs.assign(soup.points.size(), 0);
-    file.hexes = soup.hexes;
-    file.hexRefs.assign(soup.hexes.size(), 0);
-    text = formatMedit(file);
-  } else {
-    VtkHexMesh vtk;
-    vtk.points.reserve(soup.points.size());
-    for (const auto& p : soup.points) vtk.points.push_back({p.x(), p.y(), p.z()});
-    vtk.hexes = soup.hexes;
-    CellScalar sj{"scaled_jacobian", {}};
-    sj.values.reserve(soup.hexes.size());
-    for (kernel::HexId h = 0; h < mesh.hexCount(); ++h)
-      if (mesh.isLive(h)) sj.values.push_back(kernel::scaledJacobian(mesh, h));
-    vtk.cellData.push_back(std::move(sj));
-    text = ext == ".vtk" ? formatVtkLegacy(vtk) : formatVtu(vtk);
-  }
-  writeFileAtomically(path, text);
+  format.write(path, mesh);
+}
+
+void saveMesh(const std::filesystem::path& path, const kernel::Mesh& mesh, const SaveOptions& options) {
+  requireWritableMeshPath(path, options.format);
+  GroupedSoup file;
+  file.soup = compactSoup(mesh);
+  saveMesh(path, file, options);
 }
 
 }  // namespace hexforge::storage

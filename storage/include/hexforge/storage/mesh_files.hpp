@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hexforge/kernel/mesh.hpp"
+#include "hexforge/storage/grouped_soup.hpp"
 
 namespace hexforge::storage {
 
@@ -14,27 +15,40 @@ struct LoadedMesh {
   kernel::Mesh mesh;
   kernel::BuildReport report;      // what a lenient load had to leave unpaired
   std::vector<std::string> notes;  // e.g. "skipped Quadrilaterals (24): recomputed from the hexes"
+  // The file's groups; members are ids of `mesh` (fromSoup keeps the file's order, so a
+  // hex's id is its index in the file, counted from 0).
+  std::vector<FileGroup> groups;
 };
 
 // Formats Hexforge reads meshes from / writes meshes to (lower-case extensions).
 std::vector<std::string> readableMeshExtensions();
 std::vector<std::string> writableMeshExtensions();
+// The formats by name, as `--format` takes them: "medit", "vtu", "msh", … with what each
+// is, one per line ("  msh-binary  Gmsh 4.1 binary (.msh)"), for --help.
+std::vector<std::string> meshFormatNames();
+std::string describeMeshFormats();
 
-// Throws FileError unless saveMesh can write this extension: lets callers refuse a bad
-// output name before a long load.
-void requireWritableMeshPath(const std::filesystem::path& path);
+// Throws FileError unless saveMesh can write this path (by its extension, or `format`
+// when non-empty): lets callers refuse a bad output name before a long load.
+void requireWritableMeshPath(const std::filesystem::path& path, const std::string& format = "");
 
 // Reads a mesh file. Strict: a topological violation (a quad shared by more than two
 // hexes) is a FileError naming the hex record; Lenient: it is loaded and reported, for
 // diagnostics (`hexforge stats`).
-LoadedMesh loadMesh(const std::filesystem::path& path, kernel::BuildPolicy policy = kernel::BuildPolicy::Strict);
+// `format` non-empty: read as that format whatever the extension.
+LoadedMesh loadMesh(const std::filesystem::path& path, kernel::BuildPolicy policy = kernel::BuildPolicy::Strict,
+                    const std::string& format = "");
 
 struct SaveOptions {
   bool overwrite = false;  // replace an existing file (never a file that is an input)
+  std::string format;      // a meshFormatNames() entry; empty: by the path's extension
 };
 
-// Writes the live part of the mesh (vertices renumbered compactly in id order, hexes in
-// id order). VTK formats carry the scaled Jacobian as cell data. The write is atomic.
+// Writes `mesh` in the format the path's extension (or options.format) names. The write
+// is atomic: the path holds the old file or the whole new one.
+void saveMesh(const std::filesystem::path& path, const GroupedSoup& mesh, const SaveOptions& options = {});
+// The live part of the mesh (vertices renumbered compactly in id order, hexes in id
+// order), without groups.
 void saveMesh(const std::filesystem::path& path, const kernel::Mesh& mesh, const SaveOptions& options = {});
 
 // The live hexes with compact vertex numbering, as written to files.

@@ -1,0 +1,14 @@
+#pragma once
+// VTK legacy `.vtk` and XML `.vtu` as rows of the format table (mesh_formats.hpp). Cells
+// carry the scaled Jacobian as cell data.
+
+#include <filesystem>
+
+#include "hexforge/storage/grouped_soup.hpp"
+
+namespace hexforge::storage {
+
+void writeVtkLegacyGrouped(const std::filesystem::path& path, const GroupedSoup& mesh);
+void writeVtuGrouped(const std::filesystem::path& path, const GroupedSoup& mesh);
+
+}  // namespace hexforge::storage
