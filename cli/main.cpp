@@ -8,6 +8,7 @@
 
 #include "commands/commands.hpp"
 #include "hexforge/kernel/text.hpp"
+#include "hexforge/storage/mesh_files.hpp"
 
 namespace {
 
@@ -36,12 +37,14 @@ int main(int argc, char** argv) {
 
   ConvertArgs convert;
   auto* convertCmd = app.add_subcommand(
-      "convert", "Convert a hex mesh between formats, chosen by extension: reads .mesh; writes .mesh, "
-                 ".vtk (legacy) and .vtu (XML), the VTK ones with the scaled Jacobian as cell data. "
-                 "Never overwrites the input; an existing output needs --force.");
+      "convert", "Convert a hex mesh between formats, chosen by extension (or --format / --from-format), with its "
+                 "groups (element blocks, side sets, node sets). Never overwrites the input; an existing output "
+                 "needs --force. Formats:\n" + hexforge::storage::describeMeshFormats());
   convertCmd->add_option("IN", convert.input, "Input mesh")->required();
   convertCmd->add_option("OUT", convert.output, "Output mesh")->required();
   convertCmd->add_flag("--force", convert.force, "Replace OUT if it exists");
+  convertCmd->add_option("--format", convert.format, "Write this format whatever OUT's extension (e.g. msh-binary)");
+  convertCmd->add_option("--from-format", convert.fromFormat, "Read IN as this format whatever its extension");
 
   NewArgs newArgs;
   auto* newCmd = app.add_subcommand("new", "Create a project file (.hexf) whose root is the unit cube, or an imported mesh.");
@@ -95,10 +98,13 @@ int main(int argc, char** argv) {
   checkoutCmd->add_option("EVENT", checkoutArgs.target, "Event id or bookmark name (see hexforge log)")->required();
 
   ExportArgs exportArgs;
-  auto* exportCmd = app.add_subcommand("export", "Write the head state of a project as .mesh, .vtk or .vtu.");
+  auto* exportCmd = app.add_subcommand("export", "Write the head state of a project, with its groups, in the format "
+                                                  "OUT's extension (or --format) names. Formats:\n" +
+                                                      hexforge::storage::describeMeshFormats());
   exportCmd->add_option("FILE", exportArgs.project, "Project file")->required();
   exportCmd->add_option("OUT", exportArgs.output, "Output mesh")->required();
   exportCmd->add_flag("--force", exportArgs.force, "Replace OUT if it exists");
+  exportCmd->add_option("--format", exportArgs.format, "Write this format whatever OUT's extension (e.g. msh-binary)");
 
   VerifyArgs verifyArgs;
   auto* verifyCmd = app.add_subcommand("verify", "Check a project: SQLite integrity, every stored blob, and that "

@@ -1,6 +1,9 @@
 # libhexforge_kernel: everything the model is and every rule it obeys. Eigen only.
 add_library(hexforge_kernel SHARED
   src/dag.cpp
+  src/document_state.cpp
+  src/group_upkeep.cpp
+  src/groups.cpp
   src/face_geometry.cpp
   src/delta.cpp
   src/document.cpp

@@ -72,7 +72,17 @@ target_link_libraries(hexforge_ops_topology PUBLIC hexforge_ops_geometry)
 hexforge_add_plugin(geometry geometry/plugin.cpp)
 target_link_libraries(hexforge_plugin_geometry PRIVATE hexforge_ops_geometry)
 
+hexforge_operator_library(hexforge_ops_groups
+  groups/group_add.cpp
+  groups/group_remove.cpp
+  groups/group_rename.cpp
+  groups/group_selection.cpp
+  groups/register.cpp
+)
+hexforge_add_plugin(groups groups/plugin.cpp)
+target_link_libraries(hexforge_plugin_groups PRIVATE hexforge_ops_groups)
+
 # All families at once, for tests, fuzzers and benchmarks that link the operators.
 hexforge_operator_library(hexforge_ops_core core/core_operators.cpp)
 target_link_libraries(hexforge_ops_core PUBLIC hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform
-                                               hexforge_ops_geometry)
+                                               hexforge_ops_geometry hexforge_ops_groups)

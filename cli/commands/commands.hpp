@@ -19,6 +19,8 @@ struct ConvertArgs {
   std::filesystem::path input;
   std::filesystem::path output;
   bool force = false;
+  std::string format;      // of the output; empty: by extension
+  std::string fromFormat;  // of the input; empty: by extension
 };
 int runConvert(const ConvertArgs& args);
 
@@ -68,6 +70,7 @@ struct ExportArgs {
   std::filesystem::path project;
   std::filesystem::path output;
   bool force = false;
+  std::string format;  // empty: by extension
 };
 int runExport(const ExportArgs& args);
 

@@ -13,13 +13,15 @@ int runConvert(const ConvertArgs& args) {
   if (std::filesystem::equivalent(args.input, args.output, ec))
     throw storage::FileError(args.output.string(), 0, "output is the input file; refusing to overwrite an input mesh");
   // Check the output format before the (possibly long) load.
-  storage::requireWritableMeshPath(args.output);
+  storage::requireWritableMeshPath(args.output, args.format);
   const storage::ProtectedFile input(args.input);  // whatever name the output reaches it by
-  auto loaded = storage::loadMesh(args.input);
-  storage::saveMesh(args.output, loaded.mesh, {.overwrite = args.force});
+  auto loaded = storage::loadMesh(args.input, kernel::BuildPolicy::Strict, args.fromFormat);
+  storage::saveMesh(args.output, storage::exportedMesh(loaded), {.overwrite = args.force, .format = args.format});
   for (const auto& note : loaded.notes) std::cerr << "note: " << note << "\n";
   std::cout << "wrote " << args.output.string() << " (" << loaded.mesh.liveVertexCount() << " vertices, "
-            << loaded.mesh.liveHexCount() << " hexes)\n";
+            << loaded.mesh.liveHexCount() << " hexes";
+  if (!loaded.groups.empty()) std::cout << ", " << loaded.groups.size() << (loaded.groups.size() == 1 ? " group" : " groups");
+  std::cout << ")\n";
   return 0;
 }
 

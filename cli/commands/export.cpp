@@ -8,9 +8,10 @@
 namespace hexforge::cli {
 
 int runExport(const ExportArgs& args) {
-  storage::requireWritableMeshPath(args.output);
+  storage::requireWritableMeshPath(args.output, args.format);
   auto opened = storage::Project::openForReading(args.project);
-  storage::saveMesh(args.output, opened.document->mesh(), {.overwrite = args.force});
+  const kernel::Document& doc = *opened.document;
+  storage::saveMesh(args.output, storage::exportedMesh(doc.mesh(), doc.state()), {.overwrite = args.force, .format = args.format});
   std::cout << "wrote " << args.output.string() << " (state of event " << opened.document->head() << ", "
             << opened.document->mesh().liveHexCount() << " hexes)\n";
   return 0;

@@ -15,8 +15,11 @@ int runNew(const NewArgs& args) {
   kernel::Document document = [&] {
     if (args.from.empty()) return kernel::Document::withUnitCube();
     auto loaded = storage::loadMesh(args.from);
-    for (const auto& note : loaded.notes) std::cerr << "note: " << note << "\n";
-    return kernel::Document(storage::compactSoup(loaded.mesh), "Import " + args.from.filename().string());
+    std::vector<std::string> notes = loaded.notes;
+    kernel::Document imported =
+        storage::documentFromFile(std::move(loaded), "Import " + args.from.filename().string(), &notes);
+    for (const auto& note : notes) std::cerr << "note: " << note << "\n";
+    return imported;
   }();
   auto project = storage::Project::create(args.project, document);
   project->finish();

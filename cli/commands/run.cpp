@@ -116,17 +116,19 @@ int runJournalFile(const RunArgs& args) {
   }
 
   // Exports are kept until the whole journal has run: a failing line leaves no file.
-  std::vector<std::pair<fs::path, kernel::Mesh>> exports;
+  std::vector<std::pair<fs::path, storage::GroupedSoup>> exports;
   kernel::JournalHooks hooks;
   hooks.import = [&](const kernel::JournalCommand& c) {
     const fs::path file = resolve(c.path);
     auto loaded = storage::loadMesh(file);
-    for (const auto& note : loaded.notes) std::cerr << "note: " << note << "\n";
+    std::vector<std::string> notes = loaded.notes;
     // The label `hexforge new --from` gives the root, so a replayed project reads the same.
-    return kernel::Document(storage::compactSoup(loaded.mesh), "Import " + file.filename().string());
+    kernel::Document imported = storage::documentFromFile(std::move(loaded), "Import " + file.filename().string(), &notes);
+    for (const auto& note : notes) std::cerr << "note: " << note << "\n";
+    return imported;
   };
   hooks.exportState = [&](const kernel::JournalCommand& c, const kernel::Document& doc) {
-    exports.emplace_back(resolve(c.path), doc.mesh());
+    exports.emplace_back(resolve(c.path), storage::exportedMesh(doc.mesh(), doc.state()));
   };
   kernel::JournalRun run;
   try {
@@ -142,7 +144,7 @@ int runJournalFile(const RunArgs& args) {
     wrote.push_back(path.string());
   }
   if (!args.exportPath.empty()) {
-    storage::saveMesh(args.exportPath, doc.mesh(), {.overwrite = true});
+    storage::saveMesh(args.exportPath, storage::exportedMesh(doc.mesh(), doc.state()), {.overwrite = true});
     wrote.push_back(args.exportPath.string());
   }
   if (!args.project.empty()) {

@@ -57,8 +57,8 @@ ProjectFiles::Loaded ProjectFiles::open(const fs::path& path) {
 }
 
 ProjectFiles::Loaded ProjectFiles::import(const fs::path& path) {
-  auto loaded = storage::loadMesh(path);
-  Loaded r{.document = std::make_unique<Document>(storage::compactSoup(loaded.mesh), "Import " + path.filename().string()),
+  Loaded r{.document = std::make_unique<Document>(
+                storage::documentFromFile(storage::loadMesh(path), "Import " + path.filename().string())),
            .unnamed = true};
   std::tie(r.project, r.unnamedPath) = createUnnamed(*r.document);
   return r;
@@ -115,10 +115,10 @@ bool ProjectFiles::writeCheckpointIfDue() { return project_ && project_->writeCh
 
 void ProjectFiles::exportMesh(const fs::path& path, const Document& document, EventId state) {
   if (state == document.head() && !document.previewing()) {
-    storage::saveMesh(path, document.mesh(), {.overwrite = true});
+    storage::saveMesh(path, storage::exportedMesh(document.mesh(), document.state()), {.overwrite = true});
     return;
   }
-  storage::saveMesh(path, document.meshAt(state), {.overwrite = true});
+  storage::saveMesh(path, storage::exportedMesh(document.meshAt(state), document.stateAt(state)), {.overwrite = true});
 }
 
 void ProjectFiles::exportJournal(const fs::path& path, const Document& document, const Registry& registry) const {

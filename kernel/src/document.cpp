@@ -6,6 +6,7 @@
 
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/grid.hpp"
+#include "hexforge/kernel/groups.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/invariants.hpp"
 #include "hexforge/kernel/statistics.hpp"
@@ -39,7 +40,7 @@ Document::Document(Document&&) noexcept = default;
 Document& Document::operator=(Document&&) noexcept = default;
 Document::~Document() = default;
 
-Document::Document(HexSoup initial, std::string rootLabel, std::int64_t timeMs) {
+Document::Document(HexSoup initial, std::string rootLabel, std::int64_t timeMs, const std::vector<InitialGroup>& groups) {
   Event root;
   root.id = 0;
   root.operatorId = "root";
@@ -59,6 +60,27 @@ Document::Document(HexSoup initial, std::string rootLabel, std::int64_t timeMs) 
   // non-conformity it finds or has to look at the geometry.
   mesh_.apply(d);
   if (!findHangingVertices(mesh_).empty()) d.operations.front().kind = kNonConformingRootKind;
+  if (!groups.empty()) {
+    // The groups are the root event's state edits, made through a transaction like any
+    // other (its checks of names and members), with no mesh change of its own.
+    Transaction tx(mesh_, {}, &state_);
+    for (const InitialGroup& g : groups) {
+      const SetId id = createGroup(tx, g.name, g.kind);
+      for (std::uint32_t e : g.members) {
+        const bool fits = g.kind == GroupKind::Hexes      ? e < mesh_.hexCount()
+                          : g.kind == GroupKind::Vertices ? e < mesh_.vertexCount()
+                                                          : e / 6 < mesh_.hexCount() && mesh_.isBoundaryFace(unpackFace(e));
+        if (!fits)
+          throw KernelError("group '" + g.name + "': member " + std::to_string(e) + " is not " +
+                            (g.kind == GroupKind::Faces ? "a boundary face" : std::string("a ") + (g.kind == GroupKind::Hexes ? "hex" : "vertex")) +
+                            " of the initial mesh");
+        tx.addToSet(id, e);
+      }
+    }
+    Delta edits = tx.commit();
+    d.records = std::move(edits.records);
+    d.setEdits = std::move(edits.setEdits);
+  }
   history_.append(std::move(root));
   dag_.apply(history_.event(0).delta, 0, mesh_.hexCount());
   // Strict checks on what becomes the root of everything else.
@@ -79,6 +101,15 @@ Document Document::restore(std::vector<Event> events, EventId head, std::optiona
   StateArrays state;
   std::vector<std::pair<EventId, DagOperation>> operations;
   std::vector<EventId> path = doc.history_.pathFromRoot(head);
+  // The state beyond the mesh is small beside it: rebuilt from the whole root path, not
+  // kept in checkpoints.
+  for (EventId e : path) {
+    try {
+      doc.state_.apply(doc.history_.event(e).delta);
+    } catch (const KernelError& x) {
+      throw DeltaMismatch("event " + std::to_string(e) + ": " + x.what());
+    }
+  }
   if (base) {
     if (!doc.history_.contains(base->event))
       throw KernelError("checkpoint of event " + std::to_string(base->event) + ", which does not exist");
@@ -148,12 +179,33 @@ Document Document::restore(std::vector<Event> events, EventId head, std::optiona
   return doc;
 }
 
+void Document::applyDelta(const Delta& d) {
+  mesh_.apply(d);
+  if (!d.changesState()) return;
+  try {
+    state_.apply(d);
+  } catch (...) {
+    mesh_.revert(d);
+    throw;
+  }
+}
+
+void Document::revertDelta(const Delta& d) {
+  if (d.changesState()) state_.revert(d);
+  try {
+    mesh_.revert(d);
+  } catch (...) {
+    if (d.changesState()) state_.apply(d);
+    throw;
+  }
+}
+
 void Document::applyEvent(const Event& e) {
-  mesh_.apply(e.delta);
+  applyDelta(e.delta);
   try {
     dag_.apply(e.delta, e.id, mesh_.hexCount());
   } catch (...) {
-    mesh_.revert(e.delta);
+    revertDelta(e.delta);
     throw;
   }
 }
@@ -161,7 +213,7 @@ void Document::applyEvent(const Event& e) {
 void Document::revertEvent(const Event& e) {
   dag_.revert(e.delta);
   try {
-    mesh_.revert(e.delta);
+    revertDelta(e.delta);
   } catch (...) {
     dag_.apply(e.delta, e.id, mesh_.hexCount());
     throw;
@@ -175,7 +227,7 @@ std::optional<WorkEstimate> Document::estimate(const Operator& op, const Paramet
   validateSelection(decl, selection, mesh_);
   static const Progress kNoProgress;
   try {
-    return op.estimate(OperatorInput{complete, selection, dag_, kNoProgress}, mesh_);
+    return op.estimate(OperatorInput{complete, selection, dag_, kNoProgress, state_}, mesh_);
   } catch (const std::exception&) {
     throw;
   } catch (...) {
@@ -188,8 +240,8 @@ Document::Run Document::run(const Operator& op, const Parameters& complete, cons
   const OperatorDeclaration& decl = op.declaration();
   static const Progress kNoProgress;
   const Progress& progress = options.progress ? *options.progress : kNoProgress;
-  Transaction tx(mesh_, {.mayAllowInvertedElements = decl.mayInvertElements, .operationKind = decl.id});
-  const OperatorInput input{complete, selection, dag_, progress};
+  Transaction tx(mesh_, {.mayAllowInvertedElements = decl.mayInvertElements, .operationKind = decl.id}, &state_);
+  const OperatorInput input{complete, selection, dag_, progress, state_};
   OperatorResult result;
   try {
     result = op.run(input, tx);  // throws: tx's destructor rolls back
@@ -204,7 +256,7 @@ Document::Run Document::run(const Operator& op, const Parameters& complete, cons
   if (!r.delta.empty() && options.checkWholeMesh) {
     const auto problems = checkInvariants(mesh_, {.requirePositiveJacobian = !r.invertsElements});
     if (!problems.empty()) {
-      mesh_.revert(r.delta);
+      revertDelta(r.delta);
       throw InvariantViolation(decl.id + " broke an invariant: " + problems.front());
     }
   }
@@ -233,7 +285,7 @@ Document::ApplyResult Document::record(Event event) {
   try {
     dag_.apply(event.delta, id, mesh_.hexCount());
   } catch (...) {
-    mesh_.revert(event.delta);
+    revertDelta(event.delta);
     throw;
   }
   history_.append(std::move(event));
@@ -243,7 +295,7 @@ Document::ApplyResult Document::record(Event event) {
     notifyWill(change);
   } catch (...) {
     dag_.revert(stored.delta);
-    mesh_.revert(stored.delta);
+    revertDelta(stored.delta);
     history_.popNewest();
     throw;
   }
@@ -274,14 +326,14 @@ std::string Document::preview(const Operator& op, const Parameters& parameters, 
   // The open preview is taken back silently and shown again if the new run is refused:
   // observers hear of one change (old preview out, new one in) or of none.
   std::unique_ptr<Preview> old = std::move(preview_);
-  if (old) mesh_.revert(old->event.delta);
+  if (old) revertDelta(old->event.delta);
   Run r;
   try {
     validateSelection(decl, selection, mesh_);
     r = run(op, complete, selection, options);
   } catch (...) {
     if (old) {
-      mesh_.apply(old->event.delta);
+      applyDelta(old->event.delta);
       preview_ = std::move(old);
     }
     throw;
@@ -304,7 +356,7 @@ std::string Document::preview(const Operator& op, const Parameters& parameters, 
 }
 
 std::unique_ptr<Document::Preview> Document::revertPreview() {
-  mesh_.revert(preview_->event.delta);
+  revertDelta(preview_->event.delta);
   std::unique_ptr<Preview> gone = std::move(preview_);  // observers see it reverted, no longer open
   notifyDid(Change{ChangeKind::PreviewReverted, head(), head(), {{&gone->event, false}}});
   return gone;
@@ -317,7 +369,7 @@ void Document::cancelPreview() {
 Document::ApplyResult Document::confirmPreview() {
   if (!preview_) throw KernelError("no preview to confirm: nothing is being previewed");
   const std::unique_ptr<Preview> p = revertPreview();
-  mesh_.apply(p->event.delta);
+  applyDelta(p->event.delta);
   p->event.timeMs = p->options.timeMs < 0 ? nowMs() : p->options.timeMs;  // when it was confirmed
   return record(std::move(p->event));
 }
@@ -395,6 +447,12 @@ Mesh Document::meshAt(EventId e) const {
   reserveHuge(state.live, hexes);
   for (EventId x : path) applyToArrays(history_.event(x).delta, state);
   return std::move(state).build();
+}
+
+DocumentState Document::stateAt(EventId e) const {
+  DocumentState state;
+  for (EventId x : history_.pathFromRoot(e)) state.apply(history_.event(x).delta);
+  return state;
 }
 
 void Document::checkout(EventId target) {

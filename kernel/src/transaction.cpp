@@ -4,13 +4,15 @@
 #include <numeric>
 #include <string>
 
+#include "group_upkeep.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/invariants.hpp"
 
 namespace hexforge::kernel {
 
-Transaction::Transaction(Mesh& mesh, TransactionOptions options) : mesh_(mesh), options_(options) {
+Transaction::Transaction(Mesh& mesh, TransactionOptions options, DocumentState* state)
+    : mesh_(mesh), options_(options), state_(state) {
   if (mesh_.openTransaction_) throw KernelError("a transaction is already open on this mesh");
   mesh_.openTransaction_ = this;
   delta_.firstVertex = VertexId(mesh_.vertexCount());
@@ -80,6 +82,36 @@ void Transaction::removeHex(HexId h) {
   } else {
     delta_.killedHexes.push_back(h);
   }
+}
+
+const DocumentState& Transaction::state() const {
+  if (!state_) throw KernelError("this transaction has no document state (groups) to read or change");
+  return *state_;
+}
+
+void Transaction::setRecord(const std::string& key, std::string value) {
+  requireOpen();
+  const DocumentState& current = state();
+  RecordEdit edit{.key = key, .before = std::string(current.record(key)), .after = std::move(value)};
+  if (edit.before == edit.after) return;
+  state_->apply(edit);
+  delta_.records.push_back(std::move(edit));
+}
+
+void Transaction::addToSet(SetId set, std::uint32_t element) {
+  requireOpen();
+  if (state().contains(set, element)) return;
+  const SetEdit edit{.set = set, .element = element, .added = true};
+  state_->apply(edit);
+  delta_.setEdits.push_back(edit);
+}
+
+void Transaction::removeFromSet(SetId set, std::uint32_t element) {
+  requireOpen();
+  if (!state().contains(set, element)) return;
+  const SetEdit edit{.set = set, .element = element, .added = false};
+  state_->apply(edit);
+  delta_.setEdits.push_back(edit);
 }
 
 void Transaction::checkTouched() const {
@@ -168,6 +200,7 @@ Delta Transaction::commit() {
     mergeRepeatedMoves();
     checkTouched();
     addAutomaticOperation();
+    if (state_ && state_->anySets()) keepGroupsUpToDate(*this, mesh_, *state_, delta_);
   } catch (...) {
     rollback();
     throw;
@@ -181,6 +214,7 @@ void Transaction::rollback() {
   if (!open_) return;
   // Kills and births may have interleaved while the transaction ran; undoing them in
   // delta order is still exact, because the state before the transaction was valid.
+  if (state_) state_->revert(delta_);
   mesh_.revertSteps(delta_);
   open_ = false;
   mesh_.openTransaction_ = nullptr;

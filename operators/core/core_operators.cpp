@@ -6,6 +6,7 @@
 
 #include "conform/conform_operators.hpp"
 #include "geometry/geometry_operators.hpp"
+#include "groups/group_operators.hpp"
 #include "refine/refine_operators.hpp"
 #include "topology/topology_operators.hpp"
 
@@ -16,6 +17,7 @@ void registerCoreOperators(kernel::Registry& registry) {
   registerTopologyOperators(registry);
   registerConformOperators(registry);
   registerGeometryOperators(registry);
+  registerGroupOperators(registry);
 }
 
 const kernel::Registry& coreRegistry(const char* version) {

@@ -62,7 +62,11 @@ const OperatorDeclaration& Extrude::declaration() const {
                       .defaultValue = 0.0,
                       .min = 0.0,
                       .max = 1e6,
-                      .help = "thickness of the new hexes; 0 = the faces' average edge length (fills ignore it)"}},
+                      .help = "thickness of the new hexes; 0 = the faces' average edge length (fills ignore it)"},
+                     {.name = "carry-side-sets",
+                      .type = ParamType::Bool,
+                      .defaultValue = true,
+                      .help = "an extruded face's side sets move to the new cap face (false: the face just leaves them)"}},
       .accepts = kSelectBoundaryFaces,
       .selectionRequired = true,
       .shortcut = "E",
@@ -74,6 +78,7 @@ OperatorResult Extrude::run(const OperatorInput& input, Transaction& tx) const {
   const Mesh& mesh = tx.mesh();
   const auto& faces = input.selection.faces;
   ExtrudePlan plan = planExtrude(mesh, faces, std::get<double>(input.parameters.at("distance")));
+  if (tx.hasState()) tx.carryCoveredFaceGroups(std::get<bool>(input.parameters.at("carry-side-sets")));
   for (const FaceRef& f : faces) refuseInterfaceFace(mesh, f);
 
   // Everything is decided before the first change: snap new corners onto live vertices

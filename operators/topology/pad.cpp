@@ -187,7 +187,7 @@ OperatorResult Pad::run(const OperatorInput& input, Transaction& tx) const {
     const Parameters p =
         completeParameters(smooth.declaration(), {{"iterations", passes}, {"part", std::string("interior")}});
     try {
-      label += ", " + smooth.run(OperatorInput{p, inner, input.dag, input.progress}, tx).label;
+      label += ", " + smooth.run(OperatorInput{p, inner, input.dag, input.progress, input.state}, tx).label;
     } catch (const KernelError&) {
       label += ", the layer already as smooth as the line search allows";  // nothing could move: as padded
     }

@@ -102,6 +102,56 @@ void requireIdRange(ByteReader& r, std::uint64_t first, std::size_t count, std::
            " exceed the id range (" + std::to_string(limit) + ")");
 }
 
+void writeText(ByteWriter& w, const std::string& s) {
+  w.varint(s.size());
+  w.bytes(s);
+}
+
+std::string readText(ByteReader& r, const char* field) {
+  const std::size_t n = r.count(field, 1);
+  return std::string(r.bytes(n, field));
+}
+
+void writeStateEdits(ByteWriter& w, const kernel::Delta& d) {
+  w.varint(d.records.size());
+  for (const auto& e : d.records) {
+    writeText(w, e.key);
+    writeText(w, e.before);
+    writeText(w, e.after);
+  }
+  w.varint(d.setEdits.size());
+  std::int64_t previous = 0;
+  for (const auto& e : d.setEdits) {
+    w.varint(e.set);
+    w.step(std::int64_t(e.element) - previous);
+    previous = e.element;
+    w.byte(e.added ? 1 : 0);
+  }
+}
+
+void readStateEdits(ByteReader& r, kernel::Delta& d) {
+  const std::size_t records = r.count("state record", 3);
+  d.records.resize(records);
+  for (auto& e : d.records) {
+    e.key = readText(r, "state record key");
+    e.before = readText(r, "state record value");
+    e.after = readText(r, "state record value");
+    if (e.key.empty()) r.fail("state record with an empty key");
+  }
+  const std::size_t sets = r.count("set edit", 3);
+  d.setEdits.resize(sets);
+  std::int64_t previous = 0;
+  for (auto& e : d.setEdits) {
+    e.set = r.u32("set edit");
+    e.element = r.id("set edit", previous);
+    const std::uint8_t added = r.byte("set edit");
+    if (added > 1) r.fail("set edit: flag " + std::to_string(added) + " is neither 0 nor 1");
+    e.added = added == 1;
+  }
+  // Written only when non-empty: one encoding per delta.
+  if (!d.changesState()) r.fail("an empty state section (written only when there are state edits)");
+}
+
 }  // namespace
 
 // ---- delta ------------------------------------------------------------------------
@@ -112,7 +162,9 @@ std::string encodeDelta(const kernel::Delta& d) {
                                 std::to_string(d.bornLive.size()) + " liveness flags");
   ByteWriter w(16 + 24 * d.addedVertices.size() + 50 * d.moves.size() + 2 * d.killedHexes.size() +
                12 * d.bornHexes.size());
-  w.byte(kBlobFormat);
+  // Format 2 says a state section follows the mesh part: a truncated blob cannot pass
+  // for a delta without one.
+  w.byte(d.changesState() ? kDeltaWithStateFormat : kBlobFormat);
   w.varint(d.firstVertex);
   w.varint(d.addedVertices.size());
   for (const auto& p : d.addedVertices) writeVec(w, p);
@@ -130,12 +182,18 @@ std::string encodeDelta(const kernel::Delta& d) {
   // New hexes mostly use the vertices just added: start the id steps there.
   writeHexes(w, d.bornHexes, d.firstVertex);
   writeFlags(w, d.bornLive);
+  // The state beyond the mesh follows only when there is some, so deltas of mesh edits
+  // read and write as they always did.
+  if (d.changesState()) writeStateEdits(w, d);
   return w.take();
 }
 
 kernel::Delta decodeDelta(std::string_view blob) {
   ByteReader r(blob, "delta blob");
-  readFormat(r);
+  const std::uint8_t format = r.byte("format");
+  if (format != kBlobFormat && format != kDeltaWithStateFormat)
+    r.fail("unknown format " + std::to_string(format) + " (this build reads formats " + std::to_string(kBlobFormat) +
+           " and " + std::to_string(kDeltaWithStateFormat) + ")");
   kernel::Delta d;
   d.firstVertex = r.u32("first vertex");
   const std::size_t added = r.count("added vertex", 24);
@@ -157,6 +215,7 @@ kernel::Delta decodeDelta(std::string_view blob) {
   requireIdRange(r, d.firstHex, born, kernel::kMaxHexes, "born hex");
   d.bornHexes = readHexes(r, born, d.firstVertex, "born hex");
   d.bornLive = readFlags(r, born, "born hex liveness");
+  if (format == kDeltaWithStateFormat) readStateEdits(r, d);
   r.finish();
   return d;
 }

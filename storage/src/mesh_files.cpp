@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/groups.hpp"
 #include "hexforge/storage/file_error.hpp"
 #include "mesh_formats.hpp"
 
@@ -121,6 +122,118 @@ kernel::HexSoup compactSoup(const kernel::Mesh& mesh) {
     soup.hexes.push_back(hv);
   }
   return soup;
+}
+
+namespace {
+
+struct Numbering {
+  std::vector<std::uint32_t> vertex, hex;  // kernel id → file index (kNone: not written)
+};
+
+Numbering compactNumbering(const kernel::Mesh& mesh) {
+  Numbering n{.vertex = std::vector<std::uint32_t>(mesh.vertexCount(), kernel::kNone),
+              .hex = std::vector<std::uint32_t>(mesh.hexCount(), kernel::kNone)};
+  std::uint32_t next = 0;
+  for (kernel::VertexId v = 0; v < mesh.vertexCount(); ++v)
+    if (mesh.isVertexLive(v)) n.vertex[v] = next++;
+  next = 0;
+  for (kernel::HexId h = 0; h < mesh.hexCount(); ++h)
+    if (mesh.isLive(h)) n.hex[h] = next++;
+  return n;
+}
+
+FileGroupKind fileKind(kernel::GroupKind k) {
+  switch (k) {
+    case kernel::GroupKind::Hexes: return FileGroupKind::Hexes;
+    case kernel::GroupKind::Faces: return FileGroupKind::Faces;
+    case kernel::GroupKind::Vertices: return FileGroupKind::Vertices;
+  }
+  return FileGroupKind::Hexes;
+}
+
+kernel::GroupKind kernelKind(FileGroupKind k) {
+  switch (k) {
+    case FileGroupKind::Hexes: return kernel::GroupKind::Hexes;
+    case FileGroupKind::Faces: return kernel::GroupKind::Faces;
+    case FileGroupKind::Vertices: return kernel::GroupKind::Vertices;
+  }
+  return kernel::GroupKind::Hexes;
+}
+
+// Members (kernel ids of `kind`) in the file's numbering, ascending.
+std::vector<std::uint32_t> renumbered(const std::vector<std::uint32_t>& members, kernel::GroupKind kind, const Numbering& n) {
+  std::vector<std::uint32_t> out;
+  out.reserve(members.size());
+  for (std::uint32_t e : members) switch (kind) {
+      case kernel::GroupKind::Hexes: out.push_back(n.hex[e]); break;
+      case kernel::GroupKind::Faces: out.push_back(n.hex[e / 6] * 6 + e % 6); break;
+      case kernel::GroupKind::Vertices: out.push_back(n.vertex[e]); break;
+    }
+  // Compact numbering keeps the kernel's order, so `out` is ascending already.
+  return out;
+}
+
+}  // namespace
+
+GroupedSoup exportedMesh(const kernel::Mesh& mesh, const kernel::DocumentState& state) {
+  GroupedSoup out;
+  out.soup = compactSoup(mesh);
+  if (state.groups().empty()) return out;
+  const Numbering n = compactNumbering(mesh);
+  for (const kernel::Group& g : state.groups())
+    out.groups.push_back({.name = g.name,
+                          .kind = fileKind(g.kind),
+                          .members = renumbered(state.liveMembers(g, mesh), g.kind, n),
+                          .fileId = std::int64_t(g.id)});
+  return out;
+}
+
+GroupedSoup exportedMesh(const LoadedMesh& loaded) {
+  GroupedSoup out;
+  out.soup = compactSoup(loaded.mesh);
+  const Numbering n = compactNumbering(loaded.mesh);
+  for (const FileGroup& g : loaded.groups) {
+    FileGroup copy = g;
+    if (g.kind == FileGroupKind::Vertices) {
+      copy.members.clear();
+      for (std::uint32_t v : g.members)
+        if (v < n.vertex.size() && n.vertex[v] != kernel::kNone) copy.members.push_back(n.vertex[v]);
+    }
+    out.groups.push_back(std::move(copy));
+  }
+  return out;
+}
+
+kernel::Document documentFromFile(LoadedMesh loaded, std::string rootLabel, std::vector<std::string>* notes) {
+  const Numbering n = compactNumbering(loaded.mesh);
+  std::vector<kernel::InitialGroup> groups;
+  std::vector<std::string> taken;
+  for (const FileGroup& g : loaded.groups) {
+    kernel::InitialGroup ig{.name = kernel::sanitizedGroupName(g.name, taken), .kind = kernelKind(g.kind), .members = {}};
+    if (ig.name != g.name && notes) notes->push_back("group '" + g.name + "' is called '" + ig.name + "'");
+    std::size_t dropped = 0;
+    for (std::uint32_t e : g.members) switch (g.kind) {
+        case FileGroupKind::Hexes:
+          if (e < loaded.mesh.hexCount()) ig.members.push_back(e);
+          else ++dropped;
+          break;
+        case FileGroupKind::Faces:
+          if (e / 6 < loaded.mesh.hexCount() && loaded.mesh.isBoundaryFace(kernel::unpackFace(e))) ig.members.push_back(e);
+          else ++dropped;
+          break;
+        case FileGroupKind::Vertices:
+          if (e < n.vertex.size() && n.vertex[e] != kernel::kNone) ig.members.push_back(n.vertex[e]);
+          else ++dropped;
+          break;
+      }
+    if (dropped > 0 && notes)
+      notes->push_back("group '" + ig.name + "': " + std::to_string(dropped) + " members dropped (" +
+                       (g.kind == FileGroupKind::Faces ? "interior faces: side sets hold boundary faces"
+                                                       : "not in the mesh") + ")");
+    taken.push_back(ig.name);
+    groups.push_back(std::move(ig));
+  }
+  return kernel::Document(compactSoup(loaded.mesh), std::move(rootLabel), -1, groups);
 }
 
 void saveMesh(const std::filesystem::path& path, const GroupedSoup& mesh, const SaveOptions& options) {

@@ -13,6 +13,7 @@ add_executable(operator_tests
   remove_test.cpp
   subdivide2_test.cpp
   fit_test.cpp
+  groups_test.cpp
   loop_cut_test.cpp
   pad_test.cpp
   preview_test.cpp

@@ -151,10 +151,11 @@ TEST(Extrude, RefusesInteriorFaces) {
   Transaction tx(mesh);
   const Dag dag;
   const Progress progress;
+  const DocumentState state;
   const Parameters params = completeParameters(kExtrude.declaration(), {});
   const Selection selection = faces({{0, 3}});
   try {
-    kExtrude.run({params, selection, dag, progress}, tx);
+    kExtrude.run({params, selection, dag, progress, state}, tx);
     ADD_FAILURE() << "expected a refusal";
   } catch (const KernelError& e) {
     EXPECT_NE(std::string(e.what()).find("face 0:3 is interior: only boundary faces can be extruded"), std::string::npos)

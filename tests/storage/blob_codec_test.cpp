@@ -48,6 +48,16 @@ Delta randomDelta(std::mt19937& rng) {
     d.bornHexes.push_back(hv);
     d.bornLive.push_back(std::uint8_t(rng() % 5 != 0));
   }
+  // Document state edits in a third of them (groups: records and set edits).
+  if (rng() % 3 == 0) {
+    const int records = int(rng() % 4), edits = int(rng() % 30);
+    for (int i = 0; i < records; ++i)
+      d.records.push_back({.key = "group/" + std::to_string(rng() % 50),
+                           .before = rng() % 2 ? "" : "faces\ninlet",
+                           .after = std::string(rng() % 40, char('a' + rng() % 26))});
+    for (int i = 0; i < edits; ++i)
+      d.setEdits.push_back({.set = SetId(rng() % 2 ? rng() % 10 : randomId(rng)), .element = randomId(rng), .added = rng() % 2 == 0});
+  }
   return d;
 }
 
@@ -67,6 +77,8 @@ void expectBitExact(const Delta& a, const Delta& b) {
   EXPECT_EQ(a.killedHexes, b.killedHexes);
   EXPECT_EQ(a.bornHexes, b.bornHexes);
   EXPECT_EQ(a.bornLive, b.bornLive);
+  EXPECT_EQ(a.records, b.records);
+  EXPECT_EQ(a.setEdits, b.setEdits);
   EXPECT_TRUE(b.operations.empty());
 }
 
@@ -165,7 +177,7 @@ TEST(BlobCodec, MessagesNameTheProblem) {
     return std::string("no error");
   };
   EXPECT_EQ(message(""), "delta blob: format: needs 1 bytes at offset 0, 0 remain");
-  EXPECT_EQ(message("\x07"), "delta blob: unknown format 7 (this build reads format 1)");
+  EXPECT_EQ(message("\x07"), "delta blob: unknown format 7 (this build reads formats 1 and 2)");
   // format 1, first vertex 0, added-vertex count 2^32-1 with nothing after it.
   EXPECT_EQ(message(std::string("\x01\x00\xff\xff\xff\xff\x0f", 7)),
             "delta blob: added vertex count 4294967295 exceeds remaining 0 bytes");
@@ -173,6 +185,16 @@ TEST(BlobCodec, MessagesNameTheProblem) {
   EXPECT_EQ(message(std::string("\x01\x80\x00", 3)), "delta blob: first vertex: overlong varint at byte 2");
   Delta d;
   EXPECT_NE(message(encodeDelta(d) + "xy").find("2 trailing bytes"), std::string::npos);
+  // Format 2 with an empty state section is not how a delta without state edits is written.
+  std::string emptyState = encodeDelta(d) + std::string("\x00\x00", 2);
+  emptyState[0] = char(kDeltaWithStateFormat);
+  EXPECT_EQ(message(emptyState), "delta blob: an empty state section (written only when there are state edits)");
+  {
+    Delta withState;
+    withState.setEdits.push_back({.set = 1, .element = 5, .added = true});
+    EXPECT_NE(message(encodeDelta(withState) + "xy").find("2 trailing bytes"), std::string::npos);
+    EXPECT_EQ(decodeDelta(encodeDelta(withState)), withState);
+  }
   // Non-zero padding in the liveness bitset.
   d.bornHexes.push_back({0, 1, 2, 3, 4, 5, 6, 7});
   d.bornLive.push_back(1);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "hexforge/kernel/dag.hpp"
+#include "hexforge/kernel/document_state.hpp"
 #include "hexforge/kernel/history.hpp"
 #include "hexforge/kernel/hex_soup.hpp"
 #include "hexforge/kernel/mesh.hpp"
@@ -53,10 +54,22 @@ struct ApplyOptions {
   bool checkWholeMesh = false;       // also run checkInvariants over the whole mesh (tests, debug)
 };
 
+// A group the root event creates with the initial mesh (an imported file's blocks and
+// side sets): members are hex ids, packed faces (hex * 6 + local face) or vertex ids of
+// the initial mesh, by kind.
+struct InitialGroup {
+  std::string name;
+  GroupKind kind = GroupKind::Hexes;
+  std::vector<std::uint32_t> members;
+};
+
 class Document {
  public:
-  // A document whose root event creates `initial` (label e.g. "Unit cube").
-  explicit Document(HexSoup initial, std::string rootLabel = "Unit cube", std::int64_t timeMs = -1);
+  // A document whose root event creates `initial` (label e.g. "Unit cube") and `groups`
+  // (KernelError for a bad name, a repeated one, or a member that is not in the mesh:
+  // a hex, a boundary face, a vertex).
+  explicit Document(HexSoup initial, std::string rootLabel = "Unit cube", std::int64_t timeMs = -1,
+                    const std::vector<InitialGroup>& groups = {});
   static Document withUnitCube();
 
   // Rebuilds a document from stored events (ids 0..n-1, parents before children). The
@@ -82,6 +95,8 @@ class Document {
 
   const Mesh& mesh() const { return mesh_; }
   const Dag& dag() const { return dag_; }
+  // Groups and the rest of the state beyond the mesh, at head (with an open preview's).
+  const DocumentState& state() const { return state_; }
   const History& history() const { return history_; }
   EventId head() const { return history_.head(); }
 
@@ -105,6 +120,8 @@ class Document {
   };
   MeshAtPlan planMeshAt(EventId e) const;
   Mesh meshAt(EventId e) const;
+  // The state beyond the mesh at any event (its root path's records and set edits).
+  DocumentState stateAt(EventId e) const;
 
   struct ApplyResult {
     EventId event = kNone;  // kNone: the operator changed nothing, no event was made
@@ -156,6 +173,9 @@ class Document {
   void moveHead(EventId target, ChangeKind kind);
   void applyEvent(const Event& e);
   void revertEvent(const Event& e);
+  // A delta's mesh and state changes (not the DAG), both or neither.
+  void applyDelta(const Delta& d);
+  void revertDelta(const Delta& d);
   void notifyWill(const Change& change);
   void notifyDid(const Change& change);
   void refuseWhilePreviewing(const char* what) const;
@@ -175,6 +195,7 @@ class Document {
   std::unique_ptr<Preview> revertPreview();
 
   Mesh mesh_;
+  DocumentState state_;
   Dag dag_;
   History history_;
   std::vector<DocumentObserver*> observers_;

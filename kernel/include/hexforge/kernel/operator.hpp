@@ -15,6 +15,7 @@
 namespace hexforge::kernel {
 
 class Dag;
+class DocumentState;
 
 enum class ParamType { Bool, Int, Real, String, Vec3 };
 
@@ -61,6 +62,7 @@ struct OperatorInput {
   const Selection& selection;    // only the kinds the operator accepts
   const Dag& dag;                // the DAG of the state being edited
   const Progress& progress;
+  const DocumentState& state;    // groups and the rest of the state beyond the mesh
 };
 
 struct OperatorResult {

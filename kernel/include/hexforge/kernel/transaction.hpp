@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hexforge/kernel/delta.hpp"
+#include "hexforge/kernel/document_state.hpp"
 #include "hexforge/kernel/mesh.hpp"
 
 namespace hexforge::kernel {
@@ -35,7 +36,9 @@ struct TransactionOptions {
 
 class Transaction {
  public:
-  explicit Transaction(Mesh& mesh, TransactionOptions options = {});
+  // `state`: the document state beyond the mesh this transaction may change (groups, …)
+  // and keeps up to date with the mesh (group_upkeep.hpp); nullptr: none (raw mesh use).
+  explicit Transaction(Mesh& mesh, TransactionOptions options = {}, DocumentState* state = nullptr);
   ~Transaction();
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;
@@ -57,6 +60,18 @@ class Transaction {
   // before the transaction, or produced by an earlier node of this transaction),
   // `outputs` hexes born in this transaction and not yet produced by another node.
   void addOperation(std::string kind, std::vector<HexId> inputs, std::vector<HexId> outputs);
+  // ---- document state (KernelError when the transaction has none) ----
+  const DocumentState& state() const;
+  bool hasState() const { return state_ != nullptr; }
+  // "" removes the record.
+  void setRecord(const std::string& key, std::string value);
+  void addToSet(SetId set, std::uint32_t element);       // no-op when already there
+  void removeFromSet(SetId set, std::uint32_t element);  // no-op when absent
+  // A side set's face that a new hex covers moves to the face the new hex shows outwards
+  // (an extrusion's cap, a layer's outside); false: the face just leaves its side sets.
+  void carryCoveredFaceGroups(bool carry) { carryCoveredFaces_ = carry; }
+  bool carriesCoveredFaceGroups() const { return carryCoveredFaces_; }
+
   // Skips the orientation check at commit; KernelError unless the options permit it.
   void allowInvertedElements();
   bool invertedElementsAllowed() const { return options_.mayInvertElements || invertedAllowed_; }
@@ -72,6 +87,8 @@ class Transaction {
 
   Mesh& mesh_;
   TransactionOptions options_;
+  DocumentState* state_ = nullptr;
+  bool carryCoveredFaces_ = true;
   Delta delta_;
   void addAutomaticOperation();
 

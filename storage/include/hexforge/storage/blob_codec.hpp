@@ -33,6 +33,9 @@ class BlobError : public std::runtime_error {
 };
 
 inline constexpr std::uint8_t kBlobFormat = 1;
+// A delta with document state edits (groups): the mesh part, then its records and set
+// edits. Deltas without any keep format 1, byte for byte as earlier releases wrote them.
+inline constexpr std::uint8_t kDeltaWithStateFormat = 2;
 
 // A delta without its DAG operations (those are rows of dag_operations): decodeDelta
 // returns it with `operations` empty. Throws std::invalid_argument for a malformed

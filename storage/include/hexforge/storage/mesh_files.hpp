@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/storage/grouped_soup.hpp"
 
@@ -53,5 +54,16 @@ void saveMesh(const std::filesystem::path& path, const kernel::Mesh& mesh, const
 
 // The live hexes with compact vertex numbering, as written to files.
 kernel::HexSoup compactSoup(const kernel::Mesh& mesh);
+
+// What a file gets of a state: compactSoup(mesh) and the groups' live members in its
+// numbering (groups in id order, each with fileId = its group id).
+GroupedSoup exportedMesh(const kernel::Mesh& mesh, const kernel::DocumentState& state);
+// A loaded file as it is written again (convert): its mesh compacted, its groups kept.
+GroupedSoup exportedMesh(const LoadedMesh& loaded);
+
+// A document whose root is the loaded mesh with the file's groups (names made valid and
+// distinct; faces that are not boundary faces dropped, with a note). `notes` gets what
+// was changed.
+kernel::Document documentFromFile(LoadedMesh loaded, std::string rootLabel, std::vector<std::string>* notes = nullptr);
 
 }  // namespace hexforge::storage
