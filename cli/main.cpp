@@ -65,7 +65,10 @@ int main(int argc, char** argv) {
   auto* listCmd = app.add_subcommand("list", "List the live elements at head, as ids scripts can select with "
                                              "(faces as HEX:LOCALFACE).");
   listCmd->add_option("FILE", listArgs.project, "Project file")->required();
-  listCmd->add_option("WHAT", listArgs.what, "hexes, faces or vertices")->required()->check(CLI::IsMember({"hexes", "faces", "vertices"}));
+  listCmd->add_option("WHAT", listArgs.what, "hexes, faces, vertices, or groups (name, kind, live members)")
+      ->required()
+      ->check(CLI::IsMember({"hexes", "faces", "vertices", "groups"}));
+  listCmd->add_option("--group", listArgs.group, "Only the members of this group (an element block, side set or node set)");
   listCmd->add_flag("--boundary", listArgs.boundary,
                     "Only what is on the surface: boundary faces that extrude accepts (not the two sides of a "
                     "non-conforming interface), the hexes and vertices of those faces");

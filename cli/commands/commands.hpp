@@ -42,7 +42,8 @@ int runLog(const LogArgs& args);
 
 struct ListArgs {
   std::filesystem::path project;
-  std::string what;  // hexes | faces | vertices
+  std::string what;  // hexes | faces | vertices | groups
+  std::string group;       // only the members of this group
   bool boundary = false;   // on the surface (what extrude accepts)
   bool interface = false;  // on a non-conforming interface (unpaired, but inside the solid)
   bool json = false;

@@ -22,19 +22,42 @@ int runList(const ListArgs& args) {
     if (!m.isBoundaryFace(f)) return false;
     return args.interface ? interface[kernel::packFace(f.hex, f.face)] != 0 : interface[kernel::packFace(f.hex, f.face)] == 0;
   };
+  const kernel::DocumentState& state = opened.document->state();
+  if (args.what == "groups") {
+    nlohmann::json out = nlohmann::json::array();
+    for (const kernel::Group& g : state.groups()) {
+      const std::size_t n = state.liveMembers(g, m).size();
+      if (args.json) out.push_back({{"name", g.name}, {"kind", kernel::toString(g.kind)}, {"members", n}});
+      else std::cout << g.name << " " << kernel::toString(g.kind) << " " << n << "\n";
+    }
+    if (args.json) std::cout << out.dump() << "\n";
+    return 0;
+  }
+  // --group: only its members (of the kind asked for).
+  std::vector<std::uint8_t> member;
+  if (!args.group.empty()) {
+    const kernel::Group* g = state.findGroup(args.group);
+    if (!g) throw std::invalid_argument("no group '" + args.group + "' (hexforge list FILE groups lists them)");
+    if (std::string(kernel::toString(g->kind)) != args.what)
+      throw std::invalid_argument("group '" + args.group + "' holds " + kernel::toString(g->kind) + ", not " + args.what);
+    member.assign(g->kind == kernel::GroupKind::Hexes ? m.hexCount() : g->kind == kernel::GroupKind::Faces ? m.hexCount() * 6 : m.vertexCount(), 0);
+    for (std::uint32_t e : state.liveMembers(*g, m)) member[e] = 1;
+  }
+  const auto inGroup = [&](std::uint32_t e) { return member.empty() || member[e] != 0; };
   std::vector<std::string> items;
   if (args.what == "hexes") {
     for (kernel::HexId h = 0; h < m.hexCount(); ++h) {
       if (!m.isLive(h)) continue;
       bool any = false;
       for (int f = 0; f < 6 && !any; ++f) any = selected({h, std::uint8_t(f)});
-      if (any) items.push_back(std::to_string(h));
+      if (any && inGroup(h)) items.push_back(std::to_string(h));
     }
   } else if (args.what == "faces") {
     for (kernel::HexId h = 0; h < m.hexCount(); ++h)
       if (m.isLive(h))
         for (int f = 0; f < 6; ++f)
-          if (selected({h, std::uint8_t(f)})) items.push_back(std::to_string(h) + ":" + std::to_string(f));
+          if (selected({h, std::uint8_t(f)}) && inGroup(kernel::packFace(h, f)))
+            items.push_back(std::to_string(h) + ":" + std::to_string(f));
   } else if (args.what == "vertices") {
     std::vector<std::uint8_t> boundary(m.vertexCount(), 0);
     if (args.boundary || args.interface)
@@ -42,7 +65,8 @@ int runList(const ListArgs& args) {
         if (selected(f))
           for (kernel::VertexId v : m.faceVertices(f)) boundary[v] = 1;
     for (kernel::VertexId v = 0; v < m.vertexCount(); ++v)
-      if (m.isVertexLive(v) && ((!args.boundary && !args.interface) || boundary[v])) items.push_back(std::to_string(v));
+      if (m.isVertexLive(v) && ((!args.boundary && !args.interface) || boundary[v]) && inGroup(v))
+        items.push_back(std::to_string(v));
   } else {
     throw std::invalid_argument("list what? '" + args.what + "' (use hexes, faces or vertices)");
   }

@@ -190,3 +190,37 @@ TEST(CliJournal, RunJsonWithStats) {
 }
 
 }  // namespace
+
+namespace {
+
+// Groups are state like the mesh: a project reopened, its journal replayed and a project
+// written by `run -o` all hold the same groups with the same members.
+TEST(CliJournal, GroupsSurviveReopeningAndJournalReplay) {
+  TempDir dir;
+  const fs::path p = dir / "g.hexf", j = dir / "g.hexj", out = dir / "h.hexf";
+  for (const std::string& cmd :
+       {"new " + q(p), "apply " + q(p) + " group-add faces=0:1 name=lid", "apply " + q(p) + " group-add hexes=0 name=body",
+        "apply " + q(p) + " extrude faces=0:1", "apply " + q(p) + " refine3 hexes=1",
+        "apply " + q(p) + " group-add vertices=0,1 name=pins", "apply " + q(p) + " group-rename name=pins to=anchors"}) {
+    const CommandResult r = hexforge(cmd);
+    ASSERT_EQ(r.exitCode, 0) << cmd << ": " << r.err;
+  }
+  // The lid went up with the extrusion and was split by the refinement: 9 faces; the
+  // body is the cube, its extrusion, and that one's 27 children.
+  EXPECT_EQ(hexforge("list " + q(p) + " groups").out, "lid faces 9\nbody hexes 28\nanchors vertices 2\n");
+  ASSERT_EQ(hexforge("log " + q(p) + " --journal " + q(j)).exitCode, 0);
+  EXPECT_NE(readFile(j).find("group-add faces=0:1 name=lid\n"), std::string::npos) << readFile(j);
+  ASSERT_EQ(hexforge("run " + q(j) + " -o " + q(out)).exitCode, 0);
+  for (const char* what : {"groups", "faces --group lid", "hexes --group body", "vertices --group anchors"})
+    EXPECT_EQ(hexforge("list " + q(out) + " " + what).out, hexforge("list " + q(p) + " " + what).out) << what;
+  EXPECT_EQ(lineCount(hexforge("list " + q(p) + " faces --group lid").out), 9);
+  EXPECT_EQ(hexforge("verify " + q(out)).exitCode, 0);
+  // Undo of the rename, then of the node set: exact.
+  ASSERT_EQ(hexforge("undo " + q(p)).exitCode, 0);
+  EXPECT_EQ(hexforge("list " + q(p) + " groups").out, "lid faces 9\nbody hexes 28\npins vertices 2\n");
+  const CommandResult wrong = hexforge("list " + q(p) + " hexes --group lid");
+  EXPECT_NE(wrong.exitCode, 0);
+  EXPECT_NE(wrong.err.find("group 'lid' holds faces, not hexes"), std::string::npos) << wrong.err;
+}
+
+}  // namespace

@@ -31,7 +31,8 @@ target_compile_definitions(operator_tests PRIVATE
   HEXFORGE_REFINE_MODULE="$<TARGET_FILE:hexforge_plugin_refine>"
   HEXFORGE_TOPOLOGY_MODULE="$<TARGET_FILE:hexforge_plugin_topology>"
   HEXFORGE_CONFORM_MODULE="$<TARGET_FILE:hexforge_plugin_conform>"
-  HEXFORGE_GEOMETRY_MODULE="$<TARGET_FILE:hexforge_plugin_geometry>")
+  HEXFORGE_GEOMETRY_MODULE="$<TARGET_FILE:hexforge_plugin_geometry>"
+  HEXFORGE_GROUPS_MODULE="$<TARGET_FILE:hexforge_plugin_groups>")
 add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology hexforge_plugin_conform
-                 hexforge_plugin_geometry)
+                 hexforge_plugin_geometry hexforge_plugin_groups)
 gtest_discover_tests(operator_tests DISCOVERY_MODE PRE_TEST)

@@ -22,6 +22,7 @@ TEST(PluginModules, LoadAndRegisterTheirOperators) {
       {HEXFORGE_TOPOLOGY_MODULE, "core-topology", {"core.extrude", "core.loop-cut", "core.pad", "core.remove"}},
       {HEXFORGE_CONFORM_MODULE, "core-conform", {"core.make-conforming"}},
       {HEXFORGE_GEOMETRY_MODULE, "core-geometry", {"core.fit", "core.smooth", "core.transform"}},
+      {HEXFORGE_GROUPS_MODULE, "core-groups", {"core.group-add", "core.group-remove", "core.group-rename"}},
   };
   Registry registry;
   plugins::PluginHost host(registry);
