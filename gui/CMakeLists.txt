@@ -30,6 +30,7 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/session.hpp
   include/hexforge/gui/start_dialog.hpp
   include/hexforge/gui/statistics_panel.hpp
+  include/hexforge/gui/groups_panel.hpp
   include/hexforge/gui/tool_mode.hpp
   include/hexforge/gui/transform_tool.hpp
   include/hexforge/gui/viewport.hpp
@@ -49,6 +50,7 @@ add_library(hexforge_gui STATIC
   src/selection_model.cpp
   src/session.cpp
   src/statistics_panel.cpp
+  src/groups_panel.cpp
   src/tool_mode.cpp
   src/transform_tool.cpp
   src/viewport.cpp

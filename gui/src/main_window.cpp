@@ -42,6 +42,7 @@
 #include "hexforge/gui/recent_sessions.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/start_dialog.hpp"
+#include "hexforge/gui/groups_panel.hpp"
 #include "hexforge/gui/statistics_panel.hpp"
 #include "hexforge/gui/transform_tool.hpp"
 #include "hexforge/gui/viewport.hpp"
@@ -284,13 +285,20 @@ void MainWindow::buildDocks() {
   statsDock->setWidget(statistics_);
   addDockWidget(Qt::RightDockWidgetArea, statsDock);
 
+  groups_ = new GroupsPanel(session_, this);
+  connect(groups_, &GroupsPanel::error, this, &MainWindow::showError);
+  auto* groupsDock = new QDockWidget(tr("Groups"), this);
+  groupsDock->setObjectName("dock:groups");
+  groupsDock->setWidget(groups_);
+  addDockWidget(Qt::RightDockWidgetArea, groupsDock);
+
   history_ = new HistoryPanel(session_, this);
   connect(history_, &HistoryPanel::error, this, &MainWindow::showError);
   auto* historyDock = new QDockWidget(tr("History"), this);
   historyDock->setObjectName("dock:history");
   historyDock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
-  rightDocks_ = {inspectorDock, statsDock, historyDock};
+  rightDocks_ = {inspectorDock, statsDock, groupsDock, historyDock};
   // The viewport gets most of the width.
   restoreDockProportions();
 }

@@ -25,6 +25,7 @@ class QTimer;
 namespace hexforge::gui {
 
 class ElidedLabel;
+class GroupsPanel;
 class HistoryPanel;
 class OperatorPanel;
 class Session;
@@ -51,6 +52,7 @@ class MainWindow : public QMainWindow {
   OperatorPanel* operatorPanel() const { return panel_; }
   HistoryPanel* historyPanel() const { return history_; }
   StatisticsPanel* statisticsPanel() const { return statistics_; }
+  GroupsPanel* groupsPanel() const { return groups_; }
   // The action of an operator (Mesh menu), or nullptr.
   QAction* operatorAction(const std::string& id) const;
   QAction* action(const QString& objectName) const;
@@ -105,17 +107,18 @@ class MainWindow : public QMainWindow {
   HistoryPanel* history_ = nullptr;
   QLabel* inspector_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
+  GroupsPanel* groups_ = nullptr;
   QLabel* counts_ = nullptr;
   ElidedLabel* hint_ = nullptr;
   ElidedLabel* message_ = nullptr;
   QTimer* messageTimer_ = nullptr;
   QLabel* clipValue_ = nullptr;
   QDockWidget* toolsDock_ = nullptr;
-  std::vector<QDockWidget*> rightDocks_;  // inspector, statistics, history (top to bottom)
+  std::vector<QDockWidget*> rightDocks_;  // inspector, statistics, groups, history (top to bottom)
   double toolsShare_ = 270.0 / 1200, rightShare_ = 250.0 / 1200;  // of the window's width
   // Relative; at the default size the Statistics dock shows its eleven lines whole (its
   // figures scroll when it is given less) and the inspector the hover's eight.
-  std::vector<double> rightHeights_ = {170, 220, 290};
+  std::vector<double> rightHeights_ = {150, 200, 150, 260};
   QTimer* dockTimer_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSlider* clipSlider_ = nullptr;
