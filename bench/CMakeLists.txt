@@ -5,6 +5,7 @@ add_executable(hexforge-bench
   conform_benchmarks.cpp
   document_benchmarks.cpp
   geometry_benchmarks.cpp
+  groups_benchmarks.cpp
   harness.cpp
   journal_benchmarks.cpp
   kernel_benchmarks.cpp
