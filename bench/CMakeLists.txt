@@ -4,6 +4,7 @@ add_executable(hexforge-bench
   main.cpp
   conform_benchmarks.cpp
   document_benchmarks.cpp
+  format_benchmarks.cpp
   geometry_benchmarks.cpp
   groups_benchmarks.cpp
   harness.cpp
