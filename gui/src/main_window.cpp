@@ -423,6 +423,10 @@ void MainWindow::buildMenus() {
   auto* sj = add(view, "view:sj", tr("Colour by scaled &Jacobian"), QKeySequence(Qt::Key_J),
                  [this](bool on) { viewport_->setColorBySj(on); });
   sj->setCheckable(true);
+  auto* groups = add(view, "view:groups", tr("Show &groups in their colours"), QKeySequence(),
+                     [this](bool on) { viewport_->setShowGroups(on); });
+  groups->setCheckable(true);
+  groups->setChecked(true);
   auto* dark = add(view, "view:dark", tr("&Dark theme"), QKeySequence(), [this](bool on) { setDarkTheme(on); });
   dark->setCheckable(true);
   view->addSeparator();
@@ -793,7 +797,7 @@ void MainWindow::setDarkTheme(bool dark) {
     viewport_->style().edge = QColor(15, 16, 18);
   } else {
     p = QApplication::style()->standardPalette();
-    viewport_->style() = RenderStyle{.colorBySj = viewport_->style().colorBySj};
+    viewport_->style() = RenderStyle{.colorBySj = viewport_->style().colorBySj, .groups = viewport_->style().groups};
   }
   QApplication::setPalette(p);
   viewport_->update();

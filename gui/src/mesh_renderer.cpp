@@ -39,6 +39,7 @@ in float quality;
 in vec2 quadUv;
 flat in int state;
 uniform int colorBySj;
+uniform int showGroups;
 uniform vec3 baseColor;
 uniform int drawEdges;
 uniform vec3 edgeColor;
@@ -48,8 +49,15 @@ vec3 sjColor(float s) {
   vec3 bad = vec3(0.85, 0.12, 0.10), mid = vec3(0.96, 0.82, 0.22), good = vec3(0.22, 0.68, 0.32);
   return s < 0.5 ? mix(bad, mid, s * 2.0) : mix(mid, good, (s - 0.5) * 2.0);
 }
+// The Groups dock's swatch colour (QColor::fromHsv(id * 137.508 + 30, 150, 230)).
+vec3 groupColor(int id) {
+  float h = mod(float(id) * 137.508 + 30.0, 360.0) / 60.0;
+  vec3 k = clamp(abs(mod(h + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+  return (230.0 / 255.0) * mix(vec3(1.0), k, 150.0 / 255.0);
+}
 void main() {
-  vec3 c = colorBySj != 0 ? sjColor(quality) : baseColor;
+  int group = state >> 2;
+  vec3 c = colorBySj != 0 ? sjColor(quality) : (showGroups != 0 && group > 0 ? groupColor(group) : baseColor);
   if ((state & 1) != 0) c = vec3(1.0, 0.55, 0.10);
   if ((state & 2) != 0) c = mix(c, vec3(0.25, 0.55, 1.0), 0.45);
   vec3 n = normalize(viewNormal);
@@ -213,6 +221,7 @@ void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int ho
   surfaceProgram_->setUniformValue("normalMatrix", view.normalMatrix());
   surfaceProgram_->setUniformValue("hoverSlot", hoverSlot);
   surfaceProgram_->setUniformValue("colorBySj", style.colorBySj ? 1 : 0);
+  surfaceProgram_->setUniformValue("showGroups", style.groups ? 1 : 0);
   surfaceProgram_->setUniformValue("baseColor", QVector3D(style.surface.redF(), style.surface.greenF(), style.surface.blueF()));
   surfaceProgram_->setUniformValue("drawEdges", style.edges ? 1 : 0);
   surfaceProgram_->setUniformValue("edgeColor", QVector3D(style.edge.redF(), style.edge.greenF(), style.edge.blueF()));

@@ -122,6 +122,7 @@ int renderFile(const RenderRequest& request) {
   QGuiApplication app(argc, argv);
 
   Scene scene(*mesh);
+  if (opened.document) scene.setTint([&](kernel::FaceRef f) { return groupTint(opened.document->state(), f); });
   Vec3 lo, hi;
   scene.bounds(lo, hi);
   camera.fit(lo, hi);

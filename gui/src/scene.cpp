@@ -4,6 +4,14 @@
 
 namespace hexforge::gui {
 
+std::uint32_t groupTint(const kernel::DocumentState& state, kernel::FaceRef f) {
+  for (const kernel::Group& g : state.groups())
+    if (g.kind == kernel::GroupKind::Faces && state.contains(g.id, kernel::packFace(f.hex, f.face))) return g.id;
+  for (const kernel::Group& g : state.groups())
+    if (g.kind == kernel::GroupKind::Hexes && state.contains(g.id, f.hex)) return g.id;
+  return 0;
+}
+
 Scene::Scene(const kernel::Mesh& mesh, spatial::Clip clip) : surface_(mesh, clip), bvh_(surface_) {
   geometry_.reset(surface_);
 }
@@ -22,6 +30,7 @@ void Scene::rebuild() {
   bvh_.reset();
   geometry_.reset(surface_);
   flaggedSlots_.clear();
+  retint();
   reapplySelection();
   ++rebuilds_;
 }
@@ -34,6 +43,7 @@ void Scene::update(const std::vector<const kernel::Delta*>& deltas) {
   const std::vector<std::uint32_t> changed = surface_.update(deltas);
   bvh_.update(changed);
   geometry_.update(surface_, changed);
+  tint(changed);
   reapplySelection();
 }
 
@@ -49,7 +59,27 @@ void Scene::setClip(spatial::Clip clip) {
   bvh_.reset();
   geometry_.reset(surface_);
   flaggedSlots_.clear();
+  retint();
   reapplySelection();
+}
+
+void Scene::setTint(FaceTint tint) {
+  tint_ = std::move(tint);
+  retint();
+}
+
+void Scene::retint() {
+  std::vector<std::uint32_t> all(surface_.slotCount());
+  for (std::uint32_t s = 0; s < all.size(); ++s) all[s] = s;
+  tint(all);
+}
+
+void Scene::tint(const std::vector<std::uint32_t>& slots) {
+  for (std::uint32_t s : slots) {
+    if (s >= geometry_.slotCount()) continue;
+    const kernel::FaceRef f = surface_.face(s);
+    geometry_.setTint(s, tint_ && f.valid() ? tint_(f) : 0);
+  }
 }
 
 void Scene::setSelectedFaces(const std::vector<kernel::FaceRef>& faces, const std::vector<kernel::HexId>& hexes) {
@@ -60,12 +90,12 @@ void Scene::setSelectedFaces(const std::vector<kernel::FaceRef>& faces, const st
 
 void Scene::reapplySelection() {
   for (std::uint32_t s : flaggedSlots_)
-    if (s < geometry_.slotCount()) geometry_.setFlags(s, 0);
+    if (s < geometry_.slotCount()) geometry_.setSelected(s, false);
   flaggedSlots_.clear();
   auto flag = [&](kernel::FaceRef f) {
     const std::uint32_t s = surface_.slotOf(f);
     if (s == kernel::kNone) return;
-    geometry_.setFlags(s, kFlagSelected);
+    geometry_.setSelected(s, true);
     flaggedSlots_.push_back(s);
   };
   for (const auto& f : selectedFaces_) flag(f);

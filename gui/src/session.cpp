@@ -93,6 +93,7 @@ void Session::replace(ProjectFiles::Loaded loaded, std::unique_ptr<Scene> scene)
   ++serial_;
   document_->subscribe(this);
   scene_ = scene ? std::move(scene) : std::make_unique<Scene>(document_->mesh());
+  installTint();
   selection_->replaceQuietly({});
   selection_->resetHoverQuietly();
   pending_.clear();
@@ -279,7 +280,10 @@ void Session::pollWorker() {
   // A scene rebuilt on the worker already shows the new state (a clip moved meanwhile is
   // applied by the viewport after busyChanged).
   const bool rebuilt = rebuiltScene_ != nullptr;
-  if (rebuilt) scene_ = std::move(rebuiltScene_);
+  if (rebuilt) {
+    scene_ = std::move(rebuiltScene_);
+    installTint();
+  }
   catchUp(rebuilt);
   if (auto then = std::move(workerThen_)) {
     workerThen_ = nullptr;
@@ -362,12 +366,18 @@ void Session::checkout(EventId event) {
   });
 }
 
+void Session::installTint() {
+  scene_->setTint([this](kernel::FaceRef f) { return groupTint(document_->state(), f); });
+}
+
 void Session::didChange(const Change& change) {
   if (change.kind == ChangeKind::Previewed || change.kind == ChangeKind::PreviewReverted) {
     // A preview's event is not in the history and goes with the preview: the scene
     // catches up now, from the delta in hand (previews run on the GUI thread).
     catchUp();
     scene_->update(change);  // a replaced preview: its old delta reverted, the new one applied
+    for (const auto& step : change.steps)
+      if (step.event->delta.changesState()) scene_->retint();
     // The selection names head's elements and stays as it is (a preview that kills a
     // selected hex must not lose it for the next preview or a cancel); the highlight
     // shows what of it the preview left.
@@ -392,6 +402,8 @@ void Session::catchUp(bool sceneRebuilt) {
   if (!sceneRebuilt) {
     const auto t0 = std::chrono::steady_clock::now();
     scene_->update(deltas);
+    // Group edits change no face: every shown face is asked for its colour again.
+    if (std::any_of(deltas.begin(), deltas.end(), [](const Delta* d) { return d->changesState(); })) scene_->retint();
     stages_.sceneMs = msSince(t0);
     // Now rather than lazily in the re-pick below: the same cost, measured apart.
     const auto t1 = std::chrono::steady_clock::now();

@@ -47,15 +47,35 @@ void SurfaceGeometry::update(const spatial::BoundarySurface& surface, const std:
   }
   for (std::uint32_t s : changed) {
     float* out = data_.data() + std::size_t(s) * kFloatsPerSlot;
-    if (!surface.face(s).valid()) out[7] = 0;  // a freed slot forgets its selection
+    if (!surface.face(s).valid()) out[7] = 0;  // a freed slot forgets its selection and tint
     writeSlot(surface, s);
     markDirty(s);
   }
 }
 
-void SurfaceGeometry::setFlags(std::uint32_t slot, std::uint32_t flags) {
-  float* out = data_.data() + std::size_t(slot) * kFloatsPerSlot;
+namespace {
+
+void writeFlags(float* out, std::uint32_t flags) {
   for (int k = 0; k < 4; ++k) out[k * kFloatsPerVertex + 7] = float(flags);
+}
+
+}  // namespace
+
+void SurfaceGeometry::setSelected(std::uint32_t slot, bool selected) {
+  float* out = data_.data() + std::size_t(slot) * kFloatsPerSlot;
+  const std::uint32_t old = std::uint32_t(out[7]);
+  const std::uint32_t now = selected ? old | kFlagSelected : old & ~kFlagSelected;
+  if (now == old) return;
+  writeFlags(out, now);
+  markDirty(slot);
+}
+
+void SurfaceGeometry::setTint(std::uint32_t slot, std::uint32_t groupId) {
+  float* out = data_.data() + std::size_t(slot) * kFloatsPerSlot;
+  const std::uint32_t old = std::uint32_t(out[7]);
+  const std::uint32_t now = (old & kFlagSelected) | (groupId << kTintShift);
+  if (now == old) return;
+  writeFlags(out, now);
   markDirty(slot);
 }
 

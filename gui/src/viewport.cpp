@@ -98,6 +98,11 @@ void Viewport::setColorBySj(bool on) {
   update();
 }
 
+void Viewport::setShowGroups(bool on) {
+  style_.groups = on;
+  update();
+}
+
 void Viewport::setHangingVertices(std::vector<VertexId> vertices) {
   hanging_ = std::move(vertices);
   update();

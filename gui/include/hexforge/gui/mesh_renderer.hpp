@@ -20,6 +20,7 @@ namespace hexforge::gui {
 
 struct RenderStyle {
   bool colorBySj = false;
+  bool groups = true;  // faces in a side set, or of a hex in a block, in the group's colour
   bool edges = true;
   QColor background{235, 237, 240};
   QColor surface{178, 190, 205};

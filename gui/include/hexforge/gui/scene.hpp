@@ -3,6 +3,7 @@
 // over them for picking, and the vertex data for the GPU, all three kept in step from
 // each change's deltas. The offscreen renderer, the window and the benchmarks share it.
 
+#include <functional>
 #include <vector>
 
 #include "hexforge/gui/surface_geometry.hpp"
@@ -13,6 +14,11 @@
 namespace hexforge::gui {
 
 using Vec3 = kernel::Vec3;
+
+// The group whose colour a shown face takes: the first side set holding the face, else the
+// first block holding its hex (side sets first: the faces where boundary conditions go
+// show); 0 for none.
+std::uint32_t groupTint(const kernel::DocumentState& state, kernel::FaceRef face);
 
 class Scene {
  public:
@@ -38,6 +44,12 @@ class Scene {
 
   void setClip(spatial::Clip clip);
 
+  // The group colour each shown face takes (a group id, 0: none), asked for every slot a
+  // change touches; retint() asks again for all (the groups changed, not the mesh).
+  using FaceTint = std::function<std::uint32_t(kernel::FaceRef)>;
+  void setTint(FaceTint tint);
+  void retint();
+
   // Marks the slots showing these faces, or faces of these hexes, as selected.
   void setSelectedFaces(const std::vector<kernel::FaceRef>& faces, const std::vector<kernel::HexId>& hexes);
 
@@ -47,6 +59,7 @@ class Scene {
  private:
   void reapplySelection();
   void rebuild();
+  void tint(const std::vector<std::uint32_t>& slots);
 
   spatial::BoundarySurface surface_;
   spatial::SurfaceBvh bvh_;
@@ -54,6 +67,7 @@ class Scene {
   std::vector<kernel::FaceRef> selectedFaces_;
   std::vector<kernel::HexId> selectedHexes_;
   std::vector<std::uint32_t> flaggedSlots_;
+  FaceTint tint_;
   std::size_t rebuilds_ = 0;
 };
 

@@ -192,6 +192,7 @@ class Session : public QObject, public kernel::DocumentObserver {
   // Installs a new document and its project (`scene`: built on the worker, else here).
   void replace(ProjectFiles::Loaded loaded, std::unique_ptr<Scene> scene = nullptr);
   void catchUp(bool sceneRebuilt = false);
+  void installTint();  // the scene shows group colours from the document's state
   void pollWorker();
   // Runs `job` on the worker thread with `title` in the progress dialog.
   void startWorker(QString title, std::function<WorkerResult()> job);

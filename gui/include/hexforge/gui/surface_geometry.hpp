@@ -15,6 +15,9 @@ namespace hexforge::gui {
 inline constexpr int kFloatsPerVertex = 8;  // x y z, nx ny nz, sj, flags
 inline constexpr int kFloatsPerSlot = 4 * kFloatsPerVertex;
 inline constexpr std::uint32_t kFlagSelected = 1;
+// Above the flags (bit 1 is the shader's hover): the id of the group whose colour the
+// slot shows, 0 for none (exact in a float up to 2^22 groups).
+inline constexpr int kTintShift = 2;
 
 class SurfaceGeometry {
  public:
@@ -22,7 +25,9 @@ class SurfaceGeometry {
   void reset(const spatial::BoundarySurface& surface);
   // These slots changed (their flags are kept).
   void update(const spatial::BoundarySurface& surface, const std::vector<std::uint32_t>& changed);
-  void setFlags(std::uint32_t slot, std::uint32_t flags);
+  void setSelected(std::uint32_t slot, bool selected);  // the tint stays
+  void setTint(std::uint32_t slot, std::uint32_t groupId);  // the selection stays
+  std::uint32_t flags(std::uint32_t slot) const { return std::uint32_t(data_[std::size_t(slot) * kFloatsPerSlot + 7]); }
 
   const std::vector<float>& data() const { return data_; }
   std::size_t slotCount() const { return data_.size() / kFloatsPerSlot; }

@@ -46,6 +46,7 @@ class Viewport : public QOpenGLWidget {
   void fitAll();
   void setOrthographic(bool on);
   void setColorBySj(bool on);
+  void setShowGroups(bool on);
   void setHangingVertices(std::vector<kernel::VertexId> vertices);
 
   // What lies under a widget pixel (logical coordinates).
