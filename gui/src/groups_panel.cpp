@@ -1,6 +1,6 @@
 #include "hexforge/gui/groups_panel.hpp"
 
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLineEdit>
@@ -22,28 +22,32 @@ GroupsPanel::GroupsPanel(Session& session, QWidget* parent) : QWidget(parent), s
   list_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   name_ = new QLineEdit(this);
   name_->setPlaceholderText(tr("group name (a new one makes a group)"));
-  add_ = new QPushButton(tr("Add selection"), this);
+  // Short labels, the long story in tooltips: the dock shares the right column and must
+  // not widen it (the viewport gets the room).
+  list_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+  name_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  add_ = new QPushButton(tr("Add"), this);
   add_->setToolTip(tr("The selected hexes, boundary faces or vertices join the group named above (or the chosen one)"));
-  remove_ = new QPushButton(tr("Remove selection"), this);
+  remove_ = new QPushButton(tr("Remove"), this);
+  remove_->setToolTip(tr("Take the selected elements out of the group"));
   select_ = new QPushButton(tr("Select"), this);
   select_->setToolTip(tr("Select the group's members"));
-  rename_ = new QPushButton(tr("Rename…"), this);
+  rename_ = new QPushButton(tr("Rename"), this);
   delete_ = new QPushButton(tr("Delete"), this);
   delete_->setToolTip(tr("Delete the group; its elements stay in the mesh"));
 
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(add_);
-  buttons->addWidget(remove_);
-  auto* more = new QHBoxLayout;
-  more->addWidget(select_);
-  more->addWidget(rename_);
-  more->addWidget(delete_);
+  auto* buttons = new QGridLayout;
+  int column = 0;
+  for (QPushButton* b : {add_, remove_, select_, rename_, delete_}) {
+    b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    buttons->addWidget(b, column / 3, column % 3);
+    ++column;
+  }
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(list_, 1);
   layout->addWidget(name_);
   layout->addLayout(buttons);
-  layout->addLayout(more);
 
   connect(list_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (item) name_->setText(item->text(0));

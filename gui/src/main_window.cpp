@@ -298,7 +298,11 @@ void MainWindow::buildDocks() {
   historyDock->setObjectName("dock:history");
   historyDock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
-  rightDocks_ = {inspectorDock, statsDock, groupsDock, historyDock};
+  // Groups share the Statistics place as a tab: four docks one above the other would not
+  // fit a laptop's height.
+  tabifyDockWidget(statsDock, groupsDock);
+  statsDock->raise();
+  rightDocks_ = {inspectorDock, statsDock, historyDock};
   // The viewport gets most of the width.
   restoreDockProportions();
 }

@@ -114,11 +114,11 @@ class MainWindow : public QMainWindow {
   QTimer* messageTimer_ = nullptr;
   QLabel* clipValue_ = nullptr;
   QDockWidget* toolsDock_ = nullptr;
-  std::vector<QDockWidget*> rightDocks_;  // inspector, statistics, groups, history (top to bottom)
+  std::vector<QDockWidget*> rightDocks_;  // inspector, statistics (tabbed with groups), history (top to bottom)
   double toolsShare_ = 270.0 / 1200, rightShare_ = 250.0 / 1200;  // of the window's width
   // Relative; at the default size the Statistics dock shows its eleven lines whole (its
   // figures scroll when it is given less) and the inspector the hover's eight.
-  std::vector<double> rightHeights_ = {150, 200, 150, 260};
+  std::vector<double> rightHeights_ = {170, 220, 290};
   QTimer* dockTimer_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSlider* clipSlider_ = nullptr;
