@@ -1,4 +1,4 @@
-# File formats at the file level (MEDIT, VTK) plus the atomic writer every export goes
+# File formats at the file level (MEDIT, VTK, Gmsh, Abaqus) plus the atomic writer every export goes
 # through, the glue that turns files into kernel meshes (mesh_files.cpp), and project
 # files (SQLite; project*.cpp, blob_codec.cpp, parameters_json.cpp).
 find_package(SQLite3 QUIET)
@@ -14,6 +14,8 @@ endif()
 hexforge_require_json()
 
 add_library(hexforge_storage STATIC
+  src/abaqus_reader.cpp
+  src/abaqus_writer.cpp
   src/atomic_write.cpp
   src/blob_codec.cpp
   src/creatable_path.cpp
@@ -21,6 +23,9 @@ add_library(hexforge_storage STATIC
   src/file_error.cpp
   src/format_medit.cpp
   src/format_vtk.cpp
+  src/gmsh_reader.cpp
+  src/gmsh_writer.cpp
+  src/hex_face_lookup.cpp
   src/medit_compare.cpp
   src/medit_reader.cpp
   src/medit_writer.cpp
@@ -35,9 +40,11 @@ add_library(hexforge_storage STATIC
   src/project_write.cpp
   src/protected_files.cpp
   src/publish_file.cpp
+  src/soup_groups.cpp
   src/sqlite_db.cpp
   src/stored_events.cpp
   src/vtk_writer.cpp
+  src/whole_file.cpp
   src/writer_lock.cpp
 )
 target_include_directories(hexforge_storage

@@ -1,0 +1,31 @@
+#pragma once
+// Private to storage/: finds the hex face a file's quadrilateral stands for, by its vertex
+// set, for formats whose side sets are lists of quads (Gmsh physical surfaces).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "hexforge/kernel/hex_soup.hpp"
+
+namespace hexforge::storage::detail {
+
+class HexFaceLookup {
+ public:
+  explicit HexFaceLookup(const kernel::HexSoup& soup);
+  // hex * 6 + local face of a face with the quad's four vertices. Of two hexes sharing the
+  // face, the one the quad's winding points out of (counter-clockwise seen from outside),
+  // else the first. nullopt when no hex has such a face.
+  std::optional<std::uint32_t> find(const std::array<std::uint32_t, 4>& quad) const;
+
+ private:
+  struct Entry {
+    std::array<std::uint32_t, 4> key;  // the face's vertices, ascending
+    std::uint32_t face;                // hex * 6 + local face
+  };
+  const kernel::HexSoup& soup_;
+  std::vector<Entry> entries_;  // sorted by key, then face
+};
+
+}  // namespace hexforge::storage::detail
