@@ -144,6 +144,7 @@ class Parser {
       const std::string_view name = token();
       if (name.empty() || name.front() != '$')
         fail(line, at, "expected a section such as $Nodes, got " + shown(name));
+      endOfLine(name);  // binary data may follow the header's newline
       section(name, line, at);
     }
     if (nodesLine_ == 0) fail(0, 0, "no $Nodes section");
@@ -359,10 +360,10 @@ class Parser {
   // section, which Gmsh's own rule says to ignore) are stepped over to their end marker.
   void skipSection(std::string_view name, std::size_t line, std::size_t at) {
     const std::string end = "\n$End" + std::string(name.substr(1));
-    const std::size_t found = data_.find(end, pos_);
+    const std::size_t found = data_.find(end, pos_ - 1);  // the header's newline may end an empty section
     if (found == std::string_view::npos)
       fail(line, at, shown(name) + " has no $End" + std::string(name.substr(1)));
-    if (!binary_) line_ += std::size_t(std::count(data_.begin() + pos_, data_.begin() + found, '\n'));
+    if (found > pos_) line_ += std::size_t(std::count(data_.begin() + pos_, data_.begin() + found, '\n'));
     pos_ = found;
     expectEnd(name);
     notes_.push_back("skipped section " + std::string(name));

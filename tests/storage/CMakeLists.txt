@@ -1,7 +1,12 @@
 add_executable(storage_tests
   atomic_write_test.cpp
   blob_codec_test.cpp
+  abaqus_reader_test.cpp
+  abaqus_roundtrip_test.cpp
   file_error_test.cpp
+  gmsh_reader_test.cpp
+  gmsh_roundtrip_test.cpp
+  gmsh_tools_test.cpp
   medit_broken_test.cpp
   medit_models_test.cpp
   medit_roundtrip_test.cpp
@@ -29,5 +34,6 @@ target_compile_definitions(storage_tests PRIVATE
   HEXFORGE_BROKEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/broken"
   HEXFORGE_PROJECTS_DIR="${CMAKE_SOURCE_DIR}/tests/data/projects"
   HEXFORGE_MESHIO_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_meshio.py"
+  HEXFORGE_MESHIO_GROUPS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_meshio_groups.py"
 )
 gtest_discover_tests(storage_tests DISCOVERY_MODE PRE_TEST)
