@@ -752,6 +752,29 @@ class Parser {
     return list;
   }
 
+  // MSH 2 has one physical tag per element, so Gmsh writes an element of several physical
+  // groups once per group, each copy with its own tag: the same nodes in the same order
+  // are one hex of all those groups. The copies after the first are dropped from `order`.
+  void mergeRepeatedHexes(std::vector<std::uint32_t>& order) {
+    std::map<kernel::HexVertices, std::uint32_t> first;
+    std::vector<std::uint32_t> kept;
+    for (std::uint32_t i : order) {
+      const auto [it, fresh] = first.try_emplace(hexes_[i].nodes, i);
+      if (fresh) {
+        kept.push_back(i);
+        continue;
+      }
+      std::vector<std::int32_t> tags;
+      for (const auto* set : {&physicalSets_[hexes_[it->second].physicals], &physicalSets_[hexes_[i].physicals]})
+        for (const PhysicalKey& k : *set) tags.push_back(k.tag);
+      hexes_[it->second].physicals = physicalSet(3, std::move(tags));
+    }
+    if (kept.size() != order.size())
+      notes_.push_back("merged " + std::to_string(order.size() - kept.size()) +
+                       " repeated hexahedra (MSH 2 repeats an element for each physical group it is in)");
+    order = std::move(kept);
+  }
+
   GroupedSoup assemble() {
     if (const std::string refused = refusal(); !refused.empty())
       fail(firstRefused_->first, firstRefused_->second, refused + ": Hexforge imports hexahedral meshes only");
@@ -766,6 +789,7 @@ class Parser {
     for (std::size_t i = 1; i < order.size(); ++i)
       if (hexes_[order[i]].tag == hexes_[order[i - 1]].tag)
         fail(elementsLine_, 0, "$Elements: element tag " + std::to_string(hexes_[order[i]].tag) + " appears twice");
+    if (!v41_) mergeRepeatedHexes(order);
     kernel::reserveHuge(out.soup.hexes, hexes_.size());
     for (std::uint32_t i : order) out.soup.hexes.push_back(hexes_[i].nodes);
     out.soup.points = std::move(points_);
@@ -774,14 +798,20 @@ class Parser {
     // carries, volumes first.
     std::vector<PhysicalKey> keys;
     std::vector<std::string> names;
+    std::optional<PhysicalKey> ungrouped;
     for (const auto& [key, name] : named_) {
+      if (key.dim == 3 && name == kGmshUngroupedName) {
+        ungrouped = key;
+        continue;
+      }
       keys.push_back(key);
       names.push_back(name);
     }
     std::vector<PhysicalKey> unnamed;
     for (const auto& set : physicalSets_)
       for (const PhysicalKey& k : set)
-        if (std::find(keys.begin(), keys.end(), k) == keys.end() && std::find(unnamed.begin(), unnamed.end(), k) == unnamed.end())
+        if (k != ungrouped && std::find(keys.begin(), keys.end(), k) == keys.end() &&
+            std::find(unnamed.begin(), unnamed.end(), k) == unnamed.end())
           unnamed.push_back(k);
     std::sort(unnamed.begin(), unnamed.end(),
               [](const PhysicalKey& a, const PhysicalKey& b) { return a.dim != b.dim ? a.dim > b.dim : a.tag < b.tag; });
@@ -809,7 +839,8 @@ class Parser {
     if (curves) notes_.push_back(std::to_string(curves) + " physical curve(s) ignored: Hexforge has no edge groups");
 
     for (std::uint32_t h = 0; h < order.size(); ++h)
-      for (const PhysicalKey& k : physicalSets_[hexes_[order[h]].physicals]) out.groups[groupOf.at(k)].members.push_back(h);
+      for (const PhysicalKey& k : physicalSets_[hexes_[order[h]].physicals])
+        if (k != ungrouped) out.groups[groupOf.at(k)].members.push_back(h);
 
     std::uint64_t looseQuads = 0, unmatchedQuads = 0;
     if (!quads_.empty()) {

@@ -147,7 +147,19 @@ class Writer {
         tags_(physicalTags(mesh)),
         volumes_(detail::partitionByGroups(mesh, FileGroupKind::Hexes, mesh.soup.hexes.size())),
         surfaces_(detail::partitionByGroups(mesh, FileGroupKind::Faces, 0)),
-        points_(detail::partitionByGroups(mesh, FileGroupKind::Vertices, 0)) {}
+        points_(detail::partitionByGroups(mesh, FileGroupKind::Vertices, 0)) {
+    // Hexes in no group get a physical group of their own once the file has any: Gmsh saves
+    // only elements of physical groups when there are some, and meshio cannot read a file
+    // where some element blocks have physical tags and others none.
+    const bool someUngrouped =
+        std::any_of(volumes_.begin(), volumes_.end(), [](const GroupPartition& p) { return p.groups.empty(); });
+    if (someUngrouped && !mesh.groups.empty()) {
+      std::int32_t t = 1;
+      for (std::size_t g = 0; g < mesh.groups.size(); ++g)
+        if (mesh.groups[g].kind == FileGroupKind::Hexes) t = std::max(t, tags_[g] + 1);
+      ungroupedTag_ = t;
+    }
+  }
 
   std::string run() && {
     header();
@@ -180,14 +192,20 @@ class Writer {
 
   void physicalNames() {
     if (mesh_.groups.empty()) return;
-    std::string s = "$PhysicalNames\n" + std::to_string(mesh_.groups.size()) + "\n";
+    std::string s = "$PhysicalNames\n" + std::to_string(mesh_.groups.size() + (ungroupedTag_ ? 1 : 0)) + "\n";
     for (std::size_t g = 0; g < mesh_.groups.size(); ++g)
       s += std::to_string(dimensionOf(mesh_.groups[g].kind)) + " " + std::to_string(tags_[g]) + " " +
            quotedName(mesh_.groups[g].name) + "\n";
+    if (ungroupedTag_) s += "3 " + std::to_string(ungroupedTag_) + " \"" + std::string(kGmshUngroupedName) + "\"\n";
     out_.text(s + "$EndPhysicalNames\n");
   }
 
-  void physicals(const GroupPartition& part) {
+  void physicals(const GroupPartition& part, bool volume = false) {
+    if (volume && part.groups.empty() && ungroupedTag_) {
+      out_.size(1);
+      out_.i32(ungroupedTag_);
+      return;
+    }
     out_.size(part.groups.size());
     for (std::uint32_t g : part.groups) out_.i32(tags_[g]);
   }
@@ -219,7 +237,7 @@ class Writer {
       Box box;
       for (std::uint32_t h : volumes_[e].members)
         for (std::uint32_t v : mesh_.soup.hexes[h]) box.add(mesh_.soup.points[v]);
-      boundedEntity(e, box, volumes_[e]);
+      boundedEntity(e, box, volumes_[e], true);
     }
     if (nodeVolume) {
       Box box;
@@ -232,11 +250,11 @@ class Writer {
 
   // Curves, surfaces and volumes: tag, bounding box, physicals, and no bounding entities
   // (the file carries a mesh, not Gmsh's geometric model).
-  void boundedEntity(std::size_t index, const Box& box, const GroupPartition& part) {
+  void boundedEntity(std::size_t index, const Box& box, const GroupPartition& part, bool volume = false) {
     out_.i32(std::int32_t(index + 1));
     for (double v : box.lo) out_.f64(v);
     for (double v : box.hi) out_.f64(v);
-    physicals(part);
+    physicals(part, volume);
     out_.size(0);
     out_.endRecord();
   }
@@ -334,6 +352,7 @@ class Writer {
   std::vector<GroupPartition> volumes_;
   std::vector<GroupPartition> surfaces_;
   std::vector<GroupPartition> points_;
+  std::int32_t ungroupedTag_ = 0;  // the physical volume of hexes in no group; 0: none
 };
 
 void writeGmsh(const std::filesystem::path& path, const GroupedSoup& mesh, GmshEncoding encoding) {

@@ -49,8 +49,9 @@ INSTANTIATE_TEST_SUITE_P(Encodings, GmshRoundTrip, ::testing::Values(GmshEncodin
 
 TEST(GmshWriter, HeaderAndEntities) {
   const std::string ascii = formatGmsh(test::groupedGrid(), GmshEncoding::Ascii);
-  EXPECT_EQ(ascii.rfind("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n4\n3 1 \"block\"\n3 2 \"corner\"\n"
-                        "2 3 \"top\"\n0 4 \"fixed\"\n$EndPhysicalNames\n$Entities\n",
+  // Hex 11 is in no group: it gets the next free volume tag under the reserved name.
+  EXPECT_EQ(ascii.rfind("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n5\n3 1 \"block\"\n3 2 \"corner\"\n"
+                        "2 3 \"top\"\n0 4 \"fixed\"\n3 3 \"hexforge:ungrouped\"\n$EndPhysicalNames\n$Entities\n",
                         0),
             0u)
       << ascii.substr(0, 200);

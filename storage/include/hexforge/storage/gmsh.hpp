@@ -14,6 +14,11 @@ namespace hexforge::storage {
 
 enum class GmshEncoding { Ascii, Binary };
 
+// The physical volume the writer puts hexes of no group in when the mesh has groups (Gmsh
+// drops elements outside physical groups on saving, meshio cannot read a mix); the reader
+// leaves its hexes ungrouped instead of making it a group.
+inline constexpr std::string_view kGmshUngroupedName = "hexforge:ungrouped";
+
 // Parses a whole .msh file (text or binary; `bytes` is the file as it is on disk).
 // `sourceName` is used in error messages only. Throws FileError(sourceName, line, problem)
 // on anything malformed or not hexahedral; binary files name a byte offset ("byte N: ")
