@@ -207,9 +207,9 @@ class Parser {
     } else if (k.name == "ELSET" || k.name == "NSET") {
       const bool elements = k.name == "ELSET";
       if (k.params.count("INSTANCE"))
-        fail(k.line, "*" + k.name + ", INSTANCE=… is not supported (assemblies of part instances)");
+        fail(k.line, "*" + k.name + ", INSTANCE=... is not supported (assemblies of part instances)");
       if (!elements && k.params.count("ELSET"))
-        fail(k.line, "*NSET, ELSET=… (the nodes of an element set) is not supported");
+        fail(k.line, "*NSET, ELSET=... (the nodes of an element set) is not supported");
       auto& sets = elements ? elsets_ : nsets_;
       currentSet_ = setIndex(sets, elements ? FileGroupKind::Hexes : FileGroupKind::Vertices,
                              required(k, elements ? "ELSET" : "NSET"), k.params.count("INTERNAL") != 0);
@@ -416,7 +416,7 @@ class Parser {
     if (!refused_.empty()) {
       std::string list;
       for (const auto& [type, n] : refused_)
-        list += (list.empty() ? "" : ", ") + std::to_string(n) + " elements of type " + type;
+        list += (list.empty() ? "" : ", ") + std::to_string(n) + (n == 1 ? " element" : " elements") + " of type " + type;
       fail(refusedLine_.value_or(0), list + ": Hexforge imports hexahedral meshes only");
     }
     GroupedSoup out;
