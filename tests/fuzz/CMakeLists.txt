@@ -34,6 +34,18 @@ hexforge_add_fuzzer(medit_fuzzer hexforge_storage)
 add_test(NAME medit_fuzzer_corpus
          COMMAND medit_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/medit)
 
+# The Gmsh reader (text and binary), e.g.
+#   gmsh_fuzzer -dict=tests/fuzz/gmsh.dict -max_total_time=60 NEWDIR tests/fuzz/corpus/gmsh
+hexforge_add_fuzzer(gmsh_fuzzer hexforge_storage)
+add_test(NAME gmsh_fuzzer_corpus
+         COMMAND gmsh_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/gmsh)
+
+# The Abaqus reader, e.g.
+#   abaqus_fuzzer -dict=tests/fuzz/abaqus.dict -max_total_time=60 NEWDIR tests/fuzz/corpus/abaqus
+hexforge_add_fuzzer(abaqus_fuzzer hexforge_storage)
+add_test(NAME abaqus_fuzzer_corpus
+         COMMAND abaqus_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/abaqus)
+
 # The project BLOB decoders (delta, id list, mesh and DAG checkpoints), e.g.
 #   delta_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/delta
 hexforge_add_fuzzer(delta_fuzzer hexforge_storage)
