@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +14,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -106,6 +106,38 @@ const char* dimensionWord(int dim) {
   static constexpr const char* kWords[] = {"point", "curve", "surface", "volume"};
   return dim >= 0 && dim <= 3 ? kWords[dim] : "?";
 }
+
+// What a number is, for messages. Records are the hot path of a large import, so their
+// fields are described by parts and turned into text only for an error.
+class Field {
+ public:
+  // Cold paths pass the whole text.
+  Field(std::string text) : text_(std::move(text)) {}
+  Field(const char* text) : text_(text) {}
+  Field(const char* section, std::uint64_t number, const char* item, std::uint64_t itemNumber, const char* name)
+      : section_(section), number_(number), item_(item), itemNumber_(itemNumber), name_(name) {}
+  Field named(const char* name) const {
+    Field f = *this;
+    f.name_ = name;
+    return f;
+  }
+  std::string str() const {
+    if (!section_) return text_;
+    std::string s = section_;
+    if (number_) s += " " + std::to_string(number_);
+    if (item_) s += std::string(", ") + item_ + " " + std::to_string(itemNumber_);
+    if (name_) s += std::string(": ") + name_;
+    return s;
+  }
+
+ private:
+  std::string text_;
+  const char* section_ = nullptr;
+  std::uint64_t number_ = 0;
+  const char* item_ = nullptr;
+  std::uint64_t itemNumber_ = 0;
+  const char* name_ = nullptr;
+};
 
 struct PhysicalKey {
   int dim;
@@ -212,8 +244,8 @@ class Parser {
 
   // The next text number; `what` names it in messages ("$Nodes: node tag").
   template <class T>
-  T textNumber(const std::string& what) {
-    if (!skipBlanks()) failHere(what + ": file ends here");
+  T textNumber(const Field& what) {
+    if (!skipBlanks()) failHere(what.str() + ": file ends here");
     const std::size_t at = pos_;
     const std::size_t line = line_;
     const std::string_view t = token();
@@ -221,18 +253,18 @@ class Parser {
     const char* first = t.data();
     if (!t.empty() && t.front() == '+') ++first;  // fscanf-based writers may emit it
     if constexpr (std::is_unsigned_v<T>)
-      if (!t.empty() && t.front() == '-') fail(line, at, what + " " + shown(t) + " is negative");
+      if (!t.empty() && t.front() == '-') fail(line, at, what.str() + " " + shown(t) + " is negative");
     const auto [end, ec] = std::from_chars(first, t.data() + t.size(), value);
     if (ec == std::errc::result_out_of_range && end == t.data() + t.size())
-      fail(line, at, what + " " + shown(t) + " is out of range");
+      fail(line, at, what.str() + " " + shown(t) + " is out of range");
     if (ec != std::errc() || end != t.data() + t.size()) {
       if (!t.empty() && t.front() == '$')
-        fail(line, at, what + ": expected a number, found " + shown(t) + " (does a count match its records?)");
-      fail(line, at, what + ": expected " + (std::is_floating_point_v<T> ? "a number" : "an integer") + ", got " +
+        fail(line, at, what.str() + ": expected a number, found " + shown(t) + " (does a count match its records?)");
+      fail(line, at, what.str() + ": expected " + (std::is_floating_point_v<T> ? "a number" : "an integer") + ", got " +
                          shown(t));
     }
     if constexpr (std::is_floating_point_v<T>)
-      if (!std::isfinite(value)) fail(line, at, what + " " + shown(t) + " is not finite");
+      if (!std::isfinite(value)) fail(line, at, what.str() + " " + shown(t) + " is not finite");
     return value;
   }
 
@@ -250,9 +282,9 @@ class Parser {
   // ---- numbers in either encoding ---------------------------------------------------------
 
   template <class T>
-  T raw(const std::string& what) {
+  T raw(const Field& what) {
     if (remaining() < sizeof(T))
-      failHere(what + ": file ends (needs " + std::to_string(sizeof(T)) + " bytes, " + std::to_string(remaining()) +
+      failHere(what.str() + ": file ends (needs " + std::to_string(sizeof(T)) + " bytes, " + std::to_string(remaining()) +
                " remain)");
     T v;
     std::memcpy(&v, data_.data() + pos_, sizeof v);
@@ -261,25 +293,25 @@ class Parser {
   }
 
   // A size_t field of MSH 4.1 (counts, node and element tags).
-  std::uint64_t size(const std::string& what) {
+  std::uint64_t size(const Field& what) {
     if (binaryData_) return raw<std::uint64_t>(what);
     return textNumber<std::uint64_t>(what);
   }
 
   // An int field (dimensions, entity, physical and type tags; all tags of MSH 2.2 binary).
-  std::int64_t integer(const std::string& what) {
+  std::int64_t integer(const Field& what) {
     if (binaryData_) return raw<std::int32_t>(what);
     const std::int64_t v = textNumber<std::int64_t>(what);
     if (v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
-      failHere(what + " " + std::to_string(v) + " does not fit in 32 bits");
+      failHere(what.str() + " " + std::to_string(v) + " does not fit in 32 bits");
     return v;
   }
 
-  double real(const std::string& what) {
+  double real(const Field& what) {
     if (!binaryData_) return textNumber<double>(what);
     const std::size_t at = pos_;
     const double v = raw<double>(what);
-    if (!std::isfinite(v)) fail(0, at, what + " is not finite (" + std::to_string(v) + ")");
+    if (!std::isfinite(v)) fail(0, at, what.str() + " is not finite (" + std::to_string(v) + ")");
     return v;
   }
 
@@ -478,12 +510,12 @@ class Parser {
       if (n > total - nodeTags_.size())
         fail(nLine, nAt, what + " holds " + std::to_string(n) + " nodes, more than the " + std::to_string(total) +
                              " the section declares");
-      for (std::uint64_t i = 0; i < n; ++i) nodeTags_.push_back(nodeTag(what + ": node tag"));
+      for (std::uint64_t i = 0; i < n; ++i) nodeTags_.push_back(nodeTag(Field("$Nodes block", b + 1, nullptr, 0, "node tag")));
       const int extra = parametric ? int(dim) : 0;  // u, v, w along the entity
       for (std::uint64_t i = 0; i < n; ++i) {
-        const std::string coordinate = what + ", node " + std::to_string(i + 1) + ": coordinate";
+        const Field coordinate("$Nodes block", b + 1, "node", i + 1, "coordinate");
         const double x = real(coordinate), y = real(coordinate), z = real(coordinate);
-        for (int k = 0; k < extra; ++k) real(what + ": parametric coordinate");
+        for (int k = 0; k < extra; ++k) real(coordinate.named("parametric coordinate"));
         points_.emplace_back(x, y, z);
       }
     }
@@ -508,18 +540,19 @@ class Parser {
     kernel::reserveHuge(points_, std::size_t(total));
     nodeTags_.reserve(std::size_t(total));
     for (std::uint64_t i = 0; i < total; ++i) {
-      const std::string what = "$Nodes record " + std::to_string(i + 1);
+      const Field what("$Nodes record", i + 1, nullptr, 0, nullptr);
       std::uint64_t tag = 0;
       if (binary_) {
         const std::size_t tagAt = pos_;
-        const std::int32_t t = raw<std::int32_t>(what + ": node tag");
-        if (t <= 0) fail(0, tagAt, what + ": node tag " + std::to_string(t) + " is not positive");
+        const std::int32_t t = raw<std::int32_t>(what.named("node tag"));
+        if (t <= 0) fail(0, tagAt, what.str() + ": node tag " + std::to_string(t) + " is not positive");
         tag = std::uint64_t(t);
       } else {
-        tag = nodeTag(what + ": node tag");
+        tag = nodeTag(what.named("node tag"));
       }
       nodeTags_.push_back(tag);
-      const double x = real(what + ": coordinate"), y = real(what + ": coordinate"), z = real(what + ": coordinate");
+      const Field coordinate = what.named("coordinate");
+      const double x = real(coordinate), y = real(coordinate), z = real(coordinate);
       points_.emplace_back(x, y, z);
     }
     binaryData_ = false;
@@ -527,11 +560,11 @@ class Parser {
     buildNodeIndex(line, at);
   }
 
-  std::uint64_t nodeTag(const std::string& what) {
+  std::uint64_t nodeTag(const Field& what) {
     const std::size_t at = pos_;
     const std::size_t line = line_;
     const std::uint64_t t = size(what);
-    if (t == 0) fail(line, at, what + " 0 (tags start at 1)");
+    if (t == 0) fail(line, at, what.str() + " 0 (tags start at 1)");
     return t;
   }
 
@@ -567,31 +600,31 @@ class Parser {
 
   // One element's nodes, as indices; `count` of them.
   template <std::size_t N>
-  void elementNodes(std::array<std::uint32_t, N>& out, int count, const std::string& what, bool int32Tags) {
+  void elementNodes(std::array<std::uint32_t, N>& out, int count, const Field& what, bool int32Tags) {
     for (int k = 0; k < count; ++k) {
       const std::size_t at = pos_;
       const std::size_t line = line_;
       std::uint64_t tag = 0;
       if (int32Tags) {
-        const std::int64_t t = integer(what + ": node tag");
+        const std::int64_t t = integer(what.named("node tag"));
         tag = t < 0 ? 0 : std::uint64_t(t);
       } else {
-        tag = size(what + ": node tag");
+        tag = size(what.named("node tag"));
       }
       const std::uint32_t index = nodeIndex(tag);
-      if (index == kNoNode) fail(line, at, what + ": node tag " + std::to_string(tag) + " is not in $Nodes");
+      if (index == kNoNode) fail(line, at, what.str() + ": node tag " + std::to_string(tag) + " is not in $Nodes");
       if (std::size_t(k) < N) {
         out[std::size_t(k)] = index;
         for (int j = 0; j < k; ++j)
           if (out[std::size_t(j)] == index)
-            fail(line, at, what + ": node tag " + std::to_string(tag) + " appears twice");
+            fail(line, at, what.str() + ": node tag " + std::to_string(tag) + " appears twice");
       }
     }
   }
 
   // Where an element of some type goes: kept (hex, quad, point), ignored with a note, or
   // counted for the refusal.
-  void element(const ElementType& type, std::uint64_t tag, std::uint32_t physicals, const std::string& what,
+  void element(const ElementType& type, std::uint64_t tag, std::uint32_t physicals, const Field& what,
                bool int32Tags, std::size_t line, std::size_t at) {
     if (type.type == kHex) {
       RawHex h{.tag = tag, .physicals = physicals, .nodes = {}};
@@ -665,8 +698,8 @@ class Parser {
       for (std::uint64_t i = 0; i < n; ++i) {
         const std::size_t elementAt = pos_;
         const std::size_t elementLine = line_;
-        const std::string element_ = what + ", element " + std::to_string(i + 1);
-        const std::uint64_t tag = size(element_ + ": tag");
+        const Field element_("$Elements block", b + 1, "element", i + 1, nullptr);
+        const std::uint64_t tag = size(element_.named("tag"));
         element(*type, tag, physicals, element_, false, elementLine, elementAt);
       }
     }
@@ -715,20 +748,20 @@ class Parser {
         count("$Elements header: number of elements", std::uint64_t(n), 4 * std::size_t(1 + numTags + type->nodes), 0,
               headAt, headLine);
       for (std::int64_t i = 0; i < n; ++i, ++seen) {
-        const std::string what = "$Elements record " + std::to_string(seen + 1);
+        const Field what("$Elements record", seen + 1, nullptr, 0, nullptr);
         const std::size_t elementAt = binary_ ? pos_ : headAt;
         std::uint64_t tag = textTag;
         if (binary_) {
-          const std::int64_t t = integer(what + ": element tag");
-          if (t <= 0) fail(0, elementAt, what + ": element tag " + std::to_string(t) + " is not positive");
+          const std::int64_t t = integer(what.named("element tag"));
+          if (t <= 0) fail(0, elementAt, what.str() + ": element tag " + std::to_string(t) + " is not positive");
           tag = std::uint64_t(t);
         }
         std::int64_t physical = 0;
         for (std::int64_t k = 0; k < numTags; ++k) {
-          const std::int64_t t = integer(what + ": tag");
+          const std::int64_t t = integer(what.named("tag"));
           if (k == 0) physical = t;
         }
-        if (physical < 0) failHere(what + ": physical tag " + std::to_string(physical) + " is negative");
+        if (physical < 0) failHere(what.str() + ": physical tag " + std::to_string(physical) + " is negative");
         std::vector<std::int32_t> physicalTags;
         if (physical > 0) physicalTags.push_back(std::int32_t(physical));
         const std::uint32_t set = physicalSet(type->dim, std::move(physicalTags));
