@@ -152,7 +152,7 @@ class Parser {
     Keyword k{.name = {}, .params = {}, .line = lineNumber_};
     std::string text(first.substr(1));
     // A keyword line ending in a comma continues on the next line.
-    while (!text.empty() && trim(text).back() == ',') {
+    while (!trim(text).empty() && trim(text).back() == ',') {
       if (!nextLine()) fail(k.line, "keyword line ends with a comma but the file ends");
       text += std::string(trim(line_));
     }

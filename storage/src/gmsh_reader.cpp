@@ -466,7 +466,8 @@ class Parser {
         std::vector<std::int32_t> tags;
         for (std::uint64_t k = 0; k < np; ++k) {
           const std::int64_t t = integer(what + " physical tag");
-          if (t == 0) failHere(what + ": physical tag 0");
+          if (t == 0 || t == std::numeric_limits<std::int32_t>::min())
+            failHere(what + ": physical tag " + std::to_string(t) + " is not a non-zero 32-bit number");
           tags.push_back(std::int32_t(std::abs(t)));
         }
         if (d > 0) {
