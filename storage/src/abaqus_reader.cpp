@@ -16,7 +16,6 @@
 #include <string>
 #include <string_view>
 #include <system_error>
-#include <unordered_map>
 #include <vector>
 
 #include "hexforge/storage/abaqus.hpp"
@@ -57,9 +56,10 @@ std::string shown(std::string_view token) {
   return out + "'";
 }
 
-// Splits at commas, trimming each field; a trailing comma gives no empty last field.
-std::vector<std::string_view> fields(std::string_view line) {
-  std::vector<std::string_view> out;
+// Splits at commas, trimming each field; a trailing comma gives no empty last field. Into
+// `out`, reused line after line so that records allocate nothing.
+void splitFields(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
   while (true) {
     const std::size_t comma = line.find(',');
     out.push_back(trim(line.substr(0, comma)));
@@ -67,8 +67,59 @@ std::vector<std::string_view> fields(std::string_view line) {
     line.remove_prefix(comma + 1);
   }
   if (out.size() > 1 && out.back().empty()) out.pop_back();
+}
+
+std::vector<std::string_view> fields(std::string_view line) {
+  std::vector<std::string_view> out;
+  splitFields(line, out);
   return out;
 }
+
+constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
+
+// Node or element ids, numbered in file order. Ids are gathered while reading and indexed
+// once at the end: a dense table when they are dense enough, else a sorted one (a hash
+// map per id costs several times more on a large file).
+class IdIndex {
+ public:
+  void add(std::int64_t id, std::size_t line) {
+    ids_.push_back(id);
+    lines_.push_back(line);
+  }
+  std::size_t size() const { return ids_.size(); }
+  // Throws through `fail(line, id)` for an id given twice (at its second line).
+  template <class Fail>
+  void build(Fail&& fail) {
+    std::int64_t largest = 0;
+    for (std::int64_t id : ids_) largest = std::max(largest, id);
+    const std::uint64_t n = ids_.size();
+    if (std::uint64_t(largest) <= 4 * n + 1024) {
+      dense_.assign(std::size_t(largest) + 1, kNoIndex);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        auto& slot = dense_[std::size_t(ids_[i])];
+        if (slot != kNoIndex) fail(lines_[i], ids_[i]);
+        slot = i;
+      }
+    } else {
+      sparse_.reserve(ids_.size());
+      for (std::uint32_t i = 0; i < n; ++i) sparse_.emplace_back(ids_[i], i);
+      std::sort(sparse_.begin(), sparse_.end());
+      for (std::size_t i = 1; i < sparse_.size(); ++i)
+        if (sparse_[i].first == sparse_[i - 1].first) fail(lines_[sparse_[i].second], sparse_[i].first);
+    }
+  }
+  std::uint32_t find(std::int64_t id) const {
+    if (sparse_.empty()) return id >= 0 && std::uint64_t(id) < dense_.size() ? dense_[std::size_t(id)] : kNoIndex;
+    const auto it = std::lower_bound(sparse_.begin(), sparse_.end(), std::make_pair(id, std::uint32_t(0)));
+    return it != sparse_.end() && it->first == id ? it->second : kNoIndex;
+  }
+
+ private:
+  std::vector<std::int64_t> ids_;
+  std::vector<std::size_t> lines_;
+  std::vector<std::uint32_t> dense_;
+  std::vector<std::pair<std::int64_t, std::uint32_t>> sparse_;
+};
 
 struct Keyword {
   std::string name;                          // upper case, e.g. "ELEMENT", "SOLID SECTION"
@@ -295,14 +346,14 @@ class Parser {
   }
 
   void node(std::string_view line) {
-    const auto f = fields(line);
+    splitFields(line, fields_);
+    const auto& f = fields_;
     if (f.size() != 4)
       fail(lineNumber_, "*NODE record: expected a node id and 3 coordinates, got " + std::to_string(f.size()) +
                             " fields (Hexforge reads 3D meshes)");
     const std::int64_t nodeId = id(f[0], "a node id");
     if (points_.size() == kMaxCount) fail(lineNumber_, "more nodes than Hexforge's 32-bit ids allow");
-    const auto [it, fresh] = nodeIndex_.try_emplace(nodeId, std::uint32_t(points_.size()));
-    if (!fresh) fail(lineNumber_, "node " + std::to_string(nodeId) + " is defined twice");
+    nodeIndex_.add(nodeId, lineNumber_);
     points_.emplace_back(coordinate(f[1]), coordinate(f[2]), coordinate(f[3]));
     if (currentSet_) nsets_[*currentSet_].items.push_back({.first = nodeId, .last = nodeId, .step = 1, .line = lineNumber_});
   }
@@ -310,7 +361,8 @@ class Parser {
   // An element record may continue on the next line after a trailing comma.
   void hexRecord(std::string_view line) {
     if (record_.empty()) recordLine_ = lineNumber_;
-    for (std::string_view f : fields(line))
+    splitFields(line, fields_);
+    for (std::string_view f : fields_)
       if (!f.empty()) record_.push_back(id(f, record_.empty() ? "an element id" : "a node id"));
     if (line.back() != ',' || record_.size() >= 9) finishElementRecord();
   }
@@ -321,8 +373,7 @@ class Parser {
       fail(recordLine_, "*ELEMENT, TYPE=" + elementType_ + " record: expected an element id and 8 node ids, got " +
                             std::to_string(record_.size()) + " numbers");
     if (hexNodes_.size() == kMaxCount) fail(recordLine_, "more elements than Hexforge's 32-bit ids allow");
-    const auto [it, fresh] = elementIndex_.try_emplace(record_[0], std::uint32_t(hexNodes_.size()));
-    if (!fresh) fail(recordLine_, "element " + std::to_string(record_[0]) + " is defined twice");
+    elementIndex_.add(record_[0], recordLine_);
     hexNodes_.push_back({});
     for (int k = 0; k < 8; ++k) hexNodes_.back()[k] = record_[k + 1];
     hexLines_.push_back(recordLine_);
@@ -384,15 +435,14 @@ class Parser {
   // ---- the result -------------------------------------------------------------------------
 
   std::uint32_t nodeOf(std::int64_t nodeId, std::size_t line) const {
-    const auto it = nodeIndex_.find(nodeId);
-    if (it == nodeIndex_.end()) fail(line, "node " + std::to_string(nodeId) + " is not defined");
-    return it->second;
+    const std::uint32_t index = nodeIndex_.find(nodeId);
+    if (index == kNoIndex) fail(line, "node " + std::to_string(nodeId) + " is not defined");
+    return index;
   }
 
   // A set's members as indices; every id must be defined, and a GENERATE range may not
   // span more ids than the file defines (so no range allocates beyond the file's size).
-  std::vector<std::uint32_t> resolve(const Set& set, const std::unordered_map<std::int64_t, std::uint32_t>& index,
-                                     const char* what) const {
+  std::vector<std::uint32_t> resolve(const Set& set, const IdIndex& index, const char* what) const {
     std::vector<std::uint32_t> out;
     for (const SetItem& item : set.items) {
       const std::uint64_t n = std::uint64_t(item.last - item.first) / std::uint64_t(item.step) + 1;
@@ -401,10 +451,10 @@ class Parser {
                             std::to_string(item.last) + " spans " + std::to_string(n) + " ids, more than the " +
                             std::to_string(index.size()) + " " + what + "s the file defines");
       for (std::int64_t v = item.first;; v += item.step) {
-        const auto it = index.find(v);
-        if (it == index.end())
+        const std::uint32_t found = index.find(v);
+        if (found == kNoIndex)
           fail(item.line, "set " + shown(set.name) + ": " + what + " " + std::to_string(v) + " is not defined");
-        out.push_back(it->second);
+        out.push_back(found);
         if (item.last - v < item.step) break;
       }
     }
@@ -419,6 +469,9 @@ class Parser {
         list += (list.empty() ? "" : ", ") + std::to_string(n) + (n == 1 ? " element" : " elements") + " of type " + type;
       fail(refusedLine_.value_or(0), list + ": Hexforge imports hexahedral meshes only");
     }
+    nodeIndex_.build([&](std::size_t line, std::int64_t id) { fail(line, "node " + std::to_string(id) + " is defined twice"); });
+    elementIndex_.build(
+        [&](std::size_t line, std::int64_t id) { fail(line, "element " + std::to_string(id) + " is defined twice"); });
     GroupedSoup out;
     out.soup.points = std::move(points_);
     out.soup.hexes.reserve(hexNodes_.size());
@@ -454,10 +507,10 @@ class Parser {
               for (std::uint32_t h : resolve(elsets_[*item.elset], elementIndex_, "element"))
                 members.push_back(h * 6 + std::uint32_t(item.face));
             } else {
-              const auto it = elementIndex_.find(item.element);
-              if (it == elementIndex_.end())
+              const std::uint32_t h = elementIndex_.find(item.element);
+              if (h == kNoIndex)
                 fail(item.line, "*SURFACE " + shown(s.name) + ": element " + std::to_string(item.element) + " is not defined");
-              members.push_back(it->second * 6 + std::uint32_t(item.face));
+              members.push_back(h * 6 + std::uint32_t(item.face));
             }
           }
           detail::normalizeMembers(members);
@@ -493,10 +546,11 @@ class Parser {
   std::size_t recordLine_ = 0;
 
   std::vector<kernel::Vec3> points_;
-  std::unordered_map<std::int64_t, std::uint32_t> nodeIndex_;
+  IdIndex nodeIndex_;
   std::vector<std::array<std::int64_t, 8>> hexNodes_;
   std::vector<std::size_t> hexLines_;
-  std::unordered_map<std::int64_t, std::uint32_t> elementIndex_;
+  IdIndex elementIndex_;
+  std::vector<std::string_view> fields_;  // the current record's, reused
   std::vector<Set> elsets_, nsets_;
   std::vector<Surface> surfaces_;
   std::vector<GroupRef> order_;

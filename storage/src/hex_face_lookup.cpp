@@ -25,28 +25,30 @@ bool sameWinding(const std::array<std::uint32_t, 4>& a, const std::array<std::ui
 
 }  // namespace
 
-HexFaceLookup::HexFaceLookup(const kernel::HexSoup& soup) : soup_(soup) {
-  entries_.reserve(soup.hexes.size() * 6);
+HexFaceLookup::HexFaceLookup(const kernel::HexSoup& soup) : soup_(soup), start_(soup.points.size() + 1, 0) {
+  for (const auto& hex : soup.hexes)
+    for (std::uint32_t v : hex) ++start_[v + 1];
+  for (std::size_t v = 1; v < start_.size(); ++v) start_[v] += start_[v - 1];
+  hexes_.resize(start_.back());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
   for (std::uint32_t h = 0; h < soup.hexes.size(); ++h)
-    for (int f = 0; f < 6; ++f) {
-      std::array<std::uint32_t, 4> key;
-      for (int i = 0; i < 4; ++i) key[i] = soup.hexes[h][kernel::hex::kFaceCorners[f][i]];
-      entries_.push_back({.key = sorted(key), .face = h * 6 + std::uint32_t(f)});
-    }
-  std::sort(entries_.begin(), entries_.end(),
-            [](const Entry& a, const Entry& b) { return a.key != b.key ? a.key < b.key : a.face < b.face; });
+    for (std::uint32_t v : soup.hexes[h]) hexes_[fill[v]++] = h;  // ascending per vertex
 }
 
 std::optional<std::uint32_t> HexFaceLookup::find(const std::array<std::uint32_t, 4>& quad) const {
   const auto key = sorted(quad);
-  auto it = std::lower_bound(entries_.begin(), entries_.end(), key,
-                             [](const Entry& e, const std::array<std::uint32_t, 4>& k) { return e.key < k; });
-  if (it == entries_.end() || it->key != key) return std::nullopt;
-  const std::uint32_t first = it->face;
-  for (; it != entries_.end() && it->key == key; ++it) {
-    std::array<std::uint32_t, 4> corners;
-    for (int i = 0; i < 4; ++i) corners[i] = soup_.hexes[it->face / 6][kernel::hex::kFaceCorners[it->face % 6][i]];
-    if (sameWinding(corners, quad)) return it->face;
+  if (key[3] + 1 >= start_.size()) return std::nullopt;
+  std::optional<std::uint32_t> first;
+  for (std::uint32_t i = start_[key[0]]; i < start_[key[0] + 1]; ++i) {
+    const std::uint32_t h = hexes_[i];
+    if (i > start_[key[0]] && hexes_[i - 1] == h) continue;  // a vertex listed twice in a bad hex
+    for (std::uint32_t f = 0; f < 6; ++f) {
+      std::array<std::uint32_t, 4> corners;
+      for (int c = 0; c < 4; ++c) corners[c] = soup_.hexes[h][kernel::hex::kFaceCorners[f][c]];
+      if (sorted(corners) != key) continue;
+      if (sameWinding(corners, quad)) return h * 6 + f;
+      if (!first) first = h * 6 + f;
+    }
   }
   return first;
 }

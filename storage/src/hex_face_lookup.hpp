@@ -20,12 +20,12 @@ class HexFaceLookup {
   std::optional<std::uint32_t> find(const std::array<std::uint32_t, 4>& quad) const;
 
  private:
-  struct Entry {
-    std::array<std::uint32_t, 4> key;  // the face's vertices, ascending
-    std::uint32_t face;                // hex * 6 + local face
-  };
   const kernel::HexSoup& soup_;
-  std::vector<Entry> entries_;  // sorted by key, then face
+  // The hexes around each vertex (compressed rows): a quad is looked up among the hexes
+  // of one of its vertices, so a lookup costs that vertex's valence, and building the
+  // table a pass over the hexes (side sets are small next to the mesh).
+  std::vector<std::uint32_t> start_;  // per vertex, into hexes_; one more at the end
+  std::vector<std::uint32_t> hexes_;
 };
 
 }  // namespace hexforge::storage::detail
