@@ -19,7 +19,7 @@ const std::vector<MeshFormat>& meshFormats() {
        .write = writeGmshAscii},
       {.name = "msh-binary", .description = "Gmsh 4.1 binary", .extensions = {".msh"}, .read = readGmsh,
        .write = writeGmshBinary},
-      {.name = "inp", .description = "Abaqus input (C3D8)", .extensions = {".inp"}, .read = readAbaqus,
+      {.name = "inp", .description = "Abaqus input, C3D8 elements", .extensions = {".inp"}, .read = readAbaqus,
        .write = writeAbaqus},
   };
   return formats;
