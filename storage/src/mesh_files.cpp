@@ -5,6 +5,7 @@
 
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/groups.hpp"
+#include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/storage/file_error.hpp"
 #include "mesh_formats.hpp"
 
@@ -92,8 +93,31 @@ void requireWritableMeshPath(const std::filesystem::path& path, const std::strin
   formatFor(path, format, Use::Write);
 }
 
+namespace {
+
+// Every corner's frame left-handed: the hex's nodes are in mirrored order (another
+// convention, or a writer's bug), not a tangled element, which keeps some positive
+// corners and stays importable for untangling.
+bool insideOut(const kernel::HexSoup& soup, const kernel::HexVertices& hv) {
+  for (int c = 0; c < 8; ++c) {
+    const auto& f = kernel::hex::kCornerFrame[c];
+    const kernel::Vec3& o = soup.points[hv[c]];
+    if ((soup.points[hv[f[0]]] - o).dot((soup.points[hv[f[1]]] - o).cross(soup.points[hv[f[2]]] - o)) > 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 LoadedMesh loadMesh(const std::filesystem::path& path, kernel::BuildPolicy policy, const std::string& format) {
-  GroupedSoup file = formatFor(path, format, Use::Read).read(path);
+  const MeshFormat& reader = formatFor(path, format, Use::Read);
+  GroupedSoup file = reader.read(path);
+  for (std::size_t h = 0; h < file.soup.hexes.size(); ++h)
+    if (insideOut(file.soup, file.soup.hexes[h]))
+      throw FileError(path.string(), 0,
+                      "hexahedron " + std::to_string(h + 1) + " (in file order, from 1) is inside out: every corner has a " +
+                          "negative Jacobian, so its nodes are in mirrored order (Hexforge reads hexes in VTK " +
+                          "order: the bottom quad counter-clockwise seen from above, then the top above it)");
   LoadedMesh loaded;
   try {
     loaded.mesh = kernel::Mesh::fromSoup(std::move(file.soup), policy, &loaded.report);

@@ -1,8 +1,11 @@
 // Every file in broken/ must fail with a FileError that names the right line and problem.
 
+#include <fstream>
 #include <set>
+#include <unistd.h>
 
 #include "hexforge/storage/medit.hpp"
+#include "hexforge/storage/mesh_files.hpp"
 #include "test_support.hpp"
 
 namespace hexforge::storage {
@@ -99,3 +102,27 @@ TEST(MeditBroken, HugeCountsAllocateNothingBig) {
 
 }  // namespace
 }  // namespace hexforge::storage
+
+namespace {
+
+// A hex written in mirrored node order (top first) is refused by every reader's glue,
+// naming the hexahedron in file order; nothing is imported.
+TEST(MeshFilesInsideOut, AMirroredHexIsRefusedNamingIt) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hexforge-insideout-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string text =
+      "MeshVersionFormatted 2\nDimension 3\nVertices\n12\n"
+      "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
+      "2 0 0 0\n2 1 0 0\n2 0 1 0\n2 1 1 0\n"
+      "Hexahedra\n2\n1 2 3 4 5 6 7 8 0\n6 11 12 7 2 9 10 3 0\nEnd\n";
+  std::ofstream(dir / "mirrored.mesh") << text;
+  try {
+    (void)hexforge::storage::loadMesh(dir / "mirrored.mesh");
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const hexforge::storage::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("hexahedron 2 (in file order, from 1) is inside out"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
