@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       "stats", "Print the statistics of a hex mesh: the columns of the HexBox paper's Table 1 "
                "(#V, #H, genus, blocks, singularities, edge valences, scaled Jacobian) and validity "
                "diagnostics (hanging vertices, inverted hexes, non-manifold faces).");
-  statsCmd->add_option("FILE", stats.file, "Mesh file (.mesh)")->required();
+  statsCmd->add_option("FILE", stats.file, "Mesh file (any readable format: .mesh, .msh, .inp, .exo, .vtu, …); its groups are listed too")->required();
   statsCmd->add_flag("--json", stats.json, "One JSON object instead of a table");
 
   ConvertArgs convert;
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   NewArgs newArgs;
   auto* newCmd = app.add_subcommand("new", "Create a project file (.hexf) whose root is the unit cube, or an imported mesh.");
   newCmd->add_option("FILE", newArgs.project, "New project file (.hexf); an existing file is never replaced")->required();
-  newCmd->add_option("--from", newArgs.from, "Mesh file (.mesh) to import as the root instead of the unit cube");
+  newCmd->add_option("--from", newArgs.from, "Mesh file (any readable format) to import as the root instead of the unit cube, with its groups");
 
   LogArgs logArgs;
   auto* logCmd = app.add_subcommand("log", "Print the event tree of a project, head marked with *.");
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
                                            "FILE:LINE:COLUMN; nothing is written then.");
   runCmd->add_option("JOURNAL", runArgs.journal, "Journal file (- for stdin)")->required();
   runCmd->add_option("-o,--output", runArgs.project, "Write the resulting project (.hexf), every branch included");
-  runCmd->add_option("--export", runArgs.exportPath, "Write the final state as .mesh, .vtk or .vtu");
+  runCmd->add_option("--export", runArgs.exportPath, "Write the final state, with its groups, in the format its extension names");
   runCmd->add_flag("--force", runArgs.force, "Replace existing output files (never an input)");
   runCmd->add_flag("--stats", runArgs.stats, "Print the statistics of the final state (as hexforge stats)");
   runCmd->add_flag("--json", runArgs.json, "One JSON object (with --stats: the statistics under \"statistics\")");
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
 
 #ifdef HEXFORGE_WITH_GUI
   RenderArgs renderArgs;
-  auto* renderCmd = app.add_subcommand("render", "Draw a mesh (.mesh) or a project's head state (.hexf) to a PNG, "
+  auto* renderCmd = app.add_subcommand("render", "Draw a mesh file or a project's head state (.hexf) to a PNG, "
                                                  "with no display needed.");
   renderCmd->add_option("FILE", renderArgs.input, "Mesh or project file")->required();
   renderCmd->add_option("-o,--output", renderArgs.output, "Output image (.png)")->required();
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--bench-frames", renderArgs.benchmarkFrames, "Also time N frames (JSON line on stdout)");
   std::string guiFile;
   auto* guiCmd = app.add_subcommand("gui", "Open the window (what hexforge without arguments does on a display).");
-  guiCmd->add_option("FILE", guiFile, "Project (.hexf) to open or mesh (.mesh) to import");
+  guiCmd->add_option("FILE", guiFile, "Project (.hexf) to open or mesh file to import");
 #endif
 
   try {

@@ -21,6 +21,7 @@ target_link_libraries(hexforge_gui_core PUBLIC hexforge_kernel hexforge_spatial)
 add_library(hexforge_gui STATIC
   include/hexforge/gui/background_reader.hpp
   include/hexforge/gui/history_panel.hpp
+  include/hexforge/gui/mesh_file_filters.hpp
   include/hexforge/gui/main_window.hpp
   include/hexforge/gui/operator_panel.hpp
   include/hexforge/gui/operator_runner.hpp
@@ -46,6 +47,7 @@ add_library(hexforge_gui STATIC
   src/recent_sessions.cpp
   src/start_dialog.cpp
   src/history_panel.cpp
+  src/mesh_file_filters.cpp
   src/run_gui.cpp
   src/selection_model.cpp
   src/session.cpp

@@ -14,6 +14,7 @@
 #include <QScrollBar>
 #include <QToolTip>
 
+#include "hexforge/gui/mesh_file_filters.hpp"
 #include "hexforge/gui/session.hpp"
 
 namespace hexforge::gui {
@@ -336,9 +337,9 @@ QMenu* HistoryPanel::contextMenuFor(EventId e) {
     if (ok) nameState(e, name.trimmed());
   });
   add("history:export", tr("Export this state…"), [this, e] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Export state #%1").arg(e), {},
-                                                   tr("MEDIT (*.mesh);;VTK legacy (*.vtk);;VTK XML (*.vtu)"));
-    if (!p.isEmpty()) exportState(e, p.toStdString());
+    QString filter;
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export state #%1").arg(e), {}, meshSaveFilter(), &filter);
+    if (!p.isEmpty()) session_.exportMesh(p.toStdString(), e, formatOfFilter(filter));
   });
   menu->addSeparator();
   if (layout_.node(e).hiddenCount > 0) add("history:expand", tr("Expand run (%1)").arg(layout_.node(e).hiddenCount), [this, e] { toggleRun(e); });

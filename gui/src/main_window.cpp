@@ -43,6 +43,7 @@
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/start_dialog.hpp"
 #include "hexforge/gui/groups_panel.hpp"
+#include "hexforge/gui/mesh_file_filters.hpp"
 #include "hexforge/gui/statistics_panel.hpp"
 #include "hexforge/gui/transform_tool.hpp"
 #include "hexforge/gui/viewport.hpp"
@@ -327,7 +328,7 @@ void MainWindow::buildMenus() {
   };
   add(file, "file:new", tr("&New (unit cube)"), QKeySequence::New, guarded([this] { session_.newUnitCube(); }));
   add(file, "file:open", tr("&Open project…"), QKeySequence::Open, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open project"), {}, tr("Hexforge projects (*.hexf);;Meshes (*.mesh)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open project"), {}, tr("Hexforge projects (*.hexf);;") + meshOpenFilter());
     if (!p.isEmpty()) openFile(p);
   });
   recentMenu_ = file->addMenu(tr("Open &recent"));
@@ -351,12 +352,13 @@ void MainWindow::buildMenus() {
   });
   file->addSeparator();
   add(file, "file:import", tr("&Import mesh…"), QKeySequence(), [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Import mesh as root"), {}, tr("MEDIT meshes (*.mesh)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Import mesh as root"), {}, meshOpenFilter());
     if (!p.isEmpty()) openFile(p);
   });
   add(file, "file:export", tr("&Export mesh…"), QKeySequence(), guarded([this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Export mesh"), {}, tr("MEDIT (*.mesh);;VTK legacy (*.vtk);;VTK XML (*.vtu)"));
-        if (!p.isEmpty()) session_.exportMesh(p.toStdString());
+        QString filter;
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export mesh"), {}, meshSaveFilter(), &filter);
+        if (!p.isEmpty()) session_.exportMesh(p.toStdString(), kernel::kNone, formatOfFilter(filter));
       }));
   add(file, "file:export-journal", tr("Export &journal…"), QKeySequence(), guarded([this] {
         const QString p = QFileDialog::getSaveFileName(this, tr("Export journal"), {}, tr("Hexforge journal (*.hexj)"));

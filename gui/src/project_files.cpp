@@ -113,12 +113,13 @@ std::string ProjectFiles::finish() {
 
 bool ProjectFiles::writeCheckpointIfDue() { return project_ && project_->writeCheckpointIfDue(); }
 
-void ProjectFiles::exportMesh(const fs::path& path, const Document& document, EventId state) {
+void ProjectFiles::exportMesh(const fs::path& path, const Document& document, EventId state, const std::string& format) {
+  const storage::SaveOptions options{.overwrite = true, .format = format};
   if (state == document.head() && !document.previewing()) {
-    storage::saveMesh(path, storage::exportedMesh(document.mesh(), document.state()), {.overwrite = true});
+    storage::saveMesh(path, storage::exportedMesh(document.mesh(), document.state()), options);
     return;
   }
-  storage::saveMesh(path, storage::exportedMesh(document.meshAt(state), document.stateAt(state)), {.overwrite = true});
+  storage::saveMesh(path, storage::exportedMesh(document.meshAt(state), document.stateAt(state)), options);
 }
 
 void ProjectFiles::exportJournal(const fs::path& path, const Document& document, const Registry& registry) const {

@@ -162,7 +162,7 @@ void Session::importMesh(const std::filesystem::path& path) {
               tr("Imported %1").arg(fileName(path)), [path] { return ProjectFiles::import(path); });
 }
 
-void Session::exportMesh(const std::filesystem::path& path, EventId state) {
+void Session::exportMesh(const std::filesystem::path& path, EventId state, const std::string& format) {
   requireIdle("Export");
   runner_->cancelPreview();  // what is exported is head's state
   reader_->wait();
@@ -170,12 +170,12 @@ void Session::exportMesh(const std::filesystem::path& path, EventId state) {
   // Another state costs what meshAt replays besides the mesh written; both by elements.
   const std::size_t replay = state == document_->head() ? 0 : document_->planMeshAt(state).deltaElements;
   if (document_->mesh().liveHexCount() < kBigMeshHexes && replay < asyncThreshold()) {
-    ProjectFiles::exportMesh(path, *document_, state);
+    ProjectFiles::exportMesh(path, *document_, state, format);
     return;
   }
   workerProgress_.reset();
-  startWorker(tr("Exporting %1 …").arg(fileName(path)), [this, path, state] {
-    ProjectFiles::exportMesh(path, *document_, state);
+  startWorker(tr("Exporting %1 …").arg(fileName(path)), [this, path, state, format] {
+    ProjectFiles::exportMesh(path, *document_, state, format);
     return WorkerResult{"Exported " + path.filename().string(), {}};
   });
 }

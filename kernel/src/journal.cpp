@@ -128,7 +128,7 @@ std::optional<JournalCommand> parseJournalLine(std::string_view line, std::size_
     c.name = words[1].text;
   } else if (verb == "import" || verb == "export") {
     c.kind = verb == "import" ? JournalCommandKind::Import : JournalCommandKind::Export;
-    arity(1, 1, verb == "import" ? "import FILE.mesh" : "export FILE (.mesh, .vtk or .vtu)");
+    arity(1, 1, verb == "import" ? "import FILE (a mesh file: .mesh, .msh, .inp, .exo, .vtu, …)" : "export FILE (its extension names the format)");
     if (words[1].text.empty()) throw JournalError(lineNumber, words[1].column, "empty file name");
     c.path = words[1].text;
   } else {

@@ -78,6 +78,14 @@ std::vector<std::string> meshFormatNames() {
   return out;
 }
 
+std::vector<MeshFormatInfo> meshFormatInfo() {
+  std::vector<MeshFormatInfo> out;
+  for (const auto& f : meshFormats())
+    out.push_back({.name = f.name, .description = f.description, .extensions = f.extensions,
+                   .readable = f.read != nullptr, .writable = f.write != nullptr});
+  return out;
+}
+
 std::string describeMeshFormats() {
   std::string out;
   for (const auto& f : meshFormats()) {

@@ -8,6 +8,7 @@
 #include <QTreeWidget>
 
 #include "hexforge/gui/groups_panel.hpp"
+#include "hexforge/gui/mesh_file_filters.hpp"
 #include "window_fixture.hpp"
 
 namespace hexforge::gui {
@@ -60,6 +61,18 @@ TEST_F(GroupsPanelTest, AddRefineRenameDeleteAndUndoThroughEvents) {
   key(Qt::Key_Z, Qt::ControlModifier);
   key(Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(rows(), (std::vector<std::string>{"steel hexes 1"}));
+}
+
+// The export dialog offers every writable format, and the entry picked names the format
+// even where two share an extension (Gmsh ASCII and binary .msh).
+TEST(MeshFileFilters, ComeFromTheFormatTable) {
+  const QString save = meshSaveFilter();
+  EXPECT_TRUE(save.contains("Gmsh 4.1 binary (*.msh)")) << save.toStdString();
+  EXPECT_TRUE(save.contains("MEDIT ASCII (*.mesh)")) << save.toStdString();
+  EXPECT_EQ(formatOfFilter("Gmsh 4.1 binary (*.msh)"), "msh-binary");
+  EXPECT_EQ(formatOfFilter("Gmsh 4.1 ASCII (*.msh)"), "msh");
+  EXPECT_EQ(formatOfFilter("nonsense"), "");
+  EXPECT_TRUE(meshOpenFilter().contains("*.inp")) << meshOpenFilter().toStdString();
 }
 
 }  // namespace

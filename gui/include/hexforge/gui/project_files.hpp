@@ -74,7 +74,8 @@ class ProjectFiles {
 
   // The mesh of `state` (head: the document's own, else Document::meshAt) to a mesh file,
   // replacing an export there (storage::saveMesh refuses to replace a project).
-  static void exportMesh(const std::filesystem::path& path, const kernel::Document& document, kernel::EventId state);
+  static void exportMesh(const std::filesystem::path& path, const kernel::Document& document, kernel::EventId state,
+                         const std::string& format = "");
   // The journal of the root→head path with the project's bookmarks (docs/journal.md).
   void exportJournal(const std::filesystem::path& path, const kernel::Document& document,
                      const kernel::Registry& registry) const;

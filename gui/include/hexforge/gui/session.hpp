@@ -78,7 +78,8 @@ class Session : public QObject, public kernel::DocumentObserver {
   void importMesh(const std::filesystem::path& path);  // a new unnamed project rooted at the mesh
   // The mesh of `state` (default: head; another state through Document::meshAt, head not
   // moved) to a mesh file.
-  void exportMesh(const std::filesystem::path& path, kernel::EventId state = kernel::kNone);
+  // `format`: a storage format name ("msh-binary"); empty: by the path's extension.
+  void exportMesh(const std::filesystem::path& path, kernel::EventId state = kernel::kNone, const std::string& format = "");
   // Ends the session with the project: waits for the threads, writes a due checkpoint
   // and folds the WAL into the file (Project::finish). Returns the error to show, or "".
   // Called on quit; the destructor does it too.

@@ -28,6 +28,14 @@ std::vector<std::string> writableMeshExtensions();
 // is, one per line ("  msh-binary  Gmsh 4.1 binary (.msh)"), for --help.
 std::vector<std::string> meshFormatNames();
 std::string describeMeshFormats();
+// The table as data, for file dialogs.
+struct MeshFormatInfo {
+  std::string name;         // "msh-binary"
+  std::string description;  // "Gmsh 4.1 binary"
+  std::vector<std::string> extensions;
+  bool readable = false, writable = false;
+};
+std::vector<MeshFormatInfo> meshFormatInfo();
 
 // Throws FileError unless saveMesh can write this path (by its extension, or `format`
 // when non-empty): lets callers refuse a bad output name before a long load.
