@@ -21,6 +21,7 @@ add_library(hexforge_storage STATIC
   src/file_error.cpp
   src/format_medit.cpp
   src/format_vtk.cpp
+  src/written_groups.cpp
   src/medit_compare.cpp
   src/medit_reader.cpp
   src/medit_writer.cpp

@@ -12,7 +12,8 @@ bool identicalRecords(const MeditMesh& a, const MeditMesh& b) {
       if (std::bit_cast<std::uint64_t>(a.vertices[i][k]) !=
           std::bit_cast<std::uint64_t>(b.vertices[i][k]))
         return false;
-  return a.vertexRefs == b.vertexRefs && a.hexes == b.hexes && a.hexRefs == b.hexRefs;
+  return a.vertexRefs == b.vertexRefs && a.hexes == b.hexes && a.hexRefs == b.hexRefs &&
+         a.quads == b.quads && a.quadRefs == b.quadRefs;
 }
 
 }  // namespace hexforge::storage

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "hexforge/storage/medit.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
@@ -39,7 +40,6 @@ struct SkippedLayout {
 constexpr SkippedLayout kSkipped[] = {
     {"Edges", 3, 0},
     {"Triangles", 4, 0},
-    {"Quadrilaterals", 5, 0},
     {"Tetrahedra", 5, 0},
     {"Prisms", 7, 0},
     {"Pyramids", 6, 0},
@@ -58,7 +58,7 @@ constexpr SkippedLayout kSkipped[] = {
 };
 
 constexpr std::string_view kOtherKeywords[] = {
-    "MeshVersionFormatted", "Dimension", "Vertices", "Hexahedra", "End", "Identifier", "Geometry"};
+    "MeshVersionFormatted", "Dimension", "Vertices", "Hexahedra", "Quadrilaterals", "End", "Identifier", "Geometry"};
 
 bool isKnownKeyword(std::string_view word) {
   for (auto k : kOtherKeywords)
@@ -298,6 +298,7 @@ class Parser {
   void keyword(std::string_view word, std::size_t line) {
     if (word == "Vertices") return vertices(line);
     if (word == "Hexahedra") return hexahedra(line);
+    if (word == "Quadrilaterals") return quadrilaterals(line);
     if (word == "MeshVersionFormatted") return version(line);
     if (word == "Dimension") return dimension(line);
     if (word == "Identifier" || word == "Geometry") return stringValue(word);
@@ -376,17 +377,39 @@ class Parser {
     for (; c.record < n; ++c.record) {
       c.field = "vertex index";
       std::array<std::uint32_t, 8> hex;
-      for (auto& v : hex) {
-        const std::int64_t index = integer(c);
-        // 0 is never a valid one-based index: it marks anything out of 32-bit range too.
-        v = index >= 1 && static_cast<std::uint64_t>(index) <= kMaxCount
-                ? static_cast<std::uint32_t>(index)
-                : 0;
-      }
+      for (auto& v : hex) v = vertexIndex(c);
       c.field = "reference";
       const std::int32_t ref = reference(c);
       mesh_.hexes.push_back(hex);
       mesh_.hexRefs.push_back(ref);
+    }
+  }
+
+  // A one-based vertex index, range-checked later (Vertices may come after the elements).
+  std::uint32_t vertexIndex(const RecordContext& c) {
+    const std::int64_t index = integer(c);
+    // 0 is never a valid one-based index: it marks anything out of 32-bit range too.
+    return index >= 1 && static_cast<std::uint64_t>(index) <= kMaxCount ? static_cast<std::uint32_t>(index) : 0;
+  }
+
+  // Kept rather than skipped: their refs are the file's side sets (format_medit.cpp).
+  void quadrilaterals(std::size_t line) {
+    once(quadrilateralsLine_, "Quadrilaterals section", line);
+    const std::uint64_t n = count("Quadrilaterals");
+    lastSection_ = "Quadrilaterals at line " + std::to_string(line);
+    quadRecordsBegin_ = p_;
+    quadRecordsLine_ = line_;
+    kernel::reserveHuge(mesh_.quads, plausibleRecords(n, 5));
+    kernel::reserveHuge(mesh_.quadRefs, plausibleRecords(n, 5));
+    RecordContext c{"Quadrilaterals", n, 0, "vertex index"};
+    for (; c.record < n; ++c.record) {
+      c.field = "vertex index";
+      std::array<std::uint32_t, 4> quad;
+      for (auto& v : quad) v = vertexIndex(c);
+      c.field = "reference";
+      const std::int32_t ref = reference(c);
+      mesh_.quads.push_back(quad);
+      mesh_.quadRefs.push_back(ref);
     }
   }
 
@@ -419,21 +442,25 @@ class Parser {
     mesh_.skippedSections.push_back(std::string(word) + " (" + quoted(value) + ")");
   }
 
+  // What the file does have, for the "no Hexahedra section" error.
   std::string skippedSummary() const {
-    if (mesh_.skippedSections.empty()) return {};
+    std::vector<std::string> sections;
+    if (quadrilateralsLine_ != 0) sections.push_back("Quadrilaterals (" + std::to_string(mesh_.quads.size()) + ")");
+    sections.insert(sections.end(), mesh_.skippedSections.begin(), mesh_.skippedSections.end());
+    if (sections.empty()) return {};
     std::string s = "; the file has ";
-    for (std::size_t i = 0; i < mesh_.skippedSections.size(); ++i) {
+    for (std::size_t i = 0; i < sections.size(); ++i) {
       if (i) s += ", ";
-      s += mesh_.skippedSections[i];
+      s += sections[i];
     }
     return s;
   }
 
-  // Finds the line and text of the `index`-th token of the Hexahedra records; only used to
-  // word an error, so it may rescan.
-  std::pair<std::size_t, std::string_view> hexToken(std::uint64_t index) {
-    p_ = hexRecordsBegin_;
-    line_ = hexRecordsLine_;
+  // Finds the line and text of the `index`-th token of a section's records from where they
+  // begin; only used to word an error, so it may rescan.
+  std::pair<std::size_t, std::string_view> recordToken(const char* begin, std::size_t line, std::uint64_t index) {
+    p_ = begin;
+    line_ = line;
     for (std::uint64_t i = 0; i < index; ++i) {
       skipBlanks();
       takeToken();
@@ -442,27 +469,36 @@ class Parser {
     return {line_, peekToken()};
   }
 
-  void validateHexes() {
+  // Checks every record's indices (in range, distinct within the record) and makes them
+  // 0-based; `begin`/`line` locate the records' text for the error.
+  template <std::size_t N>
+  void validateRecords(std::vector<std::array<std::uint32_t, N>>& records, const char* section,
+                       const char* begin, std::size_t beginLine) {
     const std::uint64_t nv = mesh_.vertices.size();
     const std::string range = nv == 0 ? "(the file has no vertices)" : "1.." + std::to_string(nv);
-    for (std::size_t h = 0; h < mesh_.hexes.size(); ++h) {
-      auto& hex = mesh_.hexes[h];
-      for (int j = 0; j < 8; ++j) {
-        if (hex[j] == 0 || hex[j] > nv) {
-          const auto [line, token] = hexToken(h * 9 + j);
-          fail(line, "Hexahedra record " + std::to_string(h + 1) + ": vertex index " +
+    for (std::size_t h = 0; h < records.size(); ++h) {
+      auto& record = records[h];
+      for (std::size_t j = 0; j < N; ++j) {
+        if (record[j] == 0 || record[j] > nv) {
+          const auto [line, token] = recordToken(begin, beginLine, h * (N + 1) + j);
+          fail(line, std::string(section) + " record " + std::to_string(h + 1) + ": vertex index " +
                          std::string(token) + " out of range " + range);
         }
-        for (int k = 0; k < j; ++k)
-          if (hex[k] == hex[j]) {
-            const auto [line, token] = hexToken(h * 9 + j);
-            fail(line, "Hexahedra record " + std::to_string(h + 1) + ": vertex " +
-                           std::to_string(hex[j]) + " appears twice (corners " +
+        for (std::size_t k = 0; k < j; ++k)
+          if (record[k] == record[j]) {
+            const auto [line, token] = recordToken(begin, beginLine, h * (N + 1) + j);
+            fail(line, std::string(section) + " record " + std::to_string(h + 1) + ": vertex " +
+                           std::to_string(record[j]) + " appears twice (corners " +
                            std::to_string(k + 1) + " and " + std::to_string(j + 1) + ")");
           }
       }
-      for (auto& v : hex) --v;
+      for (auto& v : record) --v;
     }
+  }
+
+  void validateHexes() {
+    validateRecords(mesh_.hexes, "Hexahedra", hexRecordsBegin_, hexRecordsLine_);
+    validateRecords(mesh_.quads, "Quadrilaterals", quadRecordsBegin_, quadRecordsLine_);
   }
 
   const char* p_;
@@ -476,6 +512,9 @@ class Parser {
   std::size_t hexahedraLine_ = 0;
   const char* hexRecordsBegin_ = nullptr;
   std::size_t hexRecordsLine_ = 0;
+  std::size_t quadrilateralsLine_ = 0;
+  const char* quadRecordsBegin_ = nullptr;
+  std::size_t quadRecordsLine_ = 0;
   std::string lastSection_;
   MeditMesh mesh_;
 };

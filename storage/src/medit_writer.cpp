@@ -10,10 +10,11 @@ std::string formatMedit(const MeditMesh& mesh) {
   // A bound from the widest index and ref actually present keeps the one allocation within
   // ~25% of the output for typical meshes.
   const std::size_t refChars =
-      std::max(widestInteger(mesh.vertexRefs), widestInteger(mesh.hexRefs));
+      std::max({widestInteger(mesh.vertexRefs), widestInteger(mesh.hexRefs), widestInteger(mesh.quadRefs)});
   const std::size_t indexChars = decimalDigits(mesh.vertices.size());
   TextBuffer out(mesh.vertices.size() * (3 * (kMaxDoubleChars + 1) + refChars + 1) +
-                 mesh.hexes.size() * (8 * (indexChars + 1) + refChars + 1) + 128);
+                 mesh.hexes.size() * (8 * (indexChars + 1) + refChars + 1) +
+                 mesh.quads.size() * (4 * (indexChars + 1) + refChars + 1) + 128);
 
   // Version 2 is what Gmsh and MMG write for double-precision ASCII; every reader accepts it.
   out.append("MeshVersionFormatted 2\nDimension 3\nVertices\n");
@@ -43,6 +44,20 @@ std::string formatMedit(const MeditMesh& mesh) {
     p = writeInteger(p, i < mesh.hexRefs.size() ? mesh.hexRefs[i] : 0);
     *p++ = '\n';
     out.commit(p);
+  }
+  if (!mesh.quads.empty()) {
+    out.append("Quadrilaterals\n");
+    out.appendLine(mesh.quads.size());
+    for (std::size_t i = 0; i < mesh.quads.size(); ++i) {
+      char* p = out.reserve(kHexChars);
+      for (std::uint32_t v : mesh.quads[i]) {
+        p = writeInteger(p, std::uint64_t{v} + 1);
+        *p++ = ' ';
+      }
+      p = writeInteger(p, i < mesh.quadRefs.size() ? mesh.quadRefs[i] : 0);
+      *p++ = '\n';
+      out.commit(p);
+    }
   }
   out.append("End\n");
   return std::move(out).take();

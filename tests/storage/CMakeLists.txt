@@ -3,6 +3,7 @@ add_executable(storage_tests
   blob_codec_test.cpp
   file_error_test.cpp
   medit_broken_test.cpp
+  medit_groups_test.cpp
   medit_models_test.cpp
   medit_roundtrip_test.cpp
   medit_syntax_test.cpp

@@ -96,6 +96,7 @@ TEST(MeditSyntax, NumberSpellings) {
 
 TEST(MeditSyntax, ByteOrderMark) { EXPECT_EQ(parse("\xEF\xBB\xBF" + kCanonical), expected()); }
 
+// Quadrilaterals are kept (their refs are side sets), everything else is skipped.
 TEST(MeditSyntax, SkippedSectionsAreCheckedAndRecorded) {
   const std::string text = "MeshVersionFormatted 2\nDimension\n3\n" + kVertices +
                            "Identifier\n\"made by hand\"\nGeometry\nmodel.mesh\n"
@@ -112,11 +113,12 @@ TEST(MeditSyntax, SkippedSectionsAreCheckedAndRecorded) {
                            kHexahedra + "End\n";
   const MeditMesh m = parse(text);
   MeditMesh want = expected();
+  want.quads = {{0, 1, 2, 3}, {4, 5, 6, 7}};
+  want.quadRefs = {1, 1};
   want.skippedSections = {"Identifier ('made by hand')",
                           "Geometry ('model.mesh')",
                           "Edges (1)",
                           "Triangles (1)",
-                          "Quadrilaterals (2)",
                           "Tetrahedra (0)",
                           "Prisms (1)",
                           "Pyramids (1)",
@@ -138,6 +140,23 @@ TEST(MeditSyntax, SkippedSectionWithWrongArityIsAnError) {
   const std::string text = "MeshVersionFormatted 2\nDimension 3\n" + kVertices +
                            "Quadrilaterals\n2\n1 2 3 4\n5 6 7 8\n" + kHexahedra;
   EXPECT_THROW(parse(text), FileError);
+  // Pyramids are still skipped, and checked the same way.
+  EXPECT_THROW(parse("MeshVersionFormatted 2\nDimension 3\n" + kVertices + "Pyramids\n1\n1 2 3 4 5\n" + kHexahedra),
+               FileError);
+}
+
+TEST(MeditSyntax, QuadrilateralIndicesAreChecked) {
+  try {
+    parse("MeshVersionFormatted 2\nDimension 3\n" + kVertices + "Quadrilaterals\n2\n1 2 3 4 1\n5 6 9 8 1\n" +
+          kHexahedra);
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_EQ(e.line(), 16u);
+    EXPECT_EQ(e.problem(), "Quadrilaterals record 2: vertex index 9 out of range 1..8");
+  }
+  EXPECT_THROW(parse("MeshVersionFormatted 2\nDimension 3\n" + kVertices + "Quadrilaterals\n1\n1 2 2 4 1\n" +
+                     kHexahedra),
+               FileError);
 }
 
 TEST(MeditSyntax, ErrorsNameTheSource) {

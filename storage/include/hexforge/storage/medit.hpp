@@ -18,6 +18,10 @@ struct MeditMesh {
   std::vector<std::int32_t> vertexRefs;          // one per vertex
   std::vector<std::array<std::uint32_t, 8>> hexes;  // 0-based vertex indices, VTK/MEDIT order
   std::vector<std::int32_t> hexRefs;             // one per hex
+  // Boundary quads as the file lists them (0-based, the file's corner order); their refs
+  // are how MEDIT files mark side sets.
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  std::vector<std::int32_t> quadRefs;  // one per quad
   // Sections that were read and skipped because Hexforge recomputes them (e.g.
   // "Quadrilaterals (24)"), so the CLI can tell the user what was not imported.
   std::vector<std::string> skippedSections;
@@ -40,7 +44,8 @@ MeditMesh parseMedit(std::string_view text, const std::string& sourceName);
 MeditMesh readMedit(const std::filesystem::path& path);
 
 // Writes MEDIT ASCII with shortest round-trip coordinates (parse(write(m)) == m exactly).
-// Refs missing from shorter vertexRefs/hexRefs vectors are written as 0.
+// Refs missing from shorter vertexRefs/hexRefs/quadRefs vectors are written as 0; a
+// Quadrilaterals section is written when there are quads.
 std::string formatMedit(const MeditMesh& mesh);
 
 }  // namespace hexforge::storage
