@@ -12,12 +12,21 @@ if(NOT TARGET OpenSSL::Crypto)
                       "package 'libssl-dev', or run tools/setup.")
 endif()
 hexforge_require_json()
+# Exodus II through Debian's libexodusii (no CMake config or pkg-config file ships with it).
+find_path(EXODUSII_INCLUDE_DIR exodusII.h)
+find_library(EXODUSII_LIBRARY NAMES exoIIv2c exodus)
+if(NOT EXODUSII_INCLUDE_DIR OR NOT EXODUSII_LIBRARY)
+  message(FATAL_ERROR "Hexforge needs libexodusii for Exodus II meshes: install the Debian package "
+                      "'libexodusii-dev' (apt-get install libexodusii-dev), or run tools/setup.")
+endif()
 
 add_library(hexforge_storage STATIC
   src/atomic_write.cpp
   src/blob_codec.cpp
   src/creatable_path.cpp
   src/event_digest.cpp
+  src/exodus_reader.cpp
+  src/exodus_writer.cpp
   src/file_error.cpp
   src/format_medit.cpp
   src/format_vtk.cpp
@@ -43,12 +52,12 @@ add_library(hexforge_storage STATIC
 )
 target_include_directories(hexforge_storage
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${EXODUSII_INCLUDE_DIR}
 )
 target_compile_features(hexforge_storage PUBLIC cxx_std_20)
 target_link_libraries(hexforge_storage
   PUBLIC hexforge_kernel
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json
+  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json ${EXODUSII_LIBRARY} ${CMAKE_DL_LIBS}
 )
 # Recorded in each project's meta table (app_version).
 target_compile_definitions(hexforge_storage PRIVATE HEXFORGE_VERSION="${Hexforge_VERSION}")

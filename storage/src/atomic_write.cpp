@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <functional>
 #include <string>
 #include <system_error>
 
@@ -61,6 +62,10 @@ class TemporaryFile {
     return rc == 0 ? 0 : errno;
   }
   void release() { path_.clear(); }
+  int reopen() {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+    return fd_ >= 0 ? 0 : errno;
+  }
 
  private:
   int fd_ = -1;
@@ -94,7 +99,11 @@ void syncDirectory(const fs::path& target) {
 
 }  // namespace
 
-void writeFileAtomically(const fs::path& path, std::string_view content) {
+namespace {
+
+// The common path of both entry points: `fill` puts the content into the temporary (open as
+// `fd`, named `temporary`) and returns errno or 0; it may close and reopen the file itself.
+void replaceAtomically(const fs::path& path, const std::function<int(TemporaryFile&)>& fill) {
   const std::string name = path.string();
   auto fail = [&name](const std::string& what, int error) {
     throw FileError(name, 0, what + ": " + errnoText(error));
@@ -119,13 +128,14 @@ void writeFileAtomically(const fs::path& path, std::string_view content) {
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
     fail("cannot write (no temporary file in " + dir.string() + ")", error);
   }
+  if (const int error = fill(tmp)) fail("cannot write", error);
+  // After filling: a library that recreates the file by name would lose earlier bits.
   struct stat st {};
   if (::stat(target.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
       ::fchmod(tmp.fd(), st.st_mode & 07777) != 0) {
     const int error = errno;
     fail("cannot write (keeping its permissions)", error);
   }
-  if (const int error = writeAll(tmp.fd(), content)) fail("cannot write", error);
   if (::fsync(tmp.fd()) != 0) {
     const int error = errno;
     fail("cannot write (fsync)", error);
@@ -137,6 +147,22 @@ void writeFileAtomically(const fs::path& path, std::string_view content) {
   }
   tmp.release();
   syncDirectory(target);
+}
+
+}  // namespace
+
+void writeFileAtomically(const fs::path& path, std::string_view content) {
+  replaceAtomically(path, [content](TemporaryFile& tmp) { return writeAll(tmp.fd(), content); });
+}
+
+void writeFileAtomicallyWith(const fs::path& path, const std::function<void(const fs::path& temporary)>& write) {
+  replaceAtomically(path, [&write](TemporaryFile& tmp) {
+    // The library opens the file by name; our descriptor is reopened afterwards for fsync,
+    // so the data it wrote reaches the disk before the rename.
+    if (const int error = tmp.closeFile()) return error;
+    write(tmp.path());
+    return tmp.reopen();
+  });
 }
 
 }  // namespace hexforge::storage

@@ -2,6 +2,7 @@
 
 #include "format_medit.hpp"
 #include "format_vtk.hpp"
+#include "hexforge/storage/exodus.hpp"
 
 namespace hexforge::storage {
 
@@ -11,6 +12,8 @@ const std::vector<MeshFormat>& meshFormats() {
        .write = writeMeditGrouped},
       {.name = "vtk", .description = "VTK legacy ASCII", .extensions = {".vtk"}, .write = writeVtkLegacyGrouped},
       {.name = "vtu", .description = "VTK XML unstructured grid", .extensions = {".vtu"}, .write = writeVtuGrouped},
+      {.name = "exodus", .description = "Exodus II", .extensions = {".exo", ".e", ".ex2"}, .read = readExodus,
+       .write = writeExodus},
   };
   return formats;
 }

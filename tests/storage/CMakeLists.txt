@@ -1,6 +1,7 @@
 add_executable(storage_tests
   atomic_write_test.cpp
   blob_codec_test.cpp
+  exodus_test.cpp
   file_error_test.cpp
   medit_broken_test.cpp
   medit_groups_test.cpp
@@ -25,10 +26,14 @@ find_package(SQLite3 REQUIRED)
 # storage/src too: tests reseal a tampered file's checksum chain (schema::writeDigestChain).
 target_include_directories(storage_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support ${CMAKE_SOURCE_DIR}/storage/src)
 target_link_libraries(storage_tests PRIVATE hexforge_storage SQLite::SQLite3 GTest::gtest_main)
+# The Exodus tests make damaged files with the library itself (storage/ found it).
+target_include_directories(storage_tests PRIVATE ${EXODUSII_INCLUDE_DIR})
+target_link_libraries(storage_tests PRIVATE ${EXODUSII_LIBRARY})
 target_compile_definitions(storage_tests PRIVATE
   HEXFORGE_MODELS_DIR="${HEXFORGE_TEST_MODELS}"
   HEXFORGE_BROKEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/broken"
   HEXFORGE_PROJECTS_DIR="${CMAKE_SOURCE_DIR}/tests/data/projects"
   HEXFORGE_MESHIO_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_meshio.py"
+  HEXFORGE_MESHIO_GROUPS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_meshio_groups.py"
 )
 gtest_discover_tests(storage_tests DISCOVERY_MODE PRE_TEST)
