@@ -6,6 +6,11 @@ if(NOT TARGET SQLite::SQLite3)
   message(FATAL_ERROR "Hexforge needs SQLite 3 for project files: install the Debian package 'libsqlite3-dev' "
                       "(apt-get install libsqlite3-dev), or run tools/setup.")
 endif()
+find_package(ZLIB QUIET)
+if(NOT TARGET ZLIB::ZLIB)
+  message(FATAL_ERROR "Hexforge needs zlib for compressed .vtu arrays: install the Debian package 'zlib1g-dev', "
+                      "or run tools/setup.")
+endif()
 find_package(OpenSSL QUIET COMPONENTS Crypto)
 if(NOT TARGET OpenSSL::Crypto)
   message(FATAL_ERROR "Hexforge needs OpenSSL's libcrypto for the projects' event checksums: install the Debian "
@@ -47,7 +52,11 @@ add_library(hexforge_storage STATIC
   src/publish_file.cpp
   src/sqlite_db.cpp
   src/stored_events.cpp
+  src/text_cursor.cpp
+  src/vtk_groups.cpp
+  src/vtk_reader.cpp
   src/vtk_writer.cpp
+  src/vtu_reader.cpp
   src/writer_lock.cpp
 )
 target_include_directories(hexforge_storage
@@ -57,7 +66,7 @@ target_include_directories(hexforge_storage
 target_compile_features(hexforge_storage PUBLIC cxx_std_20)
 target_link_libraries(hexforge_storage
   PUBLIC hexforge_kernel
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json ${EXODUSII_LIBRARY} ${CMAKE_DL_LIBS}
+  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json ZLIB::ZLIB ${EXODUSII_LIBRARY} ${CMAKE_DL_LIBS}
 )
 # Recorded in each project's meta table (app_version).
 target_compile_definitions(hexforge_storage PRIVATE HEXFORGE_VERSION="${Hexforge_VERSION}")

@@ -1,6 +1,6 @@
 #pragma once
 // VTK legacy `.vtk` and XML `.vtu` as rows of the format table (mesh_formats.hpp). Cells
-// carry the scaled Jacobian as cell data.
+// carry the scaled Jacobian as cell data, groups as arrays (vtk.hpp).
 
 #include <filesystem>
 
@@ -8,6 +8,8 @@
 
 namespace hexforge::storage {
 
+GroupedSoup readVtkLegacyGrouped(const std::filesystem::path& path);
+GroupedSoup readVtuGrouped(const std::filesystem::path& path);
 void writeVtkLegacyGrouped(const std::filesystem::path& path, const GroupedSoup& mesh);
 void writeVtuGrouped(const std::filesystem::path& path, const GroupedSoup& mesh);
 

@@ -10,8 +10,10 @@ const std::vector<MeshFormat>& meshFormats() {
   static const std::vector<MeshFormat> formats = {
       {.name = "medit", .description = "MEDIT ASCII", .extensions = {".mesh"}, .read = readMeditGrouped,
        .write = writeMeditGrouped},
-      {.name = "vtk", .description = "VTK legacy ASCII", .extensions = {".vtk"}, .write = writeVtkLegacyGrouped},
-      {.name = "vtu", .description = "VTK XML unstructured grid", .extensions = {".vtu"}, .write = writeVtuGrouped},
+      {.name = "vtk", .description = "VTK legacy ASCII", .extensions = {".vtk"}, .read = readVtkLegacyGrouped,
+       .write = writeVtkLegacyGrouped},
+      {.name = "vtu", .description = "VTK XML unstructured grid", .extensions = {".vtu"}, .read = readVtuGrouped,
+       .write = writeVtuGrouped},
       {.name = "exodus", .description = "Exodus II", .extensions = {".exo", ".e", ".ex2"}, .read = readExodus,
        .write = writeExodus},
   };

@@ -31,6 +31,13 @@ void checkMesh(const VtkHexMesh& mesh) {
                                   std::to_string(mesh.hexes.size()) + " cells");
     if (data.name.empty()) throw std::invalid_argument("VTK export: cell data without a name");
   }
+  for (const auto& data : mesh.pointData) {
+    if (data.values.size() != mesh.points.size())
+      throw std::invalid_argument("VTK export: point data '" + data.name + "' has " +
+                                  std::to_string(data.values.size()) + " values for " +
+                                  std::to_string(mesh.points.size()) + " points");
+    if (data.name.empty()) throw std::invalid_argument("VTK export: point data without a name");
+  }
 }
 
 // An upper bound of the records' text for either format (names and tags come on top).
@@ -38,8 +45,10 @@ std::size_t recordsBound(const VtkHexMesh& mesh) {
   const std::size_t indexChars = decimalDigits(mesh.points.size());
   std::size_t names = 0;
   for (const auto& data : mesh.cellData) names += 3 * data.name.size() + 128;
+  for (const auto& data : mesh.pointData) names += 3 * data.name.size() + 128;
   return mesh.points.size() * kPointChars + mesh.hexes.size() * (9 * (indexChars + 1) + 8) +
-         mesh.cellData.size() * mesh.hexes.size() * (kMaxDoubleChars + 1) + names + 1024;
+         mesh.cellData.size() * mesh.hexes.size() * (kMaxDoubleChars + 1) +
+         mesh.pointData.size() * mesh.points.size() * (kMaxDoubleChars + 1) + names + 1024;
 }
 
 void appendPoints(TextBuffer& out, const VtkHexMesh& mesh) {
@@ -55,13 +64,32 @@ void appendPoints(TextBuffer& out, const VtkHexMesh& mesh) {
   }
 }
 
-void appendValues(TextBuffer& out, const std::vector<double>& values) {
-  for (double v : values) {
+void appendValues(TextBuffer& out, const CellScalar& data) {
+  const bool integer = data.type != VtkScalarType::Float64;
+  for (double v : data.values) {
     char* p = out.reserve(kMaxDoubleChars + 1);
-    p = writeDouble(p, v);
+    p = integer ? writeInteger(p, static_cast<std::int64_t>(v)) : writeDouble(p, v);
     *p++ = '\n';
     out.commit(p);
   }
+}
+
+const char* legacyType(VtkScalarType type) {
+  switch (type) {
+    case VtkScalarType::UInt8: return "unsigned_char";
+    case VtkScalarType::Int8: return "char";
+    case VtkScalarType::Float64: break;
+  }
+  return "double";
+}
+
+const char* xmlType(VtkScalarType type) {
+  switch (type) {
+    case VtkScalarType::UInt8: return "UInt8";
+    case VtkScalarType::Int8: return "Int8";
+    case VtkScalarType::Float64: break;
+  }
+  return "Float64";
 }
 
 // Legacy files separate tokens by whitespace, so names are written the way VTK's own reader
@@ -137,8 +165,15 @@ std::string formatVtkLegacy(const VtkHexMesh& mesh) {
   if (!mesh.cellData.empty()) {
     out.append("CELL_DATA " + std::to_string(n) + '\n');
     for (const auto& data : mesh.cellData) {
-      out.append("SCALARS " + legacyName(data.name) + " double 1\nLOOKUP_TABLE default\n");
-      appendValues(out, data.values);
+      out.append("SCALARS " + legacyName(data.name) + " " + legacyType(data.type) + " 1\nLOOKUP_TABLE default\n");
+      appendValues(out, data);
+    }
+  }
+  if (!mesh.pointData.empty()) {
+    out.append("POINT_DATA " + std::to_string(mesh.points.size()) + '\n');
+    for (const auto& data : mesh.pointData) {
+      out.append("SCALARS " + legacyName(data.name) + " " + legacyType(data.type) + " 1\nLOOKUP_TABLE default\n");
+      appendValues(out, data);
     }
   }
   return std::move(out).take();
@@ -189,12 +224,22 @@ std::string formatVtu(const VtkHexMesh& mesh) {
   if (!mesh.cellData.empty()) {
     out.append("      <CellData Scalars=\"" + xmlAttribute(mesh.cellData.front().name) + "\">\n");
     for (const auto& data : mesh.cellData) {
-      out.append("        <DataArray type=\"Float64\" Name=\"" + xmlAttribute(data.name) +
-                 "\" format=\"ascii\">\n");
-      appendValues(out, data.values);
+      out.append(std::string("        <DataArray type=\"") + xmlType(data.type) + "\" Name=\"" +
+                 xmlAttribute(data.name) + "\" format=\"ascii\">\n");
+      appendValues(out, data);
       out.append("        </DataArray>\n");
     }
     out.append("      </CellData>\n");
+  }
+  if (!mesh.pointData.empty()) {
+    out.append("      <PointData>\n");
+    for (const auto& data : mesh.pointData) {
+      out.append(std::string("        <DataArray type=\"") + xmlType(data.type) + "\" Name=\"" +
+                 xmlAttribute(data.name) + "\" format=\"ascii\">\n");
+      appendValues(out, data);
+      out.append("        </DataArray>\n");
+    }
+    out.append("      </PointData>\n");
   }
   out.append("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
   return std::move(out).take();

@@ -18,6 +18,7 @@ add_executable(storage_tests
   project_verify_test.cpp
   project_filesystem_test.cpp
   vtk_meshio_test.cpp
+  vtk_reader_test.cpp
   vtk_writer_test.cpp
 )
 # SQLite directly too: the project tests damage and inspect files the way another
@@ -35,5 +36,6 @@ target_compile_definitions(storage_tests PRIVATE
   HEXFORGE_PROJECTS_DIR="${CMAKE_SOURCE_DIR}/tests/data/projects"
   HEXFORGE_MESHIO_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_meshio.py"
   HEXFORGE_MESHIO_GROUPS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_meshio_groups.py"
+  HEXFORGE_MESHIO_REWRITE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/rewrite_with_meshio.py"
 )
 gtest_discover_tests(storage_tests DISCOVERY_MODE PRE_TEST)
