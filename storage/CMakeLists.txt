@@ -41,6 +41,8 @@ add_library(hexforge_storage STATIC
   src/medit_writer.cpp
   src/mesh_files.cpp
   src/mesh_formats.cpp
+  src/ovm_reader.cpp
+  src/ovm_writer.cpp
   src/parameters_json.cpp
   src/project.cpp
   src/project_load.cpp

@@ -3,6 +3,7 @@
 #include "format_medit.hpp"
 #include "format_vtk.hpp"
 #include "hexforge/storage/exodus.hpp"
+#include "hexforge/storage/ovm.hpp"
 
 namespace hexforge::storage {
 
@@ -16,6 +17,7 @@ const std::vector<MeshFormat>& meshFormats() {
        .write = writeVtuGrouped},
       {.name = "exodus", .description = "Exodus II", .extensions = {".exo", ".e", ".ex2"}, .read = readExodus,
        .write = writeExodus},
+      {.name = "ovm", .description = "OpenVolumeMesh ASCII", .extensions = {".ovm"}, .read = readOvm, .write = writeOvm},
   };
   return formats;
 }

@@ -8,6 +8,7 @@ add_executable(storage_tests
   medit_models_test.cpp
   medit_roundtrip_test.cpp
   medit_syntax_test.cpp
+  ovm_test.cpp
   model_statistics_test.cpp
   parameters_json_test.cpp
   project_bad_files_test.cpp
