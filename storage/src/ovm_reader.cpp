@@ -213,6 +213,10 @@ class OvmParser {
       flags = flags && (v == 0 || v == 1);
       values.push_back(v);
     }
+    if (flags && name.empty()) {
+      out_.notes.push_back("ignored the " + entity + " without a name at line " + std::to_string(line));
+      return;
+    }
     if (!flags) {
       out_.notes.push_back("ignored " + entity + " " + type + " '" + name + "': not a Hexforge group property");
       return;

@@ -39,6 +39,10 @@ GroupedSoup groupedFromVtk(VtkRead read) {
   };
   for (const auto& a : read.cellArrays) {
     if (a.name == "scaled_jacobian" && a.components == 1) continue;
+    if (a.name.empty()) {
+      out.notes.push_back("ignored a cell data array without a name");
+      continue;
+    }
     if (a.components == 1 && a.type == "UInt8" && wholeIn(a.values, 0, 1)) {
       FileGroup g{.name = a.name, .kind = FileGroupKind::Hexes};
       for (std::size_t h = 0; h < a.values.size(); ++h)
@@ -57,6 +61,10 @@ GroupedSoup groupedFromVtk(VtkRead read) {
     }
   }
   for (const auto& a : read.pointArrays) {
+    if (a.name.empty()) {
+      out.notes.push_back("ignored a point data array without a name");
+      continue;
+    }
     if (a.components == 1 && a.type == "UInt8" && wholeIn(a.values, 0, 1)) {
       FileGroup g{.name = a.name, .kind = FileGroupKind::Vertices};
       for (std::size_t v = 0; v < a.values.size(); ++v)

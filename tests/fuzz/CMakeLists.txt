@@ -48,3 +48,11 @@ if(HEXFORGE_SANITIZE)
 endif()
 add_test(NAME journal_fuzzer_corpus
          COMMAND journal_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/journal)
+
+# The VTK legacy, VTU and OpenVolumeMesh readers, each with a write/read round trip, e.g.
+#   vtu_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/vtu
+foreach(format vtk vtu ovm)
+  hexforge_add_fuzzer(${format}_fuzzer hexforge_storage)
+  add_test(NAME ${format}_fuzzer_corpus
+           COMMAND ${format}_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${format})
+endforeach()
