@@ -1,4 +1,4 @@
-# File formats at the file level (MEDIT, VTK) plus the atomic writer every export goes
+# File formats at the file level (MEDIT, VTK, Exodus II, OpenVolumeMesh) plus the atomic writer every export goes
 # through, the glue that turns files into kernel meshes (mesh_files.cpp), and project
 # files (SQLite; project*.cpp, blob_codec.cpp, parameters_json.cpp).
 find_package(SQLite3 QUIET)

@@ -63,6 +63,11 @@ class Writer {
     if (mesh_.soup.points.size() > std::numeric_limits<int>::max() ||
         mesh_.soup.hexes.size() > std::numeric_limits<int>::max() / 8)
       fail("too large for Exodus's 32-bit connectivity");
+    // The library is used with 32-bit ids (ex_create without EX_IDS_INT64_DB).
+    for (std::size_t g = 0; g < mesh_.groups.size(); ++g)
+      if (ids[g] < 1 || ids[g] >= std::numeric_limits<int>::max())
+        fail("group '" + mesh_.groups[g].name + "' has number " + std::to_string(ids[g]) +
+             "; Exodus ids are written from 1 to 2^31-2");
     std::size_t longest = 32;
     for (const auto& g : mesh_.groups) longest = std::max(longest, g.name.size());
     if (longest > kMaxExodusName) fail("a group name is longer than Exodus allows (" + std::to_string(kMaxExodusName) + " bytes)");

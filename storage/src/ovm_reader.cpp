@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -171,6 +172,17 @@ class OvmParser {
       used[match] = true;
       local[match] = hfs[i];
     }
+    // A face the same way round in two cells is a duplicate or overlapping cell (in
+    // OpenVolumeMesh a half-face bounds at most one cell); the kernel would refuse it too,
+    // but only here can it name the polyhedra.
+    for (const auto& loop : loops) {
+      auto key = loop;
+      std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+      const auto [it, fresh] = sideOwner_.emplace(key, k);
+      if (!fresh)
+        c_.failAt(line, which + " has a face the same way round as polyhedron " + std::to_string(it->second) +
+                            " (duplicate or overlapping cells)");
+    }
     out_.soup.hexes.push_back(hex);
     cellHalfFaces_.push_back(local);
   }
@@ -254,6 +266,7 @@ class OvmParser {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
   std::vector<std::array<std::uint32_t, 4>> faces_;  // vertex loops; [0] = kNotQuad for others
   std::vector<std::array<std::uint32_t, 6>> cellHalfFaces_;  // per hex, half-face of f0..f5
+  std::map<std::array<std::uint32_t, 4>, std::size_t> sideOwner_;  // oriented face -> polyhedron
 };
 
 }  // namespace

@@ -14,7 +14,7 @@ std::vector<std::int64_t> writtenGroupIds(const GroupedSoup& mesh) {
     std::unordered_set<std::int64_t> used;
     // Kept ids first, so a fresh number never takes one a later group was read with.
     for (std::size_t g = 0; g < mesh.groups.size(); ++g)
-      if (mesh.groups[g].kind == kind && mesh.groups[g].fileId > 0 && used.insert(mesh.groups[g].fileId).second)
+      if (mesh.groups[g].kind == kind && mesh.groups[g].fileId != 0 && used.insert(mesh.groups[g].fileId).second)
         ids[g] = mesh.groups[g].fileId;
     std::int64_t next = 1;
     for (std::size_t g = 0; g < mesh.groups.size(); ++g) {

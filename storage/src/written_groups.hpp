@@ -10,7 +10,8 @@
 
 namespace hexforge::storage::detail {
 
-// The number each group is written under: its fileId when that is non-zero and not taken
+// The number each group is written under: its fileId when that is non-zero (MEDIT refs may
+// be negative) and not taken
 // by an earlier group of the same kind, else the smallest positive number not used by any
 // group of that kind. Deterministic, and it keeps every file id a reader gave.
 std::vector<std::int64_t> writtenGroupIds(const GroupedSoup& mesh);

@@ -41,6 +41,11 @@ TEST(MeditGroups, ReferencedBoundaryQuadsBecomeFaceGroups) {
   EXPECT_EQ(m.notes[0], "skipped Quadrilaterals with ref 0 (1): recomputed from the hexes");
   EXPECT_EQ(m.notes[1],
             "skipped Quadrilaterals with a ref that are no boundary face of the hexes (1, the first is record 4)");
+  // Written back, the refs (negative ones too) come back as they were.
+  const test::ScratchDir dir;
+  test::formatNamed("medit").write(dir / "again.mesh", m);
+  const GroupedSoup back = test::formatNamed("medit").read(dir / "again.mesh");
+  test::expectSameGroups(m.groups, back.groups, {.names = true, .ids = true});
 }
 
 TEST(MeditGroups, RoundTripKeepsPointsHexesAndHexAndFaceGroups) {

@@ -109,6 +109,8 @@ TEST(OvmBroken, Errors) {
   EXPECT_EQ(problem(replaced(kOneHex, "Vertices\n8", "Vertices\n4000000000")).second,
             "the vertex count 4000000000 is more than the rest of the file can hold");
   EXPECT_EQ(problem(replaced(kOneHex, "Vertices\n8", "Vertices\n-1")).second, "the vertex count -1 is negative");
+  EXPECT_EQ(problem(replaced(kOneHex, "Polyhedra\n1\n6 0 2 4 6 8 10\n", "Polyhedra\n2\n6 0 2 4 6 8 10\n6 2 0 4 6 8 10\n")),
+            (P{37, "polyhedron 1 has a face the same way round as polyhedron 0 (duplicate or overlapping cells)"}));
   EXPECT_EQ(problem("OVM BINARY\n").second, "binary OVM is not supported; write OVM ASCII");
   EXPECT_EQ(problem("").second, "file is empty");
   EXPECT_EQ(problem(kOneHex + "CProp bool \"x\"\n1\n1\n").second, "file ends before a property's type");
