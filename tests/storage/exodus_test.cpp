@@ -129,6 +129,25 @@ TEST(Exodus, MeshioAndNetcdfReadTheSameNodesHexesAndSets) {
   EXPECT_EQ(d.sideSets.at("bottom"), sides);
 }
 
+TEST(Exodus, ReadsWhatMeshioWrites) {
+  // meshio's own Exodus writer (one block, id 0, int64 connectivity, a combined coord
+  // variable), from Hexforge's .vtu.
+  const GroupedSoup m = test::groupedGrid();
+  const test::ScratchDir dir;
+  const auto ours = dir / "ours.vtu";
+  test::formatNamed("vtu").write(ours, m);
+  const auto theirs = dir / "theirs.exo";
+  const std::string command = std::string("/usr/bin/python3 '") + HEXFORGE_MESHIO_REWRITE_SCRIPT + "' '" + ours.string() +
+                              "' '" + theirs.string() + "' zlib 2>/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const GroupedSoup back = readExodus(theirs);
+  test::expectSamePoints(m.soup, back.soup);
+  EXPECT_EQ(m.soup.hexes, back.soup.hexes);
+  ASSERT_EQ(back.groups.size(), 1u);
+  EXPECT_EQ(back.groups[0].kind, FileGroupKind::Hexes);
+  EXPECT_EQ(back.groups[0].members.size(), 12u);
+}
+
 TEST(Exodus, NcdumpShowsTheHeader) {
   const test::ScratchDir dir;
   const auto file = dir / "grid.exo";

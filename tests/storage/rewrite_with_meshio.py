@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Reads a mesh with meshio and writes it again with meshio's own writer, so storage_tests can
-check Hexforge reads what meshio writes. Usage: IN OUT [ascii|binary|zlib|legacy42|legacy51]."""
+check Hexforge reads what meshio writes. Usage: IN OUT [ascii|binary|zlib|legacy42|legacy51];
+zlib is meshio's default writer for OUT's extension (for .vtu: binary, zlib)."""
 import sys
 
 import meshio
@@ -14,7 +15,7 @@ def main():
     elif how == "binary":
         meshio.write(out, mesh, binary=True, compression=None)
     elif how == "zlib":
-        meshio.write(out, mesh)  # meshio's default for .vtu: binary, zlib
+        meshio.write(out, mesh)
     elif how.startswith("legacy"):
         # meshio's legacy writer refuses blanks in array names (VTK's %20 is not its way).
         mesh.point_data = {k.replace(" ", "_"): v for k, v in mesh.point_data.items()}
