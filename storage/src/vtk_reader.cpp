@@ -156,13 +156,22 @@ class LegacyParser {
       }
       values(a);
     } else if (word == "FIELD") {
-      attribute(line);
+      // Before CELL_DATA/POINT_DATA a FIELD is the dataset's own (time, names): skipped.
+      const bool dataset = target_ == nullptr;
       c_.token("the FIELD name");
       const std::size_t arrays = c_.count("FIELD array count", 4);
       for (std::size_t i = 0; i < arrays; ++i) {
         VtkArray a{.name = decodedName(c_.token("a FIELD array name")), .type = {}, .components = 1, .values = {}};
         a.components = c_.count("FIELD array components", 2, 1u << 16);
-        const std::size_t tuples = c_.count("FIELD array tuples", 0);
+        const std::size_t tuples = c_.count("FIELD array tuples", 2);
+        if (dataset) {
+          c_.token("the FIELD array type");
+          if (tuples * a.components > c_.remaining() / 2) c_.fail("FIELD array '" + a.name + "' is longer than the rest of the file");
+          numbers(tuples * a.components, "a value of '" + a.name + "'", false);
+          read_.notes.push_back("ignored dataset field data '" + a.name + "'");
+          skipMetadata();
+          continue;
+        }
         if (tuples != tuples_)
           c_.fail("FIELD array '" + a.name + "' has " + std::to_string(tuples) + " tuples for " + std::to_string(tuples_));
         a.type = xmlTypeOf(c_.token("the FIELD array type"));

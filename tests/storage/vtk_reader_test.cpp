@@ -185,6 +185,13 @@ TEST(VtkLegacyBroken, OtherArraysAreIgnoredWithANote) {
   EXPECT_EQ(m.notes[1], "ignored point data 'v' (Float64, 3 components): not a Hexforge group array");
 }
 
+TEST(VtkLegacyBroken, DatasetFieldDataIsSkippedWithANote) {
+  const GroupedSoup m = parseVtkLegacy(replaced(kLegacy, "UNSTRUCTURED_GRID\n", "UNSTRUCTURED_GRID\nFIELD FieldData 1\nTIME 1 1 double\n0.5\n"),
+                                       "field.vtk");
+  EXPECT_EQ(m.soup.hexes.size(), 1u);
+  EXPECT_EQ(m.notes, (std::vector<std::string>{"ignored dataset field data 'TIME'"}));
+}
+
 const std::string kVtu =
     "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
     "<UnstructuredGrid>\n<Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n"
