@@ -31,21 +31,34 @@ struct QuadHash {
   }
 };
 
-// Every boundary face of the hexes (a face no other hex shares) by its corner set, as
-// hex * 6 + local face. A Quadrilateral names a face by its corners only, in any order.
-std::unordered_map<Quad, std::uint32_t, QuadHash> boundaryFaces(const kernel::HexSoup& soup) {
-  constexpr std::uint32_t kShared = std::numeric_limits<std::uint32_t>::max();
-  std::unordered_map<Quad, std::uint32_t, QuadHash> faces;
-  faces.reserve(soup.hexes.size() * 3);
+// For each quad, the boundary face of the hexes it is (hex * 6 + local face), matched by
+// corner set; kNoFace when no hex or two hexes have it. Only the quads are hashed and the
+// hex faces are scanned once, so a file with a few side-set quads on a large mesh stays fast.
+constexpr std::uint32_t kNoFace = std::numeric_limits<std::uint32_t>::max();
+
+std::vector<std::uint32_t> boundaryFacesOf(const std::vector<Quad>& quads, const kernel::HexSoup& soup) {
+  struct Match {
+    std::uint32_t face = kNoFace;
+    std::uint32_t hexes = 0;  // how many hexes have this face
+  };
+  std::unordered_map<Quad, Match, QuadHash> byCorners;
+  byCorners.reserve(quads.size());
+  for (const auto& q : quads) byCorners.emplace(sortedCorners(q), Match{});
   for (std::size_t h = 0; h < soup.hexes.size(); ++h)
     for (int f = 0; f < kernel::hex::kFaces; ++f) {
       Quad q;
       for (int k = 0; k < 4; ++k) q[k] = soup.hexes[h][kernel::hex::kFaceCorners[f][k]];
-      const auto [it, fresh] = faces.emplace(sortedCorners(q), static_cast<std::uint32_t>(h * 6 + f));
-      if (!fresh) it->second = kShared;
+      const auto it = byCorners.find(sortedCorners(q));
+      if (it == byCorners.end()) continue;
+      if (it->second.hexes++ == 0) it->second.face = static_cast<std::uint32_t>(h * 6 + f);
     }
-  std::erase_if(faces, [](const auto& entry) { return entry.second == kShared; });
-  return faces;
+  std::vector<std::uint32_t> out;
+  out.reserve(quads.size());
+  for (const auto& q : quads) {
+    const Match& m = byCorners.at(sortedCorners(q));
+    out.push_back(m.hexes == 1 ? m.face : kNoFace);
+  }
+  return out;
 }
 
 // Hexahedra refs become hex groups "ref N"; ref 0 is MEDIT's "no material" and no group.
@@ -62,21 +75,28 @@ void hexGroups(const MeditMesh& file, GroupedSoup& out) {
 // the rest are what Hexforge recomputes from the hexes anyway, and are reported.
 void faceGroups(const MeditMesh& file, GroupedSoup& out) {
   if (file.quads.empty()) return;
-  const auto faces = boundaryFaces(out.soup);
-  std::map<std::int32_t, std::vector<std::uint32_t>> byRef;
+  std::vector<Quad> referenced;
+  std::vector<std::int32_t> refs;
   std::size_t unreferenced = 0, notBoundary = 0, firstNotBoundary = 0;
+  std::vector<std::size_t> record;  // file record of each referenced quad
   for (std::size_t i = 0; i < file.quads.size(); ++i) {
     const std::int32_t ref = i < file.quadRefs.size() ? file.quadRefs[i] : 0;
     if (ref == 0) {
       ++unreferenced;
       continue;
     }
-    const auto it = faces.find(sortedCorners(file.quads[i]));
-    if (it == faces.end()) {
-      if (notBoundary++ == 0) firstNotBoundary = i;
+    referenced.push_back(file.quads[i]);
+    refs.push_back(ref);
+    record.push_back(i);
+  }
+  const auto faces = boundaryFacesOf(referenced, out.soup);
+  std::map<std::int32_t, std::vector<std::uint32_t>> byRef;
+  for (std::size_t i = 0; i < referenced.size(); ++i) {
+    if (faces[i] == kNoFace) {
+      if (notBoundary++ == 0) firstNotBoundary = record[i];
       continue;
     }
-    byRef[ref].push_back(it->second);
+    byRef[refs[i]].push_back(faces[i]);
   }
   for (auto& [ref, members] : byRef) {
     std::sort(members.begin(), members.end());

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/storage/ovm.hpp"
 #include "ovm_faces.hpp"
 #include "text_cursor.hpp"
@@ -40,14 +40,14 @@ class OvmParser {
     }
     section("vertices");
     const std::size_t nv = c_.count("the vertex count", 6);
-    out_.soup.points.reserve(nv);
+    kernel::reserveHuge(out_.soup.points, nv);
     for (std::size_t i = 0; i < nv; ++i) {
       const double x = c_.real("a coordinate", true), y = c_.real("a coordinate", true), z = c_.real("a coordinate", true);
       out_.soup.points.emplace_back(x, y, z);
     }
     section("edges");
     const std::size_t ne = c_.count("the edge count", 4);
-    edges_.reserve(ne);
+    kernel::reserveHuge(edges_, ne);
     for (std::size_t e = 0; e < ne; ++e) {
       const auto a = index(nv, "edge " + std::to_string(e) + ": vertex");
       const auto b = index(nv, "edge " + std::to_string(e) + ": vertex");
@@ -56,12 +56,13 @@ class OvmParser {
     }
     section("faces");
     const std::size_t nf = c_.count("the face count", 4);
-    faces_.reserve(nf);
+    kernel::reserveHuge(faces_, nf);
+    kernel::reserveHuge(faceNext_, nf);
     for (std::size_t f = 0; f < nf; ++f) face(f);
     section("polyhedra");
     const std::size_t nc = c_.count("the polyhedron count", 12);
-    out_.soup.hexes.reserve(nc);
-    cellHalfFaces_.reserve(nc);
+    kernel::reserveHuge(out_.soup.hexes, nc);
+    halfFaceOwner_.assign(2 * faces_.size(), kNoOwner);
     for (std::size_t k = 0; k < nc; ++k) cell(k);
     while (!c_.atEnd()) property();
     return std::move(out_);
@@ -88,7 +89,8 @@ class OvmParser {
     const std::string which = "face " + std::to_string(f);
     const std::size_t valence = c_.count(which + ": valence", 2, 1u << 16);
     if (valence < 3) c_.fail(which + " has valence " + std::to_string(valence));
-    std::vector<std::uint32_t> loop;
+    auto& loop = scratch_;  // reused: no allocation per face
+    loop.clear();
     std::uint32_t first = 0, previous = 0;
     for (std::size_t k = 0; k < valence; ++k) {
       const auto he = index(2 * edges_.size(), which + ": half-edge");
@@ -100,8 +102,24 @@ class OvmParser {
       previous = he;
     }
     if (heTo(previous) != heFrom(first)) c_.fail(which + ": its half-edges do not close a loop");
-    faces_.push_back(loop.size() == 4 ? std::array<std::uint32_t, 4>{loop[0], loop[1], loop[2], loop[3]}
-                                      : std::array<std::uint32_t, 4>{kNotQuad, 0, 0, 0});
+    if (loop.size() != 4) {
+      faces_.push_back({kNotQuad, 0, 0, 0});
+      faceNext_.push_back(kNoOwner);
+      return;
+    }
+    // Two faces on the same four vertices would let two cells share a side without sharing
+    // a half-face; FileManager never writes such files.
+    std::array<std::uint32_t, 4> key{loop[0], loop[1], loop[2], loop[3]};
+    std::sort(key.begin(), key.end());
+    if (faceHead_.empty()) faceHead_.assign(out_.soup.points.size(), kNoOwner);
+    for (std::uint32_t g = faceHead_[key[0]]; g != kNoOwner; g = faceNext_[g]) {
+      auto other = faces_[g];
+      std::sort(other.begin(), other.end());
+      if (other == key) c_.fail(which + " has the same vertices as face " + std::to_string(g));
+    }
+    faceNext_.push_back(faceHead_[key[0]]);
+    faceHead_[key[0]] = static_cast<std::uint32_t>(f);
+    faces_.push_back({loop[0], loop[1], loop[2], loop[3]});
   }
 
   static constexpr std::uint32_t kNotQuad = 0xffffffffu;
@@ -121,7 +139,8 @@ class OvmParser {
     const std::size_t line = c_.line();
     const std::string which = "polyhedron " + std::to_string(k);
     const std::size_t valence = c_.count(which + ": valence", 2, 1u << 16);
-    std::vector<std::uint32_t> hfs;
+    auto& hfs = scratch_;  // reused: no allocation per cell
+    hfs.clear();
     for (std::size_t i = 0; i < valence; ++i) hfs.push_back(index(2 * faces_.size(), which + ": half-face"));
     auto notHex = [&](const std::string& why) {
       c_.failAt(line, which + " is not a hexahedron (" + why + "): Hexforge reads hexahedra only");
@@ -172,19 +191,15 @@ class OvmParser {
       used[match] = true;
       local[match] = hfs[i];
     }
-    // A face the same way round in two cells is a duplicate or overlapping cell (in
-    // OpenVolumeMesh a half-face bounds at most one cell); the kernel would refuse it too,
-    // but only here can it name the polyhedra.
-    for (const auto& loop : loops) {
-      auto key = loop;
-      std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
-      const auto [it, fresh] = sideOwner_.emplace(key, k);
-      if (!fresh)
-        c_.failAt(line, which + " has a face the same way round as polyhedron " + std::to_string(it->second) +
-                            " (duplicate or overlapping cells)");
+    // In OpenVolumeMesh a half-face bounds at most one cell; one used twice is a duplicate
+    // or overlapping cell (faces are unique, see face()), which only here can be named.
+    for (std::uint32_t hf : local) {
+      if (halfFaceOwner_[hf] != kNoOwner)
+        c_.failAt(line, which + " uses half-face " + std::to_string(hf) + " of polyhedron " +
+                            std::to_string(halfFaceOwner_[hf] / 6) + " (duplicate or overlapping cells)");
     }
+    for (int f = 0; f < 6; ++f) halfFaceOwner_[local[f]] = static_cast<std::uint32_t>(out_.soup.hexes.size() * 6 + f);
     out_.soup.hexes.push_back(hex);
-    cellHalfFaces_.push_back(local);
   }
 
   // `ENTITY TYPE "name"` and one value per entity. Group properties hold 0/1 integers.
@@ -245,14 +260,11 @@ class OvmParser {
       g.kind = FileGroupKind::Faces;
       // A flagged half-face that no hex uses (the outside of a boundary face) names no
       // hex face, so it is left out with a note.
-      std::vector<std::int64_t> owner(count, -1);
-      for (std::size_t h = 0; h < cellHalfFaces_.size(); ++h)
-        for (int f = 0; f < 6; ++f) owner[cellHalfFaces_[h][f]] = static_cast<std::int64_t>(h * 6 + f);
       std::size_t orphans = 0;
       for (std::size_t hf = 0; hf < count; ++hf)
         if (values[hf] == 1) {
-          if (owner[hf] < 0) ++orphans;
-          else g.members.push_back(static_cast<std::uint32_t>(owner[hf]));
+          if (hf >= halfFaceOwner_.size() || halfFaceOwner_[hf] == kNoOwner) ++orphans;
+          else g.members.push_back(halfFaceOwner_[hf]);
         }
       std::sort(g.members.begin(), g.members.end());
       if (orphans)
@@ -265,8 +277,13 @@ class OvmParser {
   GroupedSoup out_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
   std::vector<std::array<std::uint32_t, 4>> faces_;  // vertex loops; [0] = kNotQuad for others
-  std::vector<std::array<std::uint32_t, 6>> cellHalfFaces_;  // per hex, half-face of f0..f5
-  std::map<std::array<std::uint32_t, 4>, std::size_t> sideOwner_;  // oriented face -> polyhedron
+  // Per half-face, hex * 6 + local face of the cell that uses it.
+  static constexpr std::uint32_t kNoOwner = 0xffffffffu;
+  std::vector<std::uint32_t> halfFaceOwner_;
+  // Quad faces in lists hung off their smallest vertex, to find repeated faces with a few
+  // compares and no hashing.
+  std::vector<std::uint32_t> faceHead_, faceNext_;
+  std::vector<std::uint32_t> scratch_;
 };
 
 }  // namespace

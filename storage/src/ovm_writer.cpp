@@ -2,7 +2,8 @@
 // order the hexes first use them, so the same mesh always gives the same text.
 
 #include <algorithm>
-#include <unordered_map>
+
+#include "hexforge/kernel/huge_pages.hpp"
 
 #include "hexforge/storage/atomic_write.hpp"
 #include "hexforge/storage/ovm.hpp"
@@ -16,36 +17,28 @@ namespace {
 
 using namespace detail;
 
-struct PairHash {
-  std::size_t operator()(std::uint64_t key) const { return std::hash<std::uint64_t>()(key * 0x9E3779B97F4A7C15ull); }
-};
+constexpr std::uint32_t kNone = 0xffffffffu;
 
-struct QuadKey {
-  std::array<std::uint32_t, 4> v;
-  bool operator==(const QuadKey&) const = default;
-};
-struct QuadKeyHash {
-  std::size_t operator()(const QuadKey& q) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::uint32_t x : q.v) h = (h ^ x) * 1099511628211ull;
-    return static_cast<std::size_t>(h);
-  }
-};
-
+// Edges and faces are found through singly linked lists hung off their smallest vertex
+// (arrays only): a hex mesh has a handful of each per vertex, so this is a few compares
+// per lookup with no hashing or per-entry allocation (a hash map took ~10 s for 1M hexes).
 class Builder {
  public:
-  explicit Builder(const kernel::HexSoup& soup) : soup_(soup) {}
+  explicit Builder(const kernel::HexSoup& soup)
+      : soup_(soup) {
+    // Large and touched once: huge pages save most of the page-fault time (huge_pages.hpp).
+    kernel::reserveHuge(edgeHead_, soup.points.size());
+    kernel::reserveHuge(faceHead_, soup.points.size());
+    edgeHead_.assign(soup.points.size(), kNone);
+    faceHead_.assign(soup.points.size(), kNone);
+  }
 
   void build() {
-    // A face's stored loop starts where the hex that has it as f0 has corner 0, so that
-    // hex's first half-face reads back with its own corner 0 first (ovm_faces.hpp).
-    for (const auto& hex : soup_.hexes) {
-      QuadKey key;
-      for (int k = 0; k < 4; ++k) key.v[k] = hex[kInwardFaceCorners[0][k]];
-      std::sort(key.v.begin(), key.v.end());
-      bottomStart_.emplace(key, hex[0]);
-    }
-    cells_.reserve(soup_.hexes.size());
+    const std::size_t n = soup_.hexes.size();
+    kernel::reserveHuge(cells_, n);
+    kernel::reserveHuge(loops_, 3 * n + 3);
+    kernel::reserveHuge(keys_, 3 * n + 3);
+    kernel::reserveHuge(faceNext_, 3 * n + 3);
     for (const auto& hex : soup_.hexes) {
       std::array<std::uint32_t, 6> cell;
       for (int f = 0; f < 6; ++f) {
@@ -55,6 +48,21 @@ class Builder {
       }
       cells_.push_back(cell);
     }
+    // A face's loop starts where the hex that has it as f0 has corner 0, so that hex's first
+    // half-face reads back with its own corner 0 first (ovm_faces.hpp). Both half-faces of
+    // a face start at the same vertex, so rotating the loop changes no orientation.
+    for (std::size_t h = 0; h < n; ++h) {
+      auto& loop = loops_[cells_[h][0] / 2];
+      std::rotate(loop.begin(), std::find(loop.begin(), loop.end(), soup_.hexes[h][0]), loop.end());
+    }
+    kernel::reserveHuge(edgeNext_, 3 * n + 3 * soup_.points.size());
+    kernel::reserveHuge(edges_, edgeNext_.capacity());
+    kernel::reserveHuge(faces_, loops_.size());
+    for (const auto& loop : loops_) {
+      std::array<std::uint32_t, 4> hes;
+      for (int k = 0; k < 4; ++k) hes[k] = halfEdge(loop[k], loop[(k + 1) % 4]);
+      faces_.push_back(hes);
+    }
   }
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
@@ -63,37 +71,38 @@ class Builder {
 
  private:
   std::uint32_t halfEdge(std::uint32_t from, std::uint32_t to) {
-    const std::uint64_t key = std::uint64_t{std::min(from, to)} << 32 | std::max(from, to);
-    const auto [it, fresh] = edgeOf_.emplace(key, static_cast<std::uint32_t>(edges_.size()));
-    if (fresh) edges_.emplace_back(from, to);
-    return 2 * it->second + (edges_[it->second].first == from ? 0 : 1);
+    const std::uint32_t low = std::min(from, to), high = std::max(from, to);
+    for (std::uint32_t e = edgeHead_[low]; e != kNone; e = edgeNext_[e])
+      if (std::max(edges_[e].first, edges_[e].second) == high) return 2 * e + (edges_[e].first == from ? 0 : 1);
+    const auto e = static_cast<std::uint32_t>(edges_.size());
+    edges_.emplace_back(from, to);
+    edgeNext_.push_back(edgeHead_[low]);
+    edgeHead_[low] = e;
+    return 2 * e;
   }
 
+  // A face seen before is the same half-face if it runs the same way round, else the other.
   std::uint32_t halfFace(const std::array<std::uint32_t, 4>& loop) {
-    QuadKey key{loop};
-    std::sort(key.v.begin(), key.v.end());
-    const auto [it, fresh] = faceOf_.emplace(key, static_cast<std::uint32_t>(faces_.size()));
-    if (fresh) {
-      auto start = loop;
-      if (const auto b = bottomStart_.find(key); b != bottomStart_.end())
-        std::rotate(start.begin(), std::find(start.begin(), start.end(), b->second), start.end());
-      std::array<std::uint32_t, 4> hes;
-      for (int k = 0; k < 4; ++k) hes[k] = halfEdge(start[k], start[(k + 1) % 4]);
-      faces_.push_back(hes);
-      loops_.push_back(start);
-      return 2 * it->second;
+    auto key = loop;
+    std::sort(key.begin(), key.end());
+    for (std::uint32_t f = faceHead_[key[0]]; f != kNone; f = faceNext_[f]) {
+      if (keys_[f] != key) continue;
+      const auto& first = loops_[f];
+      const auto k = static_cast<std::size_t>(std::find(first.begin(), first.end(), loop[0]) - first.begin());
+      return 2 * f + (first[(k + 1) % 4] == loop[1] ? 0 : 1);
     }
-    // A face seen before: the same half-face if it runs the same way round, else the other.
-    const auto& first = loops_[it->second];
-    const auto k = static_cast<std::size_t>(std::find(first.begin(), first.end(), loop[0]) - first.begin());
-    return 2 * it->second + (first[(k + 1) % 4] == loop[1] ? 0 : 1);
+    const auto f = static_cast<std::uint32_t>(loops_.size());
+    loops_.push_back(loop);
+    keys_.push_back(key);
+    faceNext_.push_back(faceHead_[key[0]]);
+    faceHead_[key[0]] = f;
+    return 2 * f;
   }
 
-  std::vector<std::array<std::uint32_t, 4>> loops_;  // each face's vertices, as first seen
-  std::unordered_map<QuadKey, std::uint32_t, QuadKeyHash> bottomStart_;
   const kernel::HexSoup& soup_;
-  std::unordered_map<std::uint64_t, std::uint32_t, PairHash> edgeOf_;
-  std::unordered_map<QuadKey, std::uint32_t, QuadKeyHash> faceOf_;
+  std::vector<std::uint32_t> edgeHead_, edgeNext_, faceHead_, faceNext_;
+  std::vector<std::array<std::uint32_t, 4>> loops_;  // each face's vertices
+  std::vector<std::array<std::uint32_t, 4>> keys_;   // and the same sorted, to compare
 };
 
 }  // namespace
@@ -106,9 +115,17 @@ std::string formatOvm(const GroupedSoup& mesh, const std::string& file) {
   Builder b(mesh.soup);
   b.build();
   const std::size_t nv = mesh.soup.points.size();
-  TextBuffer out(nv * (3 * (kMaxDoubleChars + 1)) + b.edges_.size() * 2 * (kMaxIntegerChars + 1) +
-                 (b.faces_.size() + b.cells_.size()) * 7 * (kMaxIntegerChars + 1) +
-                 mesh.groups.size() * 2 * (nv + 6 * b.faces_.size() + mesh.soup.hexes.size()) + 1024);
+  // A tight bound: TextBuffer zero-fills what it reserves, and a loose one (21 characters a
+  // number) cost more than the writing.
+  const std::size_t vertexDigits = decimalDigits(nv) + 1, edgeDigits = decimalDigits(2 * b.edges_.size()) + 1,
+                    faceDigits = decimalDigits(2 * b.faces_.size()) + 1;
+  std::size_t flags = 0;
+  for (const auto& g : mesh.groups)
+    flags += 2 * (g.kind == FileGroupKind::Hexes ? mesh.soup.hexes.size()
+                  : g.kind == FileGroupKind::Faces ? 2 * b.faces_.size()
+                                                   : nv) + g.name.size() + 32;
+  TextBuffer out(nv * 3 * (kMaxDoubleChars + 1) + b.edges_.size() * 2 * vertexDigits +
+                 b.faces_.size() * (2 + 4 * edgeDigits) + b.cells_.size() * (2 + 6 * faceDigits) + flags + 1024);
   out.append("OVM ASCII\nVertices\n");
   out.appendLine(nv);
   for (const auto& p : mesh.soup.points) {

@@ -110,7 +110,9 @@ TEST(OvmBroken, Errors) {
             "the vertex count 4000000000 is more than the rest of the file can hold");
   EXPECT_EQ(problem(replaced(kOneHex, "Vertices\n8", "Vertices\n-1")).second, "the vertex count -1 is negative");
   EXPECT_EQ(problem(replaced(kOneHex, "Polyhedra\n1\n6 0 2 4 6 8 10\n", "Polyhedra\n2\n6 0 2 4 6 8 10\n6 2 0 4 6 8 10\n")),
-            (P{37, "polyhedron 1 has a face the same way round as polyhedron 0 (duplicate or overlapping cells)"}));
+            (P{37, "polyhedron 1 uses half-face 2 of polyhedron 0 (duplicate or overlapping cells)"}));
+  EXPECT_EQ(problem(replaced(kOneHex, "Faces\n6\n", "Faces\n7\n4 0 2 4 6\n")),
+            (P{29, "face 1 has the same vertices as face 0"}));
   EXPECT_EQ(problem("OVM BINARY\n").second, "binary OVM is not supported; write OVM ASCII");
   EXPECT_EQ(problem("").second, "file is empty");
   EXPECT_EQ(problem(kOneHex + "CProp bool \"x\"\n1\n1\n").second, "file ends before a property's type");
