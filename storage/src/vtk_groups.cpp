@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "hexforge/storage/vtk.hpp"
 
@@ -28,7 +29,7 @@ bool wholeIn(const std::vector<double>& values, double lo, double hi) {
 
 GroupedSoup groupedFromVtk(VtkRead read) {
   GroupedSoup out;
-  out.soup.points.reserve(read.points.size());
+  kernel::reserveHuge(out.soup.points, read.points.size());
   for (const auto& p : read.points) out.soup.points.emplace_back(p[0], p[1], p[2]);
   out.soup.hexes = std::move(read.hexes);
   out.notes = std::move(read.notes);
@@ -92,7 +93,9 @@ std::vector<std::array<std::uint32_t, 8>> vtkHexCells(const std::vector<double>&
     fail(std::to_string(others) + " of the " + std::to_string(types.size()) + " cells are not hexahedra (the first is VTK type " +
          numberText(firstOther) + ", " + vtkCellTypeName(t) + "): Hexforge reads hexahedra (type 12) only");
   }
-  std::vector<std::array<std::uint32_t, 8>> hexes(ends.size());
+  std::vector<std::array<std::uint32_t, 8>> hexes;
+  kernel::reserveHuge(hexes, ends.size());
+  hexes.resize(ends.size());
   for (std::size_t c = 0; c < ends.size(); ++c) {
     if (ends[c] != 8.0 * static_cast<double>(c + 1))
       fail("cell " + std::to_string(c) + " does not have 8 points (offsets must be 8, 16, 24, …)");

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/storage/vtk.hpp"
 #include "text_cursor.hpp"
 #include "vtk_groups.hpp"
@@ -110,7 +111,7 @@ class LegacyParser {
 
   std::vector<double> numbers(std::size_t n, const std::string& what, bool finite) {
     std::vector<double> v;
-    v.reserve(n);
+    kernel::reserveHuge(v, n);
     for (std::size_t i = 0; i < n; ++i) v.push_back(c_.real(what, finite));
     return v;
   }
@@ -120,7 +121,7 @@ class LegacyParser {
       once(pointsLine_, word, line);
       const std::size_t n = c_.count("POINTS count", 6);
       if (xmlTypeOf(c_.token("the POINTS type")).empty()) c_.fail("POINTS: unknown value type");
-      read_.points.reserve(n);
+      kernel::reserveHuge(read_.points, n);
       for (std::size_t i = 0; i < n; ++i) {
         std::array<double, 3> p;
         for (auto& x : p) x = c_.real("POINTS coordinate", true);

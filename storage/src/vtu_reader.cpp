@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/storage/vtk.hpp"
 #include "text_cursor.hpp"
 #include "vtk_groups.hpp"
@@ -71,6 +72,7 @@ class VtuParser {
     if (offsets_->values.size() != numberOfCells_)
       fail(pieceOffset_, "offsets has " + std::to_string(offsets_->values.size()) + " entries, NumberOfCells says " +
                              std::to_string(numberOfCells_));
+    kernel::reserveHuge(read_.points, points_->values.size() / 3);
     for (std::size_t i = 0; i < points_->values.size(); i += 3) {
       const auto& v = points_->values;
       if (!std::isfinite(v[i]) || !std::isfinite(v[i + 1]) || !std::isfinite(v[i + 2]))
@@ -323,7 +325,8 @@ class VtuParser {
     const std::size_t line = 1 + static_cast<std::size_t>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
     detail::TextCursor c(content, source_, line);
     std::vector<double> values;
-    values.reserve(content.size() / 2);
+    // At most one number per two characters; huge pages spare most of the first-touch cost.
+    kernel::reserveHuge(values, content.size() / 2 + 1);
     const std::string what = "a value of DataArray '" + a.name + "'";
     while (!c.atEnd()) values.push_back(c.real(what, false));
     return values;
