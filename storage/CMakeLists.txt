@@ -1,5 +1,5 @@
-# File formats at the file level (MEDIT, VTK, Exodus II, OpenVolumeMesh) plus the atomic writer every export goes
-# through, the glue that turns files into kernel meshes (mesh_files.cpp), and project
+# File formats at the file level (MEDIT, VTK, Gmsh, Abaqus, Exodus II, OpenVolumeMesh) plus
+# the atomic writer every export goes through, the glue that turns files into kernel meshes (mesh_files.cpp), and project
 # files (SQLite; project*.cpp, blob_codec.cpp, parameters_json.cpp).
 find_package(SQLite3 QUIET)
 if(NOT TARGET SQLite::SQLite3)
@@ -26,6 +26,8 @@ if(NOT EXODUSII_INCLUDE_DIR OR NOT EXODUSII_LIBRARY)
 endif()
 
 add_library(hexforge_storage STATIC
+  src/abaqus_reader.cpp
+  src/abaqus_writer.cpp
   src/atomic_write.cpp
   src/blob_codec.cpp
   src/creatable_path.cpp
@@ -35,6 +37,9 @@ add_library(hexforge_storage STATIC
   src/file_error.cpp
   src/format_medit.cpp
   src/format_vtk.cpp
+  src/gmsh_reader.cpp
+  src/gmsh_writer.cpp
+  src/hex_face_lookup.cpp
   src/written_groups.cpp
   src/medit_compare.cpp
   src/medit_reader.cpp
@@ -52,6 +57,7 @@ add_library(hexforge_storage STATIC
   src/project_write.cpp
   src/protected_files.cpp
   src/publish_file.cpp
+  src/soup_groups.cpp
   src/sqlite_db.cpp
   src/stored_events.cpp
   src/text_cursor.cpp
@@ -59,6 +65,7 @@ add_library(hexforge_storage STATIC
   src/vtk_reader.cpp
   src/vtk_writer.cpp
   src/vtu_reader.cpp
+  src/whole_file.cpp
   src/writer_lock.cpp
 )
 target_include_directories(hexforge_storage

@@ -19,6 +19,8 @@ struct ConvertArgs {
   std::filesystem::path input;
   std::filesystem::path output;
   bool force = false;
+  std::string format;      // of the output; empty: by extension
+  std::string fromFormat;  // of the input; empty: by extension
 };
 int runConvert(const ConvertArgs& args);
 
@@ -40,7 +42,8 @@ int runLog(const LogArgs& args);
 
 struct ListArgs {
   std::filesystem::path project;
-  std::string what;  // hexes | faces | vertices
+  std::string what;  // hexes | faces | vertices | groups
+  std::string group;       // only the members of this group
   bool boundary = false;   // on the surface (what extrude accepts)
   bool interface = false;  // on a non-conforming interface (unpaired, but inside the solid)
   bool json = false;
@@ -68,6 +71,7 @@ struct ExportArgs {
   std::filesystem::path project;
   std::filesystem::path output;
   bool force = false;
+  std::string format;  // empty: by extension
 };
 int runExport(const ExportArgs& args);
 

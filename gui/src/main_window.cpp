@@ -42,6 +42,7 @@
 #include "hexforge/gui/recent_sessions.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/start_dialog.hpp"
+#include "hexforge/gui/groups_panel.hpp"
 #include "hexforge/gui/statistics_panel.hpp"
 #include "hexforge/gui/transform_tool.hpp"
 #include "hexforge/gui/viewport.hpp"
@@ -284,12 +285,23 @@ void MainWindow::buildDocks() {
   statsDock->setWidget(statistics_);
   addDockWidget(Qt::RightDockWidgetArea, statsDock);
 
+  groups_ = new GroupsPanel(session_, this);
+  connect(groups_, &GroupsPanel::error, this, &MainWindow::showError);
+  auto* groupsDock = new QDockWidget(tr("Groups"), this);
+  groupsDock->setObjectName("dock:groups");
+  groupsDock->setWidget(groups_);
+  addDockWidget(Qt::RightDockWidgetArea, groupsDock);
+
   history_ = new HistoryPanel(session_, this);
   connect(history_, &HistoryPanel::error, this, &MainWindow::showError);
   auto* historyDock = new QDockWidget(tr("History"), this);
   historyDock->setObjectName("dock:history");
   historyDock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
+  // Groups share the Statistics place as a tab: four docks one above the other would not
+  // fit a laptop's height.
+  tabifyDockWidget(statsDock, groupsDock);
+  statsDock->raise();
   rightDocks_ = {inspectorDock, statsDock, historyDock};
   // The viewport gets most of the width.
   restoreDockProportions();
@@ -415,6 +427,10 @@ void MainWindow::buildMenus() {
   auto* sj = add(view, "view:sj", tr("Colour by scaled &Jacobian"), QKeySequence(Qt::Key_J),
                  [this](bool on) { viewport_->setColorBySj(on); });
   sj->setCheckable(true);
+  auto* groups = add(view, "view:groups", tr("Show &groups in their colours"), QKeySequence(),
+                     [this](bool on) { viewport_->setShowGroups(on); });
+  groups->setCheckable(true);
+  groups->setChecked(true);
   auto* dark = add(view, "view:dark", tr("&Dark theme"), QKeySequence(), [this](bool on) { setDarkTheme(on); });
   dark->setCheckable(true);
   view->addSeparator();
@@ -785,7 +801,7 @@ void MainWindow::setDarkTheme(bool dark) {
     viewport_->style().edge = QColor(15, 16, 18);
   } else {
     p = QApplication::style()->standardPalette();
-    viewport_->style() = RenderStyle{.colorBySj = viewport_->style().colorBySj};
+    viewport_->style() = RenderStyle{.colorBySj = viewport_->style().colorBySj, .groups = viewport_->style().groups};
   }
   QApplication::setPalette(p);
   viewport_->update();

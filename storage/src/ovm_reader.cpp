@@ -12,6 +12,7 @@
 #include "hexforge/storage/ovm.hpp"
 #include "ovm_faces.hpp"
 #include "text_cursor.hpp"
+#include "whole_file.hpp"
 
 namespace hexforge::storage {
 
@@ -291,7 +292,7 @@ class OvmParser {
 GroupedSoup parseOvm(std::string_view text, const std::string& sourceName) { return OvmParser(text, sourceName).run(); }
 
 GroupedSoup readOvm(const std::filesystem::path& path) {
-  return parseOvm(detail::readWholeFile(path, "an .ovm file"), path.string());
+  return parseOvm(detail::readWholeFile(path, ".ovm"), path.string());
 }
 
 }  // namespace hexforge::storage

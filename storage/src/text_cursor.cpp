@@ -1,21 +1,7 @@
 #include "text_cursor.hpp"
 
-#include <cerrno>
-#include <fstream>
-#include <iterator>
-#include <system_error>
 
 namespace hexforge::storage::detail {
-
-std::string readWholeFile(const std::filesystem::path& path, const char* what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw FileError(path.string(), 0, std::string("is a directory, not ") + what);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path.string(), 0, "cannot open: " + std::generic_category().message(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FileError(path.string(), 0, "cannot read: " + std::generic_category().message(errno));
-  return text;
-}
 
 std::string quotedToken(std::string_view token) {
   static constexpr char kHex[] = "0123456789abcdef";

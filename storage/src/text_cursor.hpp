@@ -1,7 +1,7 @@
 #pragma once
 // Private to storage/: what the text mesh readers (legacy VTK, VTU's ASCII arrays,
 // OpenVolumeMesh) share — a whitespace-token cursor over untrusted text that counts lines
-// as it goes, number parsing without locales or allocation, and reading a whole file.
+// as it goes, and number parsing without locales or allocation (whole files: whole_file.hpp).
 
 #include <charconv>
 #include <cmath>
@@ -14,9 +14,6 @@
 #include "hexforge/storage/file_error.hpp"
 
 namespace hexforge::storage::detail {
-
-// A whole file as text; FileError(path, 0, …) for I/O problems and directories.
-std::string readWholeFile(const std::filesystem::path& path, const char* what);
 
 // A token for an error message: printable, \xNN for other bytes, cut after 40 characters.
 std::string quotedToken(std::string_view token);

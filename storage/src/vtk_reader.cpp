@@ -12,6 +12,7 @@
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/storage/vtk.hpp"
 #include "text_cursor.hpp"
+#include "whole_file.hpp"
 #include "vtk_groups.hpp"
 
 namespace hexforge::storage {
@@ -258,7 +259,7 @@ GroupedSoup parseVtkLegacy(std::string_view text, const std::string& sourceName)
 }
 
 GroupedSoup readVtkLegacy(const std::filesystem::path& path) {
-  return parseVtkLegacy(detail::readWholeFile(path, "a VTK file"), path.string());
+  return parseVtkLegacy(detail::readWholeFile(path, "VTK"), path.string());
 }
 
 }  // namespace hexforge::storage

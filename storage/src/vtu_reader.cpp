@@ -18,6 +18,7 @@
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/storage/vtk.hpp"
 #include "text_cursor.hpp"
+#include "whole_file.hpp"
 #include "vtk_groups.hpp"
 
 namespace hexforge::storage {
@@ -447,7 +448,7 @@ class VtuParser {
 GroupedSoup parseVtu(std::string_view text, const std::string& sourceName) { return VtuParser(text, sourceName).run(); }
 
 GroupedSoup readVtu(const std::filesystem::path& path) {
-  return parseVtu(detail::readWholeFile(path, "a .vtu file"), path.string());
+  return parseVtu(detail::readWholeFile(path, ".vtu"), path.string());
 }
 
 }  // namespace hexforge::storage

@@ -1,8 +1,13 @@
 add_executable(storage_tests
   atomic_write_test.cpp
   blob_codec_test.cpp
+  abaqus_reader_test.cpp
+  abaqus_roundtrip_test.cpp
   exodus_test.cpp
   file_error_test.cpp
+  gmsh_reader_test.cpp
+  gmsh_roundtrip_test.cpp
+  gmsh_tools_test.cpp
   medit_broken_test.cpp
   medit_groups_test.cpp
   medit_models_test.cpp
@@ -38,5 +43,6 @@ target_compile_definitions(storage_tests PRIVATE
   HEXFORGE_MESHIO_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_vtk_meshio.py"
   HEXFORGE_MESHIO_GROUPS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_meshio_groups.py"
   HEXFORGE_MESHIO_REWRITE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/rewrite_with_meshio.py"
+  HEXFORGE_MESHIO_SETS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/check_meshio_sets.py"
 )
 gtest_discover_tests(storage_tests DISCOVERY_MODE PRE_TEST)

@@ -8,7 +8,7 @@
 #include <limits>
 #include <numeric>
 
-#include "grouped_test_mesh.hpp"
+#include "format_test_mesh.hpp"
 #include "hexforge/storage/exodus.hpp"
 #include "meshio_dump.hpp"
 #include "test_support.hpp"
@@ -54,7 +54,7 @@ GroupedSoup writeAndRead(const GroupedSoup& m, const std::filesystem::path& file
 }
 
 TEST(Exodus, GridRoundTripKeepsPointsHexesAndGroups) {
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const GroupedSoup back = writeAndRead(m, dir / "grid.exo");
   const GroupedSoup want = permuted(m, exodusOrder(m));
@@ -89,7 +89,7 @@ TEST(Exodus, ModelRoundTripWithBlocksCoveringEveryHex) {
 }
 
 TEST(Exodus, EmptyGroupsAndNoGroups) {
-  GroupedSoup m = test::groupedGrid();
+  GroupedSoup m = test::threeGroupGrid();
   m.groups = {{.name = "empty block", .kind = FileGroupKind::Hexes},
               {.name = "empty sides", .kind = FileGroupKind::Faces},
               {.name = "empty nodes", .kind = FileGroupKind::Vertices}};
@@ -104,11 +104,11 @@ TEST(Exodus, EmptyGroupsAndNoGroups) {
 }
 
 TEST(Exodus, MeshioAndNetcdfReadTheSameNodesHexesAndSets) {
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto file = dir / "grid.exo";
   writeExodus(file, m);
-  const auto d = test::readWithMeshioGroups(file, dir);
+  const auto d = test::readWithMeshioSets(file, dir);
   const GroupedSoup want = permuted(m, exodusOrder(m));
   ASSERT_EQ(d.points.size(), m.soup.points.size());
   for (std::size_t i = 0; i < d.points.size(); ++i)
@@ -132,7 +132,7 @@ TEST(Exodus, MeshioAndNetcdfReadTheSameNodesHexesAndSets) {
 TEST(Exodus, ReadsWhatMeshioWrites) {
   // meshio's own Exodus writer (one block, id 0, int64 connectivity, a combined coord
   // variable), from Hexforge's .vtu.
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto ours = dir / "ours.vtu";
   test::formatNamed("vtu").write(ours, m);
@@ -151,7 +151,7 @@ TEST(Exodus, ReadsWhatMeshioWrites) {
 TEST(Exodus, NcdumpShowsTheHeader) {
   const test::ScratchDir dir;
   const auto file = dir / "grid.exo";
-  writeExodus(file, test::groupedGrid());
+  writeExodus(file, test::threeGroupGrid());
   const auto header = dir / "header.txt";
   ASSERT_EQ(std::system(("ncdump -h '" + file.string() + "' > '" + header.string() + "'").c_str()), 0);
   const std::string text = test::readText(header);
@@ -162,7 +162,7 @@ TEST(Exodus, NcdumpShowsTheHeader) {
 }
 
 TEST(Exodus, OverlappingHexGroupsAreRefused) {
-  GroupedSoup m = test::groupedGrid();
+  GroupedSoup m = test::threeGroupGrid();
   m.groups.push_back({.name = "front", .kind = FileGroupKind::Hexes, .members = {3, 4}});
   const test::ScratchDir dir;
   try {
@@ -181,7 +181,7 @@ TEST(Exodus, WriteIsAtomicOverAnOldFile) {
   const test::ScratchDir dir;
   const auto file = dir / "m.exo";
   test::writeText(file, "old content");
-  GroupedSoup m = test::groupedGrid();
+  GroupedSoup m = test::threeGroupGrid();
   m.groups.push_back({.name = "front", .kind = FileGroupKind::Hexes, .members = {3}});
   EXPECT_THROW(writeExodus(file, m), FileError);
   EXPECT_EQ(test::readText(file), "old content");
@@ -301,7 +301,7 @@ TEST(ExodusBroken, NotExodusTruncatedMissing) {
   const test::ScratchDir dir;
   test::writeText(dir / "text.exo", "MeshVersionFormatted 2\n");
   EXPECT_NE(problemReading(dir / "text.exo").find("cannot open as Exodus II (NetCDF): "), std::string::npos);
-  writeExodus(dir / "whole.exo", test::groupedGrid());
+  writeExodus(dir / "whole.exo", test::threeGroupGrid());
   const std::string whole = test::readText(dir / "whole.exo");
   for (std::size_t keep : {std::size_t{0}, std::size_t{100}, whole.size() / 2, whole.size() - 8}) {
     SCOPED_TRACE(keep);
@@ -316,7 +316,7 @@ TEST(ExodusBroken, HugeDeclaredCountsAllocateNothing) {
   // num_nodes patched to 2^31-1 in a classic NetCDF header (a 4-byte big-endian length after
   // the padded name): either NetCDF or the size bound refuses it before any allocation.
   const test::ScratchDir dir;
-  writeExodus(dir / "whole.exo", test::groupedGrid());
+  writeExodus(dir / "whole.exo", test::threeGroupGrid());
   std::string bytes = test::readText(dir / "whole.exo");
   const std::string name = std::string("num_nodes") + std::string(3, '\0');
   const auto at = bytes.find(name);

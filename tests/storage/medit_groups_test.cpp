@@ -1,7 +1,7 @@
 // MEDIT refs as groups: Hexahedra refs are hex groups "ref N", Quadrilaterals with refs that
 // are boundary faces are face groups "face ref N", both written back as refs.
 
-#include "grouped_test_mesh.hpp"
+#include "format_test_mesh.hpp"
 #include "hexforge/storage/medit.hpp"
 #include "test_support.hpp"
 
@@ -49,7 +49,7 @@ TEST(MeditGroups, ReferencedBoundaryQuadsBecomeFaceGroups) {
 }
 
 TEST(MeditGroups, RoundTripKeepsPointsHexesAndHexAndFaceGroups) {
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto file = dir / "grid.mesh";
   test::formatNamed("medit").write(file, m);
@@ -67,7 +67,7 @@ TEST(MeditGroups, RoundTripKeepsPointsHexesAndHexAndFaceGroups) {
 }
 
 TEST(MeditGroups, AHexInTwoGroupsIsRefused) {
-  GroupedSoup m = test::groupedGrid();
+  GroupedSoup m = test::threeGroupGrid();
   m.groups.push_back({.name = "all", .kind = FileGroupKind::Hexes, .members = {0, 1, 2}});
   const test::ScratchDir dir;
   try {

@@ -1,5 +1,5 @@
 #pragma once
-// Runs check_meshio_groups.py (Debian's python3-meshio, plus netCDF4 for Exodus side sets)
+// Runs check_meshio_sets.py (Debian's python3-meshio, plus netCDF4 for Exodus side sets)
 // on a file and parses what it printed, so tests can compare an independent reader's view
 // with what Hexforge wrote.
 
@@ -48,9 +48,9 @@ inline double dumpDouble(const std::string& s) {
   return v;
 }
 
-inline MeshioGroupsDump readWithMeshioGroups(const std::filesystem::path& file, const ScratchDir& dir) {
+inline MeshioGroupsDump readWithMeshioSets(const std::filesystem::path& file, const ScratchDir& dir) {
   const auto dump = dir / (file.filename().string() + ".txt");
-  const std::string command = std::string("/usr/bin/python3 '") + HEXFORGE_MESHIO_GROUPS_SCRIPT + "' '" +
+  const std::string command = std::string("/usr/bin/python3 '") + HEXFORGE_MESHIO_SETS_SCRIPT + "' '" +
                               file.string() + "' '" + dump.string() + "'";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   MeshioGroupsDump d;

@@ -1,7 +1,7 @@
 // OpenVolumeMesh ASCII: round trips with groups as bool properties, the layout FileManager
 // reads (sections, half-edge and half-face numbering, inward half-faces), and bad input.
 
-#include "grouped_test_mesh.hpp"
+#include "format_test_mesh.hpp"
 #include "hexforge/storage/ovm.hpp"
 #include "test_support.hpp"
 
@@ -15,7 +15,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 }
 
 TEST(Ovm, GridRoundTripKeepsPointsHexesAndGroups) {
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto file = dir / "grid.ovm";
   writeOvm(file, m);
@@ -123,7 +123,7 @@ TEST(OvmBroken, Errors) {
 }
 
 TEST(OvmBroken, NamesOvmCannotQuoteAreRefused) {
-  GroupedSoup m = test::groupedGrid();
+  GroupedSoup m = test::threeGroupGrid();
   m.groups[0].name = "say \"hi\"";
   EXPECT_THROW(formatOvm(m, "x.ovm"), FileError);
 }

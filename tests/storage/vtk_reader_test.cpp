@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "grouped_test_mesh.hpp"
+#include "format_test_mesh.hpp"
 #include "hexforge/storage/vtk.hpp"
 #include "meshio_dump.hpp"
 #include "test_support.hpp"
@@ -21,7 +21,7 @@ void expectSameMesh(const GroupedSoup& want, const GroupedSoup& got) {
 class VtkFormats : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(VtkFormats, GridRoundTripKeepsPointsHexesAndGroups) {
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto file = dir / (std::string("grid.") + GetParam());
   test::formatNamed(GetParam()).write(file, m);
@@ -45,7 +45,7 @@ TEST_P(VtkFormats, ModelRoundTrip) {
 }
 
 TEST_P(VtkFormats, GroupNamesThatCollideAreRefused) {
-  GroupedSoup m = test::groupedGrid();
+  GroupedSoup m = test::threeGroupGrid();
   m.groups[1].name = "left";  // a face group named like the hex group: both cell arrays
   const test::ScratchDir dir;
   EXPECT_THROW(test::formatNamed(GetParam()).write(dir / (std::string("x.") + GetParam()), m), FileError);
@@ -54,11 +54,11 @@ TEST_P(VtkFormats, GroupNamesThatCollideAreRefused) {
 INSTANTIATE_TEST_SUITE_P(LegacyAndXml, VtkFormats, ::testing::Values("vtk", "vtu"));
 
 TEST(VtkMeshioGroups, MeshioReadsTheGroupArrays) {
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto file = dir / "grid.vtu";
   test::formatNamed("vtu").write(file, m);
-  const auto d = test::readWithMeshioGroups(file, dir);
+  const auto d = test::readWithMeshioSets(file, dir);
   ASSERT_EQ(d.cells.size(), 1u);
   EXPECT_EQ(d.cells[0].first, "hexahedron");
   EXPECT_EQ(d.cells[0].second, m.soup.hexes);
@@ -80,7 +80,7 @@ class MeshioWrites : public ::testing::TestWithParam<std::pair<const char*, cons
 
 TEST_P(MeshioWrites, HexforgeReadsItBack) {
   const auto [mode, extension] = GetParam();
-  const GroupedSoup m = test::groupedGrid();
+  const GroupedSoup m = test::threeGroupGrid();
   const test::ScratchDir dir;
   const auto ours = dir / "ours.vtu";
   test::formatNamed("vtu").write(ours, m);
