@@ -20,6 +20,7 @@
 
 #include "hexforge/storage/abaqus.hpp"
 #include "soup_groups.hpp"
+#include "token_text.hpp"
 #include "whole_file.hpp"
 
 namespace hexforge::storage {
@@ -38,22 +39,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
-}
-
-std::string escapedByte(unsigned char c) {
-  static constexpr char kHexDigits[] = "0123456789abcdef";
-  return {'\\', 'x', kHexDigits[c >> 4], kHexDigits[c & 15]};
-}
-
-std::string shown(std::string_view token) {
-  constexpr std::size_t kMaxShown = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    out += c >= 0x20 && c < 0x7f ? std::string(1, char(c)) : escapedByte(c);
-  }
-  if (token.size() > kMaxShown) out += "...";
-  return out + "'";
 }
 
 // Splits at commas, trimming each field; a trailing comma gives no empty last field. Into
@@ -194,7 +179,7 @@ class Parser {
     for (char c : line_) {
       const auto u = static_cast<unsigned char>(c);
       if ((u < 0x20 && c != '\t' && c != '\r') || u == 0x7f)
-        fail(lineNumber_, "control byte " + escapedByte(u) + " in a text file (binary data or a damaged file?)");
+        fail(lineNumber_, "control byte " + detail::escapedByte(u) + " in a text file (binary data or a damaged file?)");
     }
     return true;
   }
@@ -311,7 +296,7 @@ class Parser {
 
   std::int64_t id(std::string_view f, const char* what) const {
     const auto v = integer(f);
-    if (!v) fail(lineNumber_, std::string("expected ") + what + ", got " + shown(f));
+    if (!v) fail(lineNumber_, std::string("expected ") + what + ", got " + detail::quotedToken(f));
     if (*v <= 0) fail(lineNumber_, std::string(what) + " " + std::to_string(*v) + " is not positive");
     return *v;
   }
@@ -322,16 +307,16 @@ class Parser {
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec == std::errc::result_out_of_range && end == s.data() + s.size())
-      fail(lineNumber_, "coordinate " + shown(f) + " is out of the range of a double");
+      fail(lineNumber_, "coordinate " + detail::quotedToken(f) + " is out of the range of a double");
     if (ec != std::errc() || end != s.data() + s.size())
-      fail(lineNumber_, "expected a coordinate, got " + shown(f));
-    if (!std::isfinite(v)) fail(lineNumber_, "coordinate " + shown(f) + " is not finite");
+      fail(lineNumber_, "expected a coordinate, got " + detail::quotedToken(f));
+    if (!std::isfinite(v)) fail(lineNumber_, "coordinate " + detail::quotedToken(f) + " is not finite");
     return v;
   }
 
   void data(std::string_view line) {
     switch (mode_) {
-      case Mode::None: fail(lineNumber_, "data line before any keyword: " + shown(line));
+      case Mode::None: fail(lineNumber_, "data line before any keyword: " + detail::quotedToken(line));
       case Mode::Skip: return;
       case Mode::Nodes: return node(line);
       case Mode::Hexes: return hexRecord(line);
@@ -407,7 +392,7 @@ class Parser {
       const Set* named = nullptr;
       for (const Set& s : sets)
         if (upper(s.name) == upper(item) && &s != &set) named = &s;
-      if (!named) fail(lineNumber_, "unknown set " + shown(item) + " (sets must be defined before they are named)");
+      if (!named) fail(lineNumber_, "unknown set " + detail::quotedToken(item) + " (sets must be defined before they are named)");
       const std::vector<SetItem> copy = named->items;
       set.items.insert(set.items.end(), copy.begin(), copy.end());
     }
@@ -417,17 +402,17 @@ class Parser {
     const auto f = fields(line);
     if (f.size() != 2)
       fail(lineNumber_, "*SURFACE record: expected an element set or element and a face label (S1 to S6), got " +
-                            shown(line));
+                            detail::quotedToken(line));
     const std::string label = upper(f[1]);
     if (label.size() != 2 || label[0] != 'S' || label[1] < '1' || label[1] > '6')
-      fail(lineNumber_, "*SURFACE record: face label " + shown(f[1]) + " is not S1 to S6 (hexahedron faces)");
+      fail(lineNumber_, "*SURFACE record: face label " + detail::quotedToken(f[1]) + " is not S1 to S6 (hexahedron faces)");
     SurfaceItem item{.elset = std::nullopt, .element = 0, .face = label[1] - '1', .line = lineNumber_};
     if (integer(f[0])) {
       item.element = id(f[0], "an element id");
     } else {
       for (std::size_t i = 0; i < elsets_.size(); ++i)
         if (upper(elsets_[i].name) == upper(f[0])) item.elset = i;
-      if (!item.elset) fail(lineNumber_, "*SURFACE record: unknown element set " + shown(f[0]));
+      if (!item.elset) fail(lineNumber_, "*SURFACE record: unknown element set " + detail::quotedToken(f[0]));
     }
     surfaces_[currentSurface_].items.push_back(item);
   }
@@ -447,13 +432,13 @@ class Parser {
     for (const SetItem& item : set.items) {
       const std::uint64_t n = std::uint64_t(item.last - item.first) / std::uint64_t(item.step) + 1;
       if (n > index.size())
-        fail(item.line, "set " + shown(set.name) + ": GENERATE range " + std::to_string(item.first) + ", " +
+        fail(item.line, "set " + detail::quotedToken(set.name) + ": GENERATE range " + std::to_string(item.first) + ", " +
                             std::to_string(item.last) + " spans " + std::to_string(n) + " ids, more than the " +
                             std::to_string(index.size()) + " " + what + "s the file defines");
       for (std::int64_t v = item.first;; v += item.step) {
         const std::uint32_t found = index.find(v);
         if (found == kNoIndex)
-          fail(item.line, "set " + shown(set.name) + ": " + what + " " + std::to_string(v) + " is not defined");
+          fail(item.line, "set " + detail::quotedToken(set.name) + ": " + what + " " + std::to_string(v) + " is not defined");
         out.push_back(found);
         if (item.last - v < item.step) break;
       }
@@ -509,7 +494,7 @@ class Parser {
             } else {
               const std::uint32_t h = elementIndex_.find(item.element);
               if (h == kNoIndex)
-                fail(item.line, "*SURFACE " + shown(s.name) + ": element " + std::to_string(item.element) + " is not defined");
+                fail(item.line, "*SURFACE " + detail::quotedToken(s.name) + ": element " + std::to_string(item.element) + " is not defined");
               members.push_back(h * 6 + std::uint32_t(item.face));
             }
           }

@@ -22,6 +22,7 @@
 #include "hexforge/kernel/huge_pages.hpp"
 #include "hexforge/storage/gmsh.hpp"
 #include "soup_groups.hpp"
+#include "token_text.hpp"
 #include "whole_file.hpp"
 
 namespace hexforge::storage {
@@ -84,23 +85,6 @@ const ElementType* elementType(std::int64_t type) {
 }
 
 constexpr int kHex = 5, kQuad = 3, kPoint = 15, kLine = 1, kTriangle = 2;
-
-std::string escapedByte(unsigned char c) {
-  static constexpr char kHexDigits[] = "0123456789abcdef";
-  return {'\\', 'x', kHexDigits[c >> 4], kHexDigits[c & 15]};
-}
-
-// A token for a message: printable, cut when long.
-std::string shown(std::string_view token) {
-  constexpr std::size_t kMaxShown = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    out += c >= 0x20 && c < 0x7f ? std::string(1, char(c)) : escapedByte(c);
-  }
-  if (token.size() > kMaxShown) out += "...";
-  return out + "'";
-}
 
 const char* dimensionWord(int dim) {
   static constexpr const char* kWords[] = {"point", "curve", "surface", "volume"};
@@ -175,7 +159,7 @@ class Parser {
       const std::size_t at = pos_;
       const std::string_view name = token();
       if (name.empty() || name.front() != '$')
-        fail(line, at, "expected a section such as $Nodes, got " + shown(name));
+        fail(line, at, "expected a section such as $Nodes, got " + detail::quotedToken(name));
       endOfLine(name);  // binary data may follow the header's newline
       section(name, line, at);
     }
@@ -208,7 +192,7 @@ class Parser {
       } else if (c != ' ' && c != '\t' && c != '\r' && c != '\v' && c != '\f') {
         const auto u = static_cast<unsigned char>(c);
         if (u < 0x20 || u == 0x7f)
-          failHere("control byte " + escapedByte(u) + " where text was expected (binary data or a damaged file?)");
+          failHere("control byte " + detail::escapedByte(u) + " where text was expected (binary data or a damaged file?)");
         return true;
       }
       ++pos_;
@@ -231,7 +215,7 @@ class Parser {
   void endOfLine(std::string_view after) {
     while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t' || data_[pos_] == '\r')) ++pos_;
     if (pos_ == data_.size()) failHere("file ends after " + std::string(after));
-    if (data_[pos_] != '\n') failHere("expected the end of the line after " + std::string(after) + ", got " + shown(peek()));
+    if (data_[pos_] != '\n') failHere("expected the end of the line after " + std::string(after) + ", got " + detail::quotedToken(peek()));
     ++pos_;
     ++line_;
   }
@@ -253,18 +237,18 @@ class Parser {
     const char* first = t.data();
     if (!t.empty() && t.front() == '+') ++first;  // fscanf-based writers may emit it
     if constexpr (std::is_unsigned_v<T>)
-      if (!t.empty() && t.front() == '-') fail(line, at, what.str() + " " + shown(t) + " is negative");
+      if (!t.empty() && t.front() == '-') fail(line, at, what.str() + " " + detail::quotedToken(t) + " is negative");
     const auto [end, ec] = std::from_chars(first, t.data() + t.size(), value);
     if (ec == std::errc::result_out_of_range && end == t.data() + t.size())
-      fail(line, at, what.str() + " " + shown(t) + " is out of range");
+      fail(line, at, what.str() + " " + detail::quotedToken(t) + " is out of range");
     if (ec != std::errc() || end != t.data() + t.size()) {
       if (!t.empty() && t.front() == '$')
-        fail(line, at, what.str() + ": expected a number, found " + shown(t) + " (does a count match its records?)");
+        fail(line, at, what.str() + ": expected a number, found " + detail::quotedToken(t) + " (does a count match its records?)");
       fail(line, at, what.str() + ": expected " + (std::is_floating_point_v<T> ? "a number" : "an integer") + ", got " +
-                         shown(t));
+                         detail::quotedToken(t));
     }
     if constexpr (std::is_floating_point_v<T>)
-      if (!std::isfinite(value)) fail(line, at, what.str() + " " + shown(t) + " is not finite");
+      if (!std::isfinite(value)) fail(line, at, what.str() + " " + detail::quotedToken(t) + " is not finite");
     return value;
   }
 
@@ -275,7 +259,7 @@ class Parser {
     const std::size_t line = line_;
     const std::string_view t = token();
     if (t != end)
-      fail(line, at, std::string(section) + ": expected " + end + ", got " + shown(t) +
+      fail(line, at, std::string(section) + ": expected " + end + ", got " + detail::quotedToken(t) +
                          (t.empty() || t.front() == '$' ? "" : " (does a count match its records?)"));
   }
 
@@ -343,7 +327,7 @@ class Parser {
     if (!skipBlanks()) fail(0, 0, "file is empty");
     const std::size_t at = pos_;
     const std::string_view head = token();
-    if (head != "$MeshFormat") fail(line_, at, "not a Gmsh .msh file: expected $MeshFormat, got " + shown(head));
+    if (head != "$MeshFormat") fail(line_, at, "not a Gmsh .msh file: expected $MeshFormat, got " + detail::quotedToken(head));
     endOfLine("$MeshFormat");
     skipBlanks();
     const std::size_t versionAt = pos_;
@@ -355,7 +339,7 @@ class Parser {
       v41_ = false;  // 2.x files share one layout
     } else {
       fail(versionLine, versionAt,
-           "MSH version " + shown(version) + " is not supported (Hexforge reads 2.2 and 4.1; Gmsh converts: "
+           "MSH version " + detail::quotedToken(version) + " is not supported (Hexforge reads 2.2 and 4.1; Gmsh converts: "
            "gmsh in.msh -save -format msh41 -o out.msh)");
     }
     const auto fileType = textNumber<std::int64_t>("$MeshFormat: file type");
@@ -384,7 +368,7 @@ class Parser {
       fail(line, at, "partitioned meshes ($PartitionedEntities) are not supported: save the mesh unpartitioned");
     if (name == "$Nodes") return v41_ ? nodes41(line, at) : nodes22(line, at);
     if (name == "$Elements") return v41_ ? elements41(line, at) : elements22(line, at);
-    if (name.size() > 4 && name.substr(0, 4) == "$End") fail(line, at, shown(name) + " without its section");
+    if (name.size() > 4 && name.substr(0, 4) == "$End") fail(line, at, detail::quotedToken(name) + " without its section");
     skipSection(name, line, at);
   }
 
@@ -394,7 +378,7 @@ class Parser {
     const std::string end = "\n$End" + std::string(name.substr(1));
     const std::size_t found = data_.find(end, pos_ - 1);  // the header's newline may end an empty section
     if (found == std::string_view::npos)
-      fail(line, at, shown(name) + " has no $End" + std::string(name.substr(1)));
+      fail(line, at, detail::quotedToken(name) + " has no $End" + std::string(name.substr(1)));
     if (found > pos_) line_ += std::size_t(std::count(data_.begin() + pos_, data_.begin() + found, '\n'));
     pos_ = found;
     expectEnd(name);
@@ -419,7 +403,7 @@ class Parser {
       if (tag == 0 || tag < -std::numeric_limits<std::int32_t>::max() || tag > std::numeric_limits<std::int32_t>::max())
         failHere(what + ": physical tag " + std::to_string(tag) + " is not a non-zero 32-bit number");
       while (pos_ < data_.size() && (data_[pos_] == ' ' || data_[pos_] == '\t')) ++pos_;
-      if (pos_ == data_.size() || data_[pos_] != '"') failHere(what + ": expected a quoted name, got " + shown(peek()));
+      if (pos_ == data_.size() || data_[pos_] != '"') failHere(what + ": expected a quoted name, got " + detail::quotedToken(peek()));
       const std::size_t close = data_.find_first_of("\"\n", pos_ + 1);
       if (close == std::string_view::npos || data_[close] != '"') failHere(what + ": unterminated name");
       std::string name(data_.substr(pos_ + 1, close - pos_ - 1));

@@ -2,13 +2,8 @@
 // and on the hot path of large imports, so the loop works on a string_view with
 // std::from_chars, counts lines while skipping blanks, and builds strings only for errors.
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -16,11 +11,12 @@
 #include <limits>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "hexforge/storage/medit.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
+#include "token_text.hpp"
+#include "whole_file.hpp"
 
 namespace hexforge::storage {
 
@@ -81,28 +77,6 @@ std::string_view keywordDifferingInCase(std::string_view word) {
   for (const auto& s : kSkipped)
     if (sameIgnoringCase(word, s.keyword)) return s.keyword;
   return {};
-}
-
-std::string escapedByte(unsigned char c) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  return {'\\', 'x', kHex[c >> 4], kHex[c & 15]};
-}
-
-// Quotes a token for an error message; binary bytes become \xNN so the message stays one
-// printable line, and long tokens are cut.
-std::string quoted(std::string_view token) {
-  constexpr std::size_t kMaxShown = 40;
-  std::string out = "'";
-  for (std::size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    if (c >= 0x20 && c < 0x7f)
-      out += static_cast<char>(c);
-    else
-      out += escapedByte(c);
-  }
-  if (token.size() > kMaxShown) out += "...";
-  out += '\'';
-  return out;
 }
 
 // Tokens are runs of printable (or non-ASCII) bytes; a control byte ends a token so that
@@ -172,7 +146,7 @@ class Parser {
       } else if (c == '\v' || c == '\f') {
         ++p_;
       } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-        fail(line_, "control byte " + escapedByte(static_cast<unsigned char>(c)) +
+        fail(line_, "control byte " + detail::escapedByte(static_cast<unsigned char>(c)) +
                         " in a text file (binary data or a damaged file?)");
       } else {
         return true;
@@ -221,8 +195,8 @@ class Parser {
     const std::string_view token = peekToken();
     if (isKnownKeyword(token))
       fail(line_, std::string(c.section) + ": expected " + std::to_string(c.count) +
-                      " records, found " + quoted(token) + " after " + std::to_string(c.record));
-    fail(line_, recordPrefix(c) + "expected " + kind + " (" + c.field + "), got " + quoted(token));
+                      " records, found " + detail::quotedToken(token) + " after " + std::to_string(c.record));
+    fail(line_, recordPrefix(c) + "expected " + kind + " (" + c.field + "), got " + detail::quotedToken(token));
   }
 
   std::int64_t integer(const RecordContext& c) {
@@ -230,7 +204,7 @@ class Parser {
     std::int64_t value = 0;
     const auto [q, ec] = std::from_chars(numberStart(), end_, value);
     if (ec == std::errc::result_out_of_range && endsToken(q))
-      fail(line_, recordPrefix(c) + c.field + " " + quoted(peekToken()) +
+      fail(line_, recordPrefix(c) + c.field + " " + detail::quotedToken(peekToken()) +
                       " is out of the 64-bit integer range");
     if (ec != std::errc() || !endsToken(q)) notANumber(c, "an integer");
     p_ = q;
@@ -252,11 +226,11 @@ class Parser {
     double value = 0;
     const auto [q, ec] = std::from_chars(numberStart(), end_, value);
     if (ec == std::errc::result_out_of_range && endsToken(q))
-      fail(line_, recordPrefix(c) + c.field + " " + quoted(peekToken()) +
+      fail(line_, recordPrefix(c) + c.field + " " + detail::quotedToken(peekToken()) +
                       " is out of the range of a double");
     if (ec != std::errc() || !endsToken(q)) notANumber(c, "a number");
     if (!std::isfinite(value))
-      fail(line_, recordPrefix(c) + c.field + " " + quoted(peekToken()) + " is not finite");
+      fail(line_, recordPrefix(c) + c.field + " " + detail::quotedToken(peekToken()) + " is not finite");
     p_ = q;
     lastTokenLine_ = line_;
     return value;
@@ -271,9 +245,9 @@ class Parser {
     const auto [q, ec] = std::from_chars(numberStart(), end_, value);
     if (ec == std::errc::result_out_of_range && endsToken(q))
       fail(line_,
-           std::string(keyword) + ": " + what + " " + quoted(peekToken()) + " is out of range");
+           std::string(keyword) + ": " + what + " " + detail::quotedToken(peekToken()) + " is out of range");
     if (ec != std::errc() || !endsToken(q))
-      fail(line_, std::string(keyword) + ": expected the " + what + ", got " + quoted(peekToken()));
+      fail(line_, std::string(keyword) + ": expected the " + what + ", got " + detail::quotedToken(peekToken()));
     p_ = q;
     lastTokenLine_ = line_;
     return value;
@@ -310,14 +284,14 @@ class Parser {
   [[noreturn]] void unknown(std::string_view word, std::size_t line) const {
     const char c = word.front();
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.') {
-      std::string problem = "expected a keyword, got the number " + quoted(word);
+      std::string problem = "expected a keyword, got the number " + detail::quotedToken(word);
       if (!lastSection_.empty())
         problem += " (does the count of " + lastSection_ + " match its records?)";
       fail(line, problem);
     }
-    std::string problem = "unknown keyword " + quoted(word);
+    std::string problem = "unknown keyword " + detail::quotedToken(word);
     if (auto k = keywordDifferingInCase(word); !k.empty())
-      problem += " (keywords are case-sensitive: " + quoted(k) + ")";
+      problem += " (keywords are case-sensitive: " + detail::quotedToken(k) + ")";
     fail(line, problem);
   }
 
@@ -439,7 +413,7 @@ class Parser {
       value = takeToken();
     }
     lastSection_.clear();
-    mesh_.skippedSections.push_back(std::string(word) + " (" + quoted(value) + ")");
+    mesh_.skippedSections.push_back(std::string(word) + " (" + detail::quotedToken(value) + ")");
   }
 
   // What the file does have, for the "no Hexahedra section" error.
@@ -519,8 +493,6 @@ class Parser {
   MeditMesh mesh_;
 };
 
-std::string errnoText(int error) { return std::generic_category().message(error); }
-
 }  // namespace
 
 MeditMesh parseMedit(std::string_view text, const std::string& sourceName) {
@@ -528,41 +500,7 @@ MeditMesh parseMedit(std::string_view text, const std::string& sourceName) {
 }
 
 MeditMesh readMedit(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw FileError(name, 0, "cannot open: " + errnoText(errno));
-  struct stat st {};
-  std::size_t expected = 1 << 16;
-  if (::fstat(fd, &st) == 0) {
-    if (S_ISDIR(st.st_mode)) {
-      ::close(fd);
-      throw FileError(name, 0, "is a directory, not a .mesh file");
-    }
-    // One byte more than the size, so the end of the file is seen without growing.
-    if (S_ISREG(st.st_mode)) expected = static_cast<std::size_t>(st.st_size) + 1;
-  }
-  // Read to the end rather than trusting st_size: the file may change or be a pipe.
-  std::string text;
-  text.reserve(expected);
-  kernel::adviseHugePages(text.data(), text.capacity());
-  text.resize(expected);
-  std::size_t used = 0;
-  for (;;) {
-    if (used == text.size()) text.resize(text.size() * 2);
-    const ssize_t got = ::read(fd, text.data() + used, text.size() - used);
-    if (got > 0) {
-      used += static_cast<std::size_t>(got);
-    } else if (got == 0) {
-      break;
-    } else if (errno != EINTR) {
-      const int error = errno;
-      ::close(fd);
-      throw FileError(name, 0, "cannot read: " + errnoText(error));
-    }
-  }
-  ::close(fd);
-  text.resize(used);
-  return parseMedit(text, name);
+  return parseMedit(detail::readWholeFile(path, ".mesh"), path.string());
 }
 
 }  // namespace hexforge::storage
