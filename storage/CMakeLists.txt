@@ -1,6 +1,7 @@
 # File formats at the file level (MEDIT, VTK) plus the atomic writer every export goes
 # through, the glue that turns files into kernel meshes (mesh_files.cpp), and project
-# files (SQLite; project*.cpp, blob_codec.cpp, parameters_json.cpp).
+# files (SQLite; project*.cpp, blob_codec.cpp, parameters_json.cpp), and target surfaces
+# (OpenMesh; target_*.cpp).
 find_package(SQLite3 QUIET)
 if(NOT TARGET SQLite::SQLite3)
   message(FATAL_ERROR "Hexforge needs SQLite 3 for project files: install the Debian package 'libsqlite3-dev' "
@@ -10,6 +11,12 @@ find_package(OpenSSL QUIET COMPONENTS Crypto)
 if(NOT TARGET OpenSSL::Crypto)
   message(FATAL_ERROR "Hexforge needs OpenSSL's libcrypto for the projects' event checksums: install the Debian "
                       "package 'libssl-dev', or run tools/setup.")
+endif()
+# Target surfaces (OBJ, OFF, STL, PLY) are read through OpenMesh's readers.
+find_package(OpenMesh QUIET)
+if(NOT TARGET OpenMeshCore)
+  message(FATAL_ERROR "Hexforge needs OpenMesh to read target surfaces: install the Debian package "
+                      "'libopenmesh-dev' (apt-get install libopenmesh-dev), or run tools/setup.")
 endif()
 hexforge_require_json()
 
@@ -37,6 +44,11 @@ add_library(hexforge_storage STATIC
   src/publish_file.cpp
   src/sqlite_db.cpp
   src/stored_events.cpp
+  src/target_ply_check.cpp
+  src/target_reader.cpp
+  src/target_report.cpp
+  src/target_stl_binary.cpp
+  src/target_text_checks.cpp
   src/vtk_writer.cpp
   src/writer_lock.cpp
 )
@@ -47,7 +59,7 @@ target_include_directories(hexforge_storage
 target_compile_features(hexforge_storage PUBLIC cxx_std_20)
 target_link_libraries(hexforge_storage
   PUBLIC hexforge_kernel
-  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json
+  PRIVATE SQLite::SQLite3 OpenSSL::Crypto nlohmann_json::nlohmann_json OpenMeshCore
 )
 # Recorded in each project's meta table (app_version).
 target_compile_definitions(hexforge_storage PRIVATE HEXFORGE_VERSION="${Hexforge_VERSION}")
