@@ -6,6 +6,10 @@
 #include <stdexcept>
 
 #include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "closest_point_on_triangle.hpp"
 
 namespace hexforge::spatial {
 
@@ -49,6 +53,7 @@ void SurfaceBvh::writeSlot(std::uint32_t slot) {
   for (int k = 0; k < 4; ++k) {
     const Vec3& p = surface_.mesh().position(corners[k]);
     for (int c = 0; c < 3; ++c) out[k * 3 + c] = float(p[c]);
+    coordinateScale_ = std::max(coordinateScale_, p.cwiseAbs().maxCoeff());
   }
 }
 
@@ -161,6 +166,61 @@ std::optional<SurfaceHit> SurfaceBvh::intersect(const Vec3& origin, const Vec3& 
     }
   }
   return hit;
+}
+
+// What a point query carries through Embree's traversal (see TriangleBvh's TriangleQuery).
+struct SurfaceQuery {
+  const SurfaceBvh* bvh;
+  Vec3 p;
+  double scale;
+  SurfaceClosestPoint best;
+
+  static bool visit(RTCPointQueryFunctionArguments* args) {
+    auto* q = static_cast<SurfaceQuery*>(args->userPtr);
+    const std::size_t slot = std::size_t(args->geomID) * SurfaceBvh::kChunkSlots + args->primID;
+    const BoundarySurface& surface = q->bvh->surface_;
+    if (slot >= surface.slotCount()) return false;
+    const FaceRef f = surface.face(std::uint32_t(slot));
+    if (!f.valid()) return false;
+    const auto c = surface.mesh().faceVertices(f);
+    auto at = [&](int k) -> const Vec3& { return surface.mesh().position(c[k]); };
+    // Embree's split of a quad, so rays and closest points see one surface.
+    const auto first = detail::closestPointOnTriangle(q->p, at(0), at(1), at(3));
+    const auto second = detail::closestPointOnTriangle(q->p, at(2), at(3), at(1));
+    const double d1 = (first.point - q->p).norm(), d2 = (second.point - q->p).norm();
+    const double d = std::min(d1, d2);
+    if (d > q->best.distance || (d == q->best.distance && slot > q->best.slot)) return false;
+    q->best = {.slot = std::uint32_t(slot), .face = f, .point = d1 <= d2 ? first.point : second.point, .distance = d};
+    args->query->radius = detail::widenedRadius(d, q->scale);
+    return true;
+  }
+};
+
+std::optional<SurfaceClosestPoint> SurfaceBvh::closestPoint(const Vec3& p, double maxDistance) const {
+  commit();
+  SurfaceQuery q{.bvh = this, .p = p, .scale = std::max(coordinateScale_, p.cwiseAbs().maxCoeff()), .best = {}};
+  q.best.distance = maxDistance;
+  RTCPointQuery query{};
+  query.x = float(p.x());
+  query.y = float(p.y());
+  query.z = float(p.z());
+  query.time = 0;
+  query.radius = std::isinf(maxDistance) ? std::numeric_limits<float>::infinity() : detail::widenedRadius(maxDistance, q.scale);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(embree_->scene, &query, &context, &SurfaceQuery::visit, &q);
+  if (q.best.slot == kernel::kNone) return std::nullopt;
+  return q.best;
+}
+
+std::vector<std::optional<SurfaceClosestPoint>> SurfaceBvh::closestPoints(std::span<const Vec3> queries,
+                                                                          double maxDistance) const {
+  commit();  // once, before the threads: commit() changes the BVH
+  std::vector<std::optional<SurfaceClosestPoint>> out(queries.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = closestPoint(queries[i], maxDistance);
+  });
+  return out;
 }
 
 bool SurfaceBvh::occluded(const Vec3& from, const Vec3& to) const {

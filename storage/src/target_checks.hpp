@@ -53,6 +53,9 @@ class TextLines {
 std::vector<std::string_view> words(std::string_view line);
 // A finite number, the whole word (a leading '+' allowed); fails the line otherwise.
 double finiteNumber(const TextLines& lines, std::string_view word, const char* what);
+// The same, also within the normal range of a float (or zero): OpenMesh 9 reads every
+// coordinate of the text formats as a float.
+double floatNumber(const TextLines& lines, std::string_view word, const char* what);
 // A whole-word integer; fails the line otherwise.
 std::int64_t wholeInteger(const TextLines& lines, std::string_view word, const char* what);
 // A word quoted for a message, cut when long and with unprintable bytes as \xNN.

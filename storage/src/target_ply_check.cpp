@@ -179,7 +179,7 @@ void checkAsciiBody(std::string_view bytes, const Header& h, const std::string& 
       fail("vertex " + std::to_string(v + 1) + ": expected " + std::to_string(h.vertexProperties.size()) + " numbers, got " +
            quotedWord(line));
     rethrowAtLine([&] {
-      for (auto word : w) finiteNumber(lines, word, "vertex property");
+      for (auto word : w) floatNumber(lines, word, "vertex property");
     });
   }
   for (std::size_t f = 0; f < h.faces; ++f) {

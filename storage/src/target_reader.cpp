@@ -7,7 +7,6 @@
 #include <fstream>
 #include <istream>
 #include <mutex>
-#include <sstream>
 #include <streambuf>
 
 #include <OpenMesh/Core/IO/IOManager.hh>
@@ -237,12 +236,16 @@ TargetRead readTargetSurface(const std::filesystem::path& path) {
   if (!format) throw FileError(name, 0, "unknown target format (expected .obj, .off, .stl or .ply)");
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw FileError(name, 0, "is a directory, not a surface file");
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw FileError(name, 0, "cannot open");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw FileError(name, 0, "cannot read");
-  return parseTargetSurface(bytes.view(), *format, name);
+  // One read of the known size into one buffer: a 1M-triangle binary STL is 50 MB.
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw FileError(name, 0, "cannot read");
+  std::string bytes(std::size_t(size), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), size);
+  if (in.gcount() != size) throw FileError(name, 0, "cannot read (the file changed while being read?)");
+  return parseTargetSurface(bytes, *format, name);
 }
 
 }  // namespace hexforge::storage

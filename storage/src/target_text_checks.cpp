@@ -83,6 +83,16 @@ double finiteNumber(const TextLines& lines, std::string_view word, const char* w
   return value;
 }
 
+double floatNumber(const TextLines& lines, std::string_view word, const char* what) {
+  const double value = finiteNumber(lines, word, what);
+  const auto single = float(value);
+  // Outside the normal float range OpenMesh's stream extraction fails and keeps a stale
+  // value, so such numbers are refused rather than read differently from what the file says.
+  if (!std::isfinite(single) || (value != 0 && std::fabs(single) < FLT_MIN))
+    lines.fail(std::string(what) + " " + quotedWord(word) + " is outside the range of a float (OpenMesh reads floats)");
+  return value;
+}
+
 std::int64_t wholeInteger(const TextLines& lines, std::string_view word, const char* what) {
   std::string_view digits = word;
   if (digits.size() > 1 && digits.front() == '+') digits.remove_prefix(1);
@@ -136,11 +146,11 @@ CheckedCounts checkObj(std::string_view text, const std::string& source) {
     if (statement == "v") {
       // x y z, optionally w or an r g b colour.
       if (w.size() < 4 || w.size() > 7) lines.fail("vertex with " + std::to_string(w.size() - 1) + " numbers (3 expected)");
-      for (std::size_t i = 1; i < w.size(); ++i) finiteNumber(lines, w[i], "vertex coordinate");
+      for (std::size_t i = 1; i < w.size(); ++i) floatNumber(lines, w[i], "vertex coordinate");
       ++counts.points;
     } else if (statement == "vt" || statement == "vn") {
       if (w.size() < 2 || w.size() > 4) lines.fail(std::string(statement) + " with " + std::to_string(w.size() - 1) + " numbers");
-      for (std::size_t i = 1; i < w.size(); ++i) finiteNumber(lines, w[i], "coordinate");
+      for (std::size_t i = 1; i < w.size(); ++i) floatNumber(lines, w[i], "coordinate");
       ++(statement == "vt" ? texcoords : normals);
     } else if (statement == "f") {
       if (w.size() < 4) lines.fail("face with " + std::to_string(w.size() - 1) + " corners (at least 3 needed)");
@@ -196,7 +206,7 @@ CheckedCounts checkOff(std::string_view text, const std::string& source) {
     nextContent(("vertex " + std::to_string(v + 1) + " of " + std::to_string(nv)).c_str());
     const auto w = words(line);
     if (w.size() != 3) lines.fail("vertex " + std::to_string(v + 1) + ": expected 3 numbers, got " + quotedWord(line));
-    for (auto word : w) finiteNumber(lines, word, "vertex coordinate");
+    for (auto word : w) floatNumber(lines, word, "vertex coordinate");
   }
   for (std::int64_t f = 0; f < nf; ++f) {
     nextContent(("face " + std::to_string(f + 1) + " of " + std::to_string(nf)).c_str());
@@ -213,7 +223,7 @@ CheckedCounts checkOff(std::string_view text, const std::string& source) {
         lines.fail("face " + std::to_string(f + 1) + ": corner " + std::to_string(v) + " is not a vertex (0 to " +
                    std::to_string(nv - 1) + ")");
     }
-    for (std::int64_t i = k + 1; i < std::int64_t(w.size()); ++i) finiteNumber(lines, w[std::size_t(i)], "colour");
+    for (std::int64_t i = k + 1; i < std::int64_t(w.size()); ++i) floatNumber(lines, w[std::size_t(i)], "colour");
   }
   while (lines.next(line))
     if (!line.empty() && line.front() != '#') lines.fail("unexpected " + quotedWord(line) + " after the last face");
@@ -254,7 +264,7 @@ CheckedCounts checkAsciiStl(std::string_view text, const std::string& source) {
     }
     if (w.size() != 5 || w[0] != "facet" || w[1] != "normal")
       lines.fail("expected 'facet normal' and three numbers or 'endsolid', got " + quotedWord(line));
-    for (int i = 2; i < 5; ++i) finiteNumber(lines, w[i], "normal component");
+    for (int i = 2; i < 5; ++i) floatNumber(lines, w[i], "normal component");
     if (expectLine("outer", "after 'facet normal'").size() != 2 || words(line)[1] != "loop")
       lines.fail("expected 'outer loop', got " + quotedWord(line));
     float corner[3][3];
@@ -265,13 +275,7 @@ CheckedCounts checkAsciiStl(std::string_view text, const std::string& source) {
       if (v.empty() || v.front() != "vertex") lines.fail("expected 'vertex' (a facet has three), got " + quotedWord(line));
       if (v.size() != 4) lines.fail("expected 'vertex' and three numbers, got " + quotedWord(line));
       // OpenMesh reads STL coordinates as floats.
-      for (int c = 0; c < 3; ++c) corner[k][c] = float(finiteNumber(lines, v[c + 1], "vertex coordinate"));
-      // Outside the normal float range OpenMesh's stream extraction fails and keeps stale
-      // values, so such coordinates are refused rather than read differently from here.
-      for (int c = 0; c < 3; ++c)
-        if (!std::isfinite(corner[k][c]) || (corner[k][c] != 0 && std::fabs(corner[k][c]) < FLT_MIN) ||
-            (corner[k][c] == 0 && finiteNumber(lines, v[c + 1], "vertex coordinate") != 0))
-          lines.fail("vertex coordinate " + quotedWord(v[c + 1]) + " is outside the range of a float");
+      for (int c = 0; c < 3; ++c) corner[k][c] = float(floatNumber(lines, v[c + 1], "vertex coordinate"));
     }
     // As OpenMesh merges them: equal floats (so 0 and -0 are one point).
     auto same = [&](int a, int b) { return corner[a][0] == corner[b][0] && corner[a][1] == corner[b][1] && corner[a][2] == corner[b][2]; };
