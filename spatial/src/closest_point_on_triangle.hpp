@@ -25,7 +25,9 @@ inline PointOnTriangle closestPointOnTriangle(const kernel::Vec3& p, const kerne
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
   if (d3 >= 0 && d4 <= d3) return {b, {0, 1, 0}};
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+  // Each edge branch also needs its edge to have a length (d1 - d3 = |ab|², …): a
+  // zero-length edge would divide 0 by 0; such triangles end in the degenerate case below.
+  if (vc <= 0 && d1 >= 0 && d3 <= 0 && d1 - d3 > 0) {
     const double v = d1 / (d1 - d3);
     return {a + v * ab, {1 - v, v, 0}};
   }
@@ -33,12 +35,12 @@ inline PointOnTriangle closestPointOnTriangle(const kernel::Vec3& p, const kerne
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
   if (d6 >= 0 && d5 <= d6) return {c, {0, 0, 1}};
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+  if (vb <= 0 && d2 >= 0 && d6 <= 0 && d2 - d6 > 0) {
     const double w = d2 / (d2 - d6);
     return {a + w * ac, {1 - w, 0, w}};
   }
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0 && (d4 - d3) + (d5 - d6) > 0) {
     const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
     return {b + w * (c - b), {0, 1 - w, w}};
   }

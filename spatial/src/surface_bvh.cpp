@@ -189,7 +189,7 @@ struct SurfaceQuery {
     const auto second = detail::closestPointOnTriangle(q->p, at(2), at(3), at(1));
     const double d1 = (first.point - q->p).norm(), d2 = (second.point - q->p).norm();
     const double d = std::min(d1, d2);
-    if (d > q->best.distance || (d == q->best.distance && slot > q->best.slot)) return false;
+    if (!(d < q->best.distance || (d == q->best.distance && slot < q->best.slot))) return false;
     q->best = {.slot = std::uint32_t(slot), .face = f, .point = d1 <= d2 ? first.point : second.point, .distance = d};
     args->query->radius = detail::widenedRadius(d, q->scale);
     return true;

@@ -39,7 +39,7 @@ struct TriangleQuery {
     const detail::PointOnTriangle on = detail::closestPointOnTriangle(q->p, pts[corners[0]], pts[corners[1]], pts[corners[2]]);
     const double d = (on.point - q->p).norm();
     // Ties go to the smaller index, so the answer does not depend on the visiting order.
-    if (d > q->best.distance || (d == q->best.distance && t > q->best.triangle)) return false;
+    if (!(d < q->best.distance || (d == q->best.distance && t < q->best.triangle))) return false;
     q->best = {.point = on.point, .triangle = t, .barycentric = on.barycentric, .distance = d};
     args->query->radius = detail::widenedRadius(d, q->scale);
     return true;

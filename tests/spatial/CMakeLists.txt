@@ -1,0 +1,11 @@
+# spatial/'s queries without the GUI (TriangleBvh; SurfaceBvh's closest points): no display,
+# built and run with or without HEXFORGE_BUILD_GUI. The picking tests that need gui/'s
+# Scene stay in tests/gui/spatial_test.cpp.
+add_executable(spatial_query_tests triangle_bvh_test.cpp surface_closest_point_test.cpp)
+# spatial/src too: the tests' brute force uses the BVHs' own closest-point arithmetic.
+target_include_directories(spatial_query_tests PRIVATE ${CMAKE_SOURCE_DIR}/spatial/src)
+target_link_libraries(spatial_query_tests PRIVATE hexforge_spatial GTest::gtest_main)
+gtest_discover_tests(spatial_query_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "spatial."
+  # Embree and TBB keep per-thread allocations alive to process exit, which LeakSanitizer
+  # reports in the sanitizer build; what these tests check is Hexforge's code.
+  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
