@@ -179,18 +179,25 @@ CheckedCounts checkObj(std::string_view text, const std::string& source) {
 
 // ---- OFF ---------------------------------------------------------------------------------
 
+// OpenMesh's OFF reader takes the first line as the header, then reads numbers with
+// operator>>: a comment line anywhere makes every later extraction fail (measured: a
+// 2-billion-iteration loop over an uninitialised face count), and on a plain "OFF" file
+// anything after a face's indices is read as the next face. So comments and face colours
+// are refused here, with their line, rather than misread.
 CheckedCounts checkOff(std::string_view text, const std::string& source) {
   TextLines lines(text, source);
   std::string_view line;
-  auto nextContent = [&](const char* expected) {
-    while (lines.next(line))
-      if (!line.empty() && line.front() != '#') return;
-    throw FileError(source, lines.line(), std::string("file ends before ") + expected);
+  auto nextContent = [&](const std::string& expected) {
+    while (lines.next(line)) {
+      if (line.starts_with('#')) lines.fail("comment in an OFF file (not supported: OpenMesh's reader misreads them)");
+      if (!line.empty()) return;
+    }
+    throw FileError(source, lines.line(), "file ends before " + expected);
   };
   if (text.empty()) throw FileError(source, 0, "file is empty");
-  nextContent("the OFF keyword");
-  if (line == "OFF BINARY" || line.starts_with("OFF BINARY")) lines.fail("binary OFF is not supported; write ASCII OFF");
-  if (line != "OFF") lines.fail("expected 'OFF' on its own line, got " + quotedWord(line));
+  lines.next(line);
+  if (line.starts_with("OFF BINARY")) lines.fail("binary OFF is not supported; write ASCII OFF");
+  if (line != "OFF") lines.fail("expected 'OFF' alone on the first line, got " + quotedWord(line));
   nextContent("the counts");
   const auto header = words(line);
   if (header.size() != 3) lines.fail("expected three counts (vertices faces edges), got " + quotedWord(line));
@@ -203,30 +210,28 @@ CheckedCounts checkOff(std::string_view text, const std::string& source) {
     lines.fail("counts " + quotedWord(line) + " cannot fit in the " + std::to_string(lines.rest()) + " bytes that follow");
   CheckedCounts counts{.points = std::size_t(nv), .faces = std::size_t(nf)};
   for (std::int64_t v = 0; v < nv; ++v) {
-    nextContent(("vertex " + std::to_string(v + 1) + " of " + std::to_string(nv)).c_str());
+    nextContent("vertex " + std::to_string(v + 1) + " of " + std::to_string(nv));
     const auto w = words(line);
     if (w.size() != 3) lines.fail("vertex " + std::to_string(v + 1) + ": expected 3 numbers, got " + quotedWord(line));
     for (auto word : w) floatNumber(lines, word, "vertex coordinate");
   }
   for (std::int64_t f = 0; f < nf; ++f) {
-    nextContent(("face " + std::to_string(f + 1) + " of " + std::to_string(nf)).c_str());
+    nextContent("face " + std::to_string(f + 1) + " of " + std::to_string(nf));
     const auto w = words(line);
     const std::int64_t k = wholeInteger(lines, w[0], "corner count");
     if (k < 3) lines.fail("face " + std::to_string(f + 1) + " has " + std::to_string(k) + " corners (at least 3 needed)");
-    // The corners, then optionally a colour (3 or 4 numbers).
-    const auto extra = std::int64_t(w.size()) - 1 - k;
-    if (extra < 0 || (extra != 0 && extra != 3 && extra != 4))
-      lines.fail("face " + std::to_string(f + 1) + ": expected " + std::to_string(k) + " corner indices, got " + quotedWord(line));
+    if (std::int64_t(w.size()) != k + 1)
+      lines.fail("face " + std::to_string(f + 1) + ": expected " + std::to_string(k) + " corner indices and nothing else, got " +
+                 quotedWord(line));
     for (std::int64_t i = 1; i <= k; ++i) {
       const std::int64_t v = wholeInteger(lines, w[std::size_t(i)], "corner index");
       if (v < 0 || v >= nv)
         lines.fail("face " + std::to_string(f + 1) + ": corner " + std::to_string(v) + " is not a vertex (0 to " +
                    std::to_string(nv - 1) + ")");
     }
-    for (std::int64_t i = k + 1; i < std::int64_t(w.size()); ++i) floatNumber(lines, w[std::size_t(i)], "colour");
   }
   while (lines.next(line))
-    if (!line.empty() && line.front() != '#') lines.fail("unexpected " + quotedWord(line) + " after the last face");
+    if (!line.empty()) lines.fail("unexpected " + quotedWord(line) + " after the last face");
   return counts;
 }
 

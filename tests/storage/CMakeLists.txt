@@ -15,6 +15,8 @@ add_executable(storage_tests
   project_save_as_test.cpp
   project_verify_test.cpp
   project_filesystem_test.cpp
+  target_broken_test.cpp
+  target_formats_test.cpp
   vtk_meshio_test.cpp
   vtk_writer_test.cpp
 )
