@@ -1,13 +1,15 @@
 # The installable SDK: the kernel library and its public headers, the exported target
-# Hexforge::kernel, HexforgeConfig.cmake (which also brings hexforge_add_plugin()) and the
+# Hexforge::kernel, spatial/ (Hexforge::spatial: a static library, so its Embree and TBB
+# come along as link dependencies that HexforgeConfig.cmake finds), HexforgeConfig.cmake (which also brings hexforge_add_plugin()) and the
 # hexforge executable. Out-of-tree plugins build against this with find_package(Hexforge).
 #
 # Layout under the prefix:
 #   bin/hexforge
 #   <libdir>/libhexforge_kernel.so
+#   <libdir>/libhexforge_spatial.a
 #   <libdir>/hexforge/plugins/hexforge-plugin-*.so   (HEXFORGE_PLUGIN_INSTALL_DIR)
 #   <libdir>/cmake/Hexforge/{HexforgeConfig,HexforgeConfigVersion,HexforgeTargets,HexforgePlugin}.cmake
-#   include/hexforge/kernel/*.hpp
+#   include/hexforge/kernel/*.hpp, include/hexforge/spatial/*.hpp
 
 include_guard(GLOBAL)
 include(GNUInstallDirs)
@@ -33,6 +35,11 @@ install(TARGETS hexforge_kernel EXPORT HexforgeTargets
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # The include directory of the installed target is the kernel's $<INSTALL_INTERFACE:include>.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/kernel/include/hexforge/kernel"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/hexforge"
+  FILES_MATCHING PATTERN "*.hpp")
+set_target_properties(hexforge_spatial PROPERTIES EXPORT_NAME spatial)
+install(TARGETS hexforge_spatial EXPORT HexforgeTargets ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/spatial/include/hexforge/spatial"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/hexforge"
   FILES_MATCHING PATTERN "*.hpp")
 # Present even when no plugin is installed, so HEXFORGE_PLUGIN_DIR always names a directory.

@@ -14,6 +14,9 @@ add_library(hexforge_spatial STATIC
   src/surface_bvh.cpp
   src/triangle_bvh.cpp
 )
-target_include_directories(hexforge_spatial PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+add_library(Hexforge::spatial ALIAS hexforge_spatial)
+target_include_directories(hexforge_spatial PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_compile_features(hexforge_spatial PUBLIC cxx_std_20)
 target_link_libraries(hexforge_spatial PUBLIC hexforge_kernel PRIVATE embree TBB::tbb)

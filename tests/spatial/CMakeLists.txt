@@ -9,3 +9,10 @@ gtest_discover_tests(spatial_query_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "sp
   # Embree and TBB keep per-thread allocations alive to process exit, which LeakSanitizer
   # reports in the sanitizer build; what these tests check is Hexforge's code.
   PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# The installed SDK's Hexforge::spatial, used the way a third party would (see the script).
+add_test(NAME spatial.installed_sdk
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_spatial_test.sh
+          ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer
+          ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+set_tests_properties(spatial.installed_sdk PROPERTIES TIMEOUT 180 LABELS "spatial;install")
