@@ -11,11 +11,15 @@ add_executable(hexforge-bench
   kernel_benchmarks.cpp
   operator_benchmarks.cpp
   storage_benchmarks.cpp
+  target_benchmarks.cpp
 )
 # The document benchmarks drive the kernel with the tests' tiny operators, so their
 # figures measure the document and the project file, not an operator's algorithm.
 target_include_directories(hexforge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
-target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_ops_core)
+# OpenMesh directly too: targets.load_stl_binary.openmesh_trimesh times its own reader.
+# (Imported targets are per directory: storage/ found it already.)
+find_package(OpenMesh REQUIRED)
+target_link_libraries(hexforge-bench PRIVATE hexforge_kernel hexforge_storage hexforge_spatial hexforge_ops_core OpenMeshCore)
 set_target_properties(hexforge-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_compile_definitions(hexforge-bench PRIVATE HEXFORGE_EXAMPLE_JOURNALS_DIR="${CMAKE_SOURCE_DIR}/examples/journals")
 # The viewport's CPU side (gui/'s Qt-free view model), when the GUI is configured.

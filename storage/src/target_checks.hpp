@@ -24,6 +24,10 @@ struct CheckedCounts {
   // corners), counted so the report can say so and the cross-check can allow for them.
   std::size_t facesOpenMeshDrops = 0;
   bool binary = false;  // PLY: the body is binary
+  // OBJ: where each "mtllib" statement starts. OpenMesh's OBJ reader opens the material
+  // file it names (relative to the working directory when reading from memory), so the
+  // reader hides these lines from it: an untrusted file must not make Hexforge read others.
+  std::vector<std::size_t> materialLibraryOffsets;
 };
 
 CheckedCounts checkObj(std::string_view text, const std::string& source);

@@ -82,7 +82,7 @@ Header readHeader(std::string_view bytes, const std::string& source) {
   TextLines lines(bytes.substr(0, h.bodyOffset), source);
   std::string_view line;
   enum { None, Vertex, Face } element = None;
-  bool sawFormat = false, sawFaces = false, faceList = false;
+  bool sawFormat = false, sawFaces = false, faceList = false, sawEnd = false;
   int coordinates = 0;
   lines.next(line);
   if (line != "ply") lines.fail("expected 'ply', got " + quotedWord(line));
@@ -90,7 +90,10 @@ Header readHeader(std::string_view bytes, const std::string& source) {
     const auto w = words(line);
     if (w.empty()) lines.fail("blank line in a PLY header");
     if (w[0] == "comment" || w[0] == "obj_info") continue;
-    if (w[0] == "end_header") break;
+    if (w[0] == "end_header") {
+      sawEnd = true;
+      break;
+    }
     if (w[0] == "format") {
       if (w.size() != 3 || w[2] != "1.0") lines.fail("unsupported PLY format line " + quotedWord(line));
       if (w[1] == "ascii") h.binary = false;
@@ -138,6 +141,8 @@ Header readHeader(std::string_view bytes, const std::string& source) {
       lines.fail("unknown PLY header line " + quotedWord(line));
     }
   }
+  // find() may have stopped at "end_header" inside a comment.
+  if (!sawEnd) throw FileError(source, lines.line(), "PLY header without an 'end_header' line");
   if (!sawFormat) throw FileError(source, 0, "PLY header without a 'format' line");
   if (coordinates != 3) throw FileError(source, 0, "PLY vertices need the properties x, y and z");
   if (!sawFaces || !faceList) throw FileError(source, 0, "PLY without a face element and its index list");

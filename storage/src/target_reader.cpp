@@ -4,6 +4,8 @@
 // should be told about, not lose), and the result is cross-checked against the checks'
 // counts. Binary STL is read by hand (target_stl_binary.cpp).
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <istream>
 #include <mutex>
@@ -219,6 +221,12 @@ TargetRead parseTargetSurface(std::string_view bytes, TargetFormat format, const
     case TargetFormat::Off: counts = detail::checkOff(bytes, source); break;
     case TargetFormat::Stl: counts = detail::checkAsciiStl(bytes, source); break;
     case TargetFormat::Ply: counts = detail::checkPly(bytes, source); break;
+  }
+  std::string withoutMaterials;  // OBJ with its mtllib lines turned into comments
+  if (!counts.materialLibraryOffsets.empty()) {
+    withoutMaterials.assign(bytes);
+    for (std::size_t at : counts.materialLibraryOffsets) withoutMaterials[at] = '#';
+    bytes = withoutMaterials;
   }
   PolygonCollector polygons = readThroughOpenMesh(bytes, format, counts.binary, source);
   // ASCII STL has no vertex list (OpenMesh merges equal corners), so only faces are compared.

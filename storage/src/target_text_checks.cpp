@@ -164,8 +164,10 @@ CheckedCounts checkObj(std::string_view text, const std::string& source) {
       std::sort(corners.begin(), corners.end());
       if (std::unique(corners.begin(), corners.end()) - corners.begin() < 3) ++counts.facesOpenMeshDrops;
       ++counts.faces;
+    } else if (statement == "mtllib") {
+      counts.materialLibraryOffsets.push_back(std::size_t(statement.data() - text.data()));
     } else if (statement == "g" || statement == "o" || statement == "s" || statement == "usemtl" ||
-               statement == "mtllib" || statement == "l" || statement == "p" || statement == "vp") {
+               statement == "l" || statement == "p" || statement == "vp") {
       // Groups, smoothing, materials, lines and points: no surface, ignored.
     } else {
       lines.fail("unknown OBJ statement " + quotedWord(statement));

@@ -48,3 +48,9 @@ if(HEXFORGE_SANITIZE)
 endif()
 add_test(NAME journal_fuzzer_corpus
          COMMAND journal_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/journal)
+
+# The target surface reader (OBJ, OFF, STL, PLY; the first byte picks the format), e.g.
+#   target_fuzzer -max_total_time=60 NEWDIR tests/fuzz/corpus/target
+hexforge_add_fuzzer(target_fuzzer hexforge_storage)
+add_test(NAME target_fuzzer_corpus
+         COMMAND target_fuzzer -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/target)

@@ -104,6 +104,14 @@ TEST(TargetReport, CountsHolesNonManifoldEdgesDegenerateAndDuplicateTriangles) {
   for (const auto& note : read.report.notes) EXPECT_FALSE(note.empty());
 }
 
+TEST(TargetFormats, ObjWithAMaterialLibraryReads) {
+  // OpenMesh would open the named file; the reader turns the line into a comment first
+  // (target_reader.cpp), so what that file holds cannot matter.
+  const std::string obj = "mtllib /etc/passwd\nusemtl x\n" + test::toObj(test::box());
+  const TargetRead read = parseTargetSurface(obj, TargetFormat::Obj, "m.obj");
+  EXPECT_EQ(read.surface.triangles.size(), 12u);
+}
+
 TEST(TargetReport, ObjFacesOpenMeshDropsAreCountedAsDropped) {
   PolygonSurface s = test::box();
   s.faces.push_back({0, 0, 1});  // OpenMesh's OBJ reader leaves this face out itself
