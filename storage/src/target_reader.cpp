@@ -14,6 +14,7 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/Options.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 
 #include "hexforge/storage/target_surface.hpp"
 #include "target_checks.hpp"
@@ -126,6 +127,18 @@ PolygonCollector readThroughOpenMesh(std::string_view bytes, TargetFormat format
   // OpenMesh's IOManager is a process-wide singleton that documents no thread safety.
   static std::mutex openMeshMutex;
   const std::lock_guard lock(openMeshMutex);
+  // OpenMesh reports on its own streams (std::cerr by default). After the checks it has
+  // nothing to say that the user needs, and a library must not print: silence them while
+  // it reads, and restore what the host program had.
+  struct QuietStream {
+    OpenMesh::mostream& stream;
+    bool wasEnabled = stream.is_enabled();
+    explicit QuietStream(OpenMesh::mostream& s) : stream(s) { stream.disable(); }
+    ~QuietStream() {
+      if (wasEnabled) stream.enable();
+    }
+  };
+  const QuietStream quietErr(omerr()), quietOut(omout()), quietLog(omlog());
   PolygonCollector collector;
   MemoryBuffer buffer(bytes);
   std::istream in(&buffer);
