@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "hexforge/kernel/huge_pages.hpp"
 #include "target_stl_binary.hpp"
 
 namespace hexforge::storage::detail {
@@ -26,44 +27,66 @@ std::uint32_t loadU32(const char* p) {
   return v;
 }
 
-// Open addressing over the corners' bit patterns (with -0 made +0): 12 bytes a key, no
-// allocation per corner, which is what makes a million triangles fast.
+// Open addressing over the corners' bit patterns (with -0 made +0): 12 bytes a key, kept in
+// the slot with its point index so that a lookup costs one cache miss, and no allocation
+// per corner, which is what makes a million triangles fast.
 class PointIndex {
  public:
-  explicit PointIndex(std::size_t expected) {
-    std::size_t capacity = 16;
-    while (capacity < expected * 2) capacity <<= 1;
-    slots_.assign(capacity, kEmpty);
-    mask_ = capacity - 1;
-  }
+  using Key = std::array<std::uint32_t, 3>;
 
-  // The index of the point with these coordinates, adding it when new.
-  std::uint32_t find(const std::array<std::uint32_t, 3>& key, std::vector<std::array<std::uint32_t, 3>>& keys) {
-    std::uint64_t h = (std::uint64_t(key[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(key[1]) * 0xC2B2AE3D27D4EB4Full) ^
-                      (std::uint64_t(key[2]) * 0x165667B19E3779F9ull);
-    h ^= h >> 29;
-    for (std::size_t i = h & mask_;; i = (i + 1) & mask_) {
-      if (slots_[i] == kEmpty) {
-        if (keys.size() * 2 >= slots_.size()) return grow(key, keys);
-        slots_[i] = std::uint32_t(keys.size());
+  explicit PointIndex(std::size_t expected) { resize(expected * 2); }
+
+  // The index of the point with these coordinates, adding it (to `keys`, in order of first
+  // appearance) when new.
+  std::uint32_t find(const Key& key, std::vector<Key>& keys) {
+    for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
+      Slot& s = slots_[i];
+      if (s.index == kEmpty) {
+        if (keys.size() * 2 >= slots_.size()) {
+          grow();
+          return find(key, keys);
+        }
+        s = {key, std::uint32_t(keys.size())};
         keys.push_back(key);
-        return slots_[i];
+        return s.index;
       }
-      if (keys[slots_[i]] == key) return slots_[i];
+      if (s.key == key) return s.index;
     }
   }
 
  private:
   static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
-  std::uint32_t grow(const std::array<std::uint32_t, 3>& key, std::vector<std::array<std::uint32_t, 3>>& keys) {
-    PointIndex bigger(slots_.size());
-    std::vector<std::array<std::uint32_t, 3>> rehashed;
-    rehashed.reserve(keys.size() + 1);
-    for (const auto& k : keys) bigger.find(k, rehashed);
-    *this = std::move(bigger);
-    return find(key, keys);
+  struct Slot {
+    Key key;
+    std::uint32_t index = kEmpty;
+  };
+
+  static std::uint64_t hash(const Key& k) {
+    std::uint64_t h = (std::uint64_t(k[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(k[1]) * 0xC2B2AE3D27D4EB4Full) ^
+                      (std::uint64_t(k[2]) * 0x165667B19E3779F9ull);
+    return h ^ (h >> 29);
   }
-  std::vector<std::uint32_t> slots_;
+  void resize(std::size_t atLeast) {
+    std::size_t capacity = 16;
+    while (capacity < atLeast) capacity <<= 1;
+    slots_.clear();
+    slots_.reserve(capacity);
+    kernel::adviseHugePages(slots_.data(), capacity * sizeof(Slot));
+    slots_.assign(capacity, Slot{});
+    mask_ = capacity - 1;
+  }
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    resize(old.size() * 2);
+    for (const Slot& s : old) {
+      if (s.index == kEmpty) continue;
+      std::size_t i = hash(s.key) & mask_;
+      while (slots_[i].index != kEmpty) i = (i + 1) & mask_;
+      slots_[i] = s;
+    }
+  }
+
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
 };
 
@@ -87,9 +110,13 @@ BinaryStl readBinaryStl(std::string_view bytes, const std::string& source) {
   if (n == 0) fail(80, "binary STL without triangles");
   BinaryStl out;
   std::vector<std::array<std::uint32_t, 3>> keys;
+  // A closed surface has about half as many points as triangles. The arrays are large
+  // and written once: huge pages spare most of their first-touch page faults.
   keys.reserve(std::size_t(n) / 2 + 3);
+  kernel::adviseHugePages(keys.data(), keys.capacity() * sizeof(keys[0]));
   PointIndex index(std::size_t(n) / 2 + 3);
   out.triangles.reserve(n);
+  kernel::adviseHugePages(out.triangles.data(), out.triangles.capacity() * sizeof(out.triangles[0]));
   for (std::uint32_t t = 0; t < n; ++t) {
     const char* record = bytes.data() + kHeaderBytes + std::size_t(t) * kTriangleBytes;
     std::array<std::uint32_t, 3> corners;
@@ -113,6 +140,7 @@ BinaryStl readBinaryStl(std::string_view bytes, const std::string& source) {
     out.triangles.push_back(corners);
   }
   out.points.reserve(keys.size());
+  kernel::adviseHugePages(out.points.data(), out.points.capacity() * sizeof(out.points[0]));
   for (const auto& key : keys) {
     float xyz[3];
     std::memcpy(xyz, key.data(), sizeof xyz);
