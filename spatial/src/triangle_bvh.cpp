@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "closest_point_on_triangle.hpp"
+#include "hexforge/kernel/huge_pages.hpp"
 
 namespace hexforge::spatial {
 
@@ -47,12 +48,22 @@ struct TriangleQuery {
 };
 
 TriangleBvh::TriangleBvh(std::span<const Vec3> points, std::span<const std::array<std::uint32_t, 3>> triangles)
-    : points_(points.begin(), points.end()), triangles_(triangles.begin(), triangles.end()), embree_(std::make_unique<Embree>()) {
+    : embree_(std::make_unique<Embree>()) {
+  // Large arrays written once: huge pages spare most of their first-touch page faults.
+  auto copy = [](auto& to, const auto& from) {
+    to.reserve(from.size());
+    kernel::adviseHugePages(to.data(), to.capacity() * sizeof(to[0]));
+    to.assign(from.begin(), from.end());
+  };
+  copy(points_, points);
+  copy(triangles_, triangles);
   for (std::size_t t = 0; t < triangles_.size(); ++t)
     for (std::uint32_t v : triangles_[t])
       if (v >= points_.size())
         throw std::invalid_argument("TriangleBvh: triangle " + std::to_string(t) + " names point " + std::to_string(v) +
                                     " of " + std::to_string(points_.size()));
+  floatPoints_.reserve(points_.size() * 3 + 1);
+  kernel::adviseHugePages(floatPoints_.data(), floatPoints_.capacity() * sizeof(float));
   floatPoints_.resize(points_.size() * 3 + 1);
   for (std::size_t i = 0; i < points_.size(); ++i)
     for (int c = 0; c < 3; ++c) {
