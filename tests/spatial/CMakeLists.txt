@@ -14,5 +14,6 @@ gtest_discover_tests(spatial_query_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "sp
 add_test(NAME spatial.installed_sdk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_spatial_test.sh
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer
-          ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
-set_tests_properties(spatial.installed_sdk PROPERTIES TIMEOUT 180 LABELS "spatial;install")
+          ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}" "${HEXFORGE_SANITIZE}")
+set_tests_properties(spatial.installed_sdk PROPERTIES TIMEOUT 180 LABELS "spatial;install"
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
