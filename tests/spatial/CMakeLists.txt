@@ -2,8 +2,9 @@
 # built and run with or without HEXFORGE_BUILD_GUI. The picking tests that need gui/'s
 # Scene stay in tests/gui/spatial_test.cpp.
 add_executable(spatial_query_tests triangle_bvh_test.cpp surface_closest_point_test.cpp)
-# spatial/src too: the tests' brute force uses the BVHs' own closest-point arithmetic.
-target_include_directories(spatial_query_tests PRIVATE ${CMAKE_SOURCE_DIR}/spatial/src)
+# spatial/src too: the tests' brute force uses the BVHs' own closest-point arithmetic;
+# tests/support for the tiny operators that edit a document.
+target_include_directories(spatial_query_tests PRIVATE ${CMAKE_SOURCE_DIR}/spatial/src ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(spatial_query_tests PRIVATE hexforge_spatial GTest::gtest_main)
 gtest_discover_tests(spatial_query_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "spatial."
   # Embree and TBB keep per-thread allocations alive to process exit, which LeakSanitizer

@@ -6,10 +6,12 @@
 #include <random>
 
 #include "closest_point_on_triangle.hpp"
+#include "hexforge/kernel/document.hpp"
 #include "hexforge/kernel/grid.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/spatial/boundary_surface.hpp"
 #include "hexforge/spatial/surface_bvh.hpp"
+#include "test_operators.hpp"
 
 namespace hexforge::spatial {
 namespace {
@@ -65,6 +67,54 @@ TEST(SurfaceClosestPoint, AgreesWithBruteForceOnAGridIncludingTies) {
     ASSERT_TRUE(batched[i]);
     EXPECT_EQ(batched[i]->slot, got->slot);
   }
+}
+
+// Follows a document like the GUI's Scene does: one update per change with its deltas.
+struct Follower : kernel::DocumentObserver {
+  BoundarySurface& surface;
+  SurfaceBvh& bvh;
+  Follower(BoundarySurface& s, SurfaceBvh& b) : surface(s), bvh(b) {}
+  void didChange(const kernel::Change& change) override {
+    std::vector<const kernel::Delta*> deltas;
+    for (const auto& step : change.steps) deltas.push_back(&step.event->delta);
+    bvh.update(surface.update(deltas));
+  }
+};
+
+TEST(SurfaceClosestPoint, FollowsEditsUndoAndRedo) {
+  kernel::Document doc(kernel::makeGrid(3, 3, 3), "grid", 0);
+  BoundarySurface surface(doc.mesh());
+  SurfaceBvh bvh(surface);
+  Follower follower(surface, bvh);
+  doc.subscribe(&follower);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> coord(-1.5, 4.5);
+  std::vector<Vec3> queries;
+  for (int i = 0; i < 500; ++i) queries.push_back({coord(rng), coord(rng), coord(rng)});
+  auto expectBruteForce = [&](const char* when) {
+    for (const Vec3& q : queries) {
+      const auto got = bvh.closestPoint(q);
+      const SurfaceClosestPoint expected = bruteForce(surface, q);
+      ASSERT_TRUE(got) << when;
+      EXPECT_EQ(got->distance, expected.distance) << when;
+      EXPECT_EQ(got->slot, expected.slot) << when;
+    }
+  };
+  const test::MoveVerticesOperator move;
+  const test::ExtrudeFacesOperator extrude;
+  // The top corner vertex (3, 3, 3) pulled out, then a hex on a top face.
+  doc.apply(move, {{"dx", 0.5}, {"dy", 0.4}, {"dz", 0.7}},
+            {.vertices = {kernel::gridVertexId(3, 3, 3, 3, 3)}});
+  expectBruteForce("after the move");
+  doc.apply(extrude, {{"distance", 1.0}}, {.faces = {FaceRef{kernel::HexId(0 + 3 * (0 + 3 * 2)), 1}}});
+  expectBruteForce("after the extrusion");
+  EXPECT_LT(bvh.closestPoint({0.5, 0.5, 4.2})->distance, 0.21);  // the new hex's top at z = 4
+  doc.undo();
+  expectBruteForce("after undo");
+  EXPECT_NEAR(bvh.closestPoint({0.5, 0.5, 4.2})->distance, 1.2, 1e-12);
+  doc.redo();
+  expectBruteForce("after redo");
+  doc.unsubscribe(&follower);
 }
 
 }  // namespace
