@@ -6,15 +6,11 @@ add_executable(spatial_query_tests triangle_bvh_test.cpp surface_closest_point_t
 # tests/support for the tiny operators that edit a document.
 target_include_directories(spatial_query_tests PRIVATE ${CMAKE_SOURCE_DIR}/spatial/src ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(spatial_query_tests PRIVATE hexforge_spatial GTest::gtest_main)
-gtest_discover_tests(spatial_query_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "spatial."
-  # Embree and TBB keep per-thread allocations alive to process exit, which LeakSanitizer
-  # reports in the sanitizer build; what these tests check is Hexforge's code.
-  PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+gtest_discover_tests(spatial_query_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "spatial.")
 
 # The installed SDK's Hexforge::spatial, used the way a third party would (see the script).
 add_test(NAME spatial.installed_sdk
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_spatial_test.sh
           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/installed_consumer
           ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}" "${HEXFORGE_SANITIZE}")
-set_tests_properties(spatial.installed_sdk PROPERTIES TIMEOUT 180 LABELS "spatial;install"
-  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+set_tests_properties(spatial.installed_sdk PROPERTIES TIMEOUT 180 LABELS "spatial;install")
