@@ -146,9 +146,10 @@ PolygonCollector readThroughOpenMesh(std::string_view bytes, TargetFormat format
   OpenMesh::IO::Options options;
   if (binary) options += OpenMesh::IO::Options::Binary;
   // OpenMesh's OFF reader keeps what a header announces (colours, normals, binary) in a
-  // member that only its file-name path sets (can_u_read), and it is private; reading from
-  // a stream, as here, never sets it, so it stays at its default (plain ASCII OFF) as long
-  // as nothing in the process reads OFF through a file name, which Hexforge does not.
+  // member set by its private can_u_read(), which (in the OpenMesh sources read for this)
+  // only the file-name path calls: reading from a stream, as here, leaves it at its default,
+  // plain ASCII OFF, as long as nothing in the process reads OFF by file name (Hexforge
+  // does not). The checks accept only plain ASCII OFF, so the two agree.
   if (!OpenMesh::IO::IOManager().read(in, extensionOf(format), collector, options))
     throw FileError(source, 0, "OpenMesh could not read the file");
   return collector;
