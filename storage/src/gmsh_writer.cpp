@@ -154,9 +154,21 @@ class Writer {
     const bool someUngrouped =
         std::any_of(volumes_.begin(), volumes_.end(), [](const GroupPartition& p) { return p.groups.empty(); });
     if (someUngrouped && !mesh.groups.empty()) {
-      std::int32_t t = 1;
+      // One past the largest volume tag; when that is INT32_MAX (a file's own tag), the
+      // smallest free one instead.
+      std::vector<std::int32_t> used;
       for (std::size_t g = 0; g < mesh.groups.size(); ++g)
-        if (mesh.groups[g].kind == FileGroupKind::Hexes) t = std::max(t, tags_[g] + 1);
+        if (mesh.groups[g].kind == FileGroupKind::Hexes) used.push_back(tags_[g]);
+      std::sort(used.begin(), used.end());
+      std::int32_t t = used.empty() ? 1 : used.back();
+      if (t < std::numeric_limits<std::int32_t>::max()) {
+        t = std::max<std::int32_t>(t + 1, 1);
+      } else {
+        t = 1;
+        for (std::int32_t u : used)
+          if (u == t) ++t;
+          else if (u > t) break;
+      }
       ungroupedTag_ = t;
     }
   }
