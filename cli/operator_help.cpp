@@ -46,8 +46,10 @@ std::string operatorHelp(const kernel::OperatorDeclaration& d, const std::string
       range = " one of";
       for (const auto& c : p.choices) range += " " + c;
     }
-    out += "  " + p.name + " (" + typeName(p.type) + range + ", default " + kernel::formatParameterValue(p.defaultValue) +
-           ")  " + p.help + "\n";
+    const auto* text = std::get_if<std::string>(&p.defaultValue);
+    const std::string defaultText =
+        text && text->empty() ? ", no default" : ", default " + kernel::formatParameterValue(p.defaultValue);
+    out += "  " + p.name + " (" + typeName(p.type) + range + defaultText + ")  " + p.help + "\n";
   }
   out += "\nExample: hexforge apply PROJECT.hexf " + shortId(d.id);
   if (d.accepts & kernel::kSelectHexes) out += " hexes=0";
@@ -55,7 +57,9 @@ std::string operatorHelp(const kernel::OperatorDeclaration& d, const std::string
   else if (d.accepts & kernel::kSelectEdges) out += " edges=0-1";
   else if (d.accepts & kernel::kSelectVertices) out += " vertices=0";
   for (const auto& p : d.parameters) {
-    out += " " + p.name + "=" + kernel::formatParameterValue(p.defaultValue);
+    // An empty string default means "you must say": the example shows a placeholder.
+    const auto* text = std::get_if<std::string>(&p.defaultValue);
+    out += " " + p.name + "=" + (text && text->empty() ? "NAME" : kernel::formatParameterValue(p.defaultValue));
   }
   return out + "\n";
 }
