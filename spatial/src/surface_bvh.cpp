@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "closest_point_on_triangle.hpp"
+#include "embree_ray.hpp"
 
 namespace hexforge::spatial {
 
@@ -126,20 +127,7 @@ double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 std::optional<SurfaceHit> SurfaceBvh::intersect(const Vec3& origin, const Vec3& direction) const {
   commit();
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = float(origin.x());
-  rh.ray.org_y = float(origin.y());
-  rh.ray.org_z = float(origin.z());
-  rh.ray.dir_x = float(direction.x());
-  rh.ray.dir_y = float(direction.y());
-  rh.ray.dir_z = float(direction.z());
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(embree_->scene, &context, &rh);
+  const RTCRayHit rh = detail::castRay(embree_->scene, origin, direction);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const std::size_t slot = std::size_t(rh.hit.geomID) * kChunkSlots + rh.hit.primID;
   if (slot >= surface_.slotCount()) return std::nullopt;

@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "closest_point_on_triangle.hpp"
+#include "embree_ray.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
 
 namespace hexforge::spatial {
@@ -114,20 +115,7 @@ std::vector<ClosestTrianglePoint> TriangleBvh::closestPoints(std::span<const Vec
 }
 
 std::optional<TriangleRayHit> TriangleBvh::intersect(const Vec3& origin, const Vec3& direction) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = float(origin.x());
-  rh.ray.org_y = float(origin.y());
-  rh.ray.org_z = float(origin.z());
-  rh.ray.dir_x = float(direction.x());
-  rh.ray.dir_y = float(direction.y());
-  rh.ray.dir_z = float(direction.z());
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = std::numeric_limits<float>::infinity();
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(embree_->scene, &context, &rh);
+  const RTCRayHit rh = detail::castRay(embree_->scene, origin, direction);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const auto& c = triangles_[rh.hit.primID];
   // Embree's u, v weigh the second and third corners.
