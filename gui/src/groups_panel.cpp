@@ -76,7 +76,19 @@ QColor GroupsPanel::colourOf(std::uint32_t groupId) {
 
 std::string GroupsPanel::currentName() const { return name_->text().trimmed().toStdString(); }
 
+void GroupsPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) refresh();
+}
+
 void GroupsPanel::refresh() {
+  // Counting live members walks every group's members: not on each edit while the dock is
+  // a hidden tab (it is, by default), but when it is shown.
+  if (!isVisible()) {
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   const kernel::Document& doc = session_.document();
   const std::string current = currentName();
   list_->clear();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QDockWidget>
 #include <QTest>
 #include <QTreeWidget>
 
@@ -31,6 +32,11 @@ class GroupsPanelTest : public WindowFixture {
 };
 
 TEST_F(GroupsPanelTest, AddRefineRenameDeleteAndUndoThroughEvents) {
+  // The Groups tab brought to front, as a user clicks it (a hidden tab does not recount).
+  auto* dock = qobject_cast<QDockWidget*>(panel()->parentWidget());
+  ASSERT_NE(dock, nullptr);
+  dock->raise();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel()->isVisible(); }, 5000));
   EXPECT_TRUE(rows().empty());
   session->setSelection({.hexes = {0}, .faces = {}, .edges = {}, .vertices = {}});
   ASSERT_TRUE(panel()->addSelection("steel"));

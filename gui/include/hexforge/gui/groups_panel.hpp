@@ -41,6 +41,9 @@ class GroupsPanel : public QWidget {
  signals:
   void error(const QString& message);
 
+ protected:
+  void showEvent(QShowEvent* event) override;
+
  private:
   void refresh();
   std::string currentName() const;
@@ -54,6 +57,7 @@ class GroupsPanel : public QWidget {
   QPushButton* select_ = nullptr;
   QPushButton* rename_ = nullptr;
   QPushButton* delete_ = nullptr;
+  bool stale_ = true;  // the list shows an older state (refreshed when shown)
 };
 
 }  // namespace hexforge::gui
