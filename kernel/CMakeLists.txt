@@ -1,5 +1,6 @@
 # libhexforge_kernel: everything the model is and every rule it obeys. Eigen only.
 add_library(hexforge_kernel SHARED
+  src/blob.cpp
   src/dag.cpp
   src/document_state.cpp
   src/group_upkeep.cpp
@@ -23,7 +24,9 @@ add_library(hexforge_kernel SHARED
   src/state_arrays.cpp
   src/statistics.cpp
   src/text.cpp
+  src/targets.cpp
   src/transaction.cpp
+  src/triangle_surface.cpp
 )
 add_library(Hexforge::kernel ALIAS hexforge_kernel)
 target_include_directories(hexforge_kernel PUBLIC

@@ -82,7 +82,27 @@ hexforge_operator_library(hexforge_ops_groups
 hexforge_add_plugin(groups groups/plugin.cpp)
 target_link_libraries(hexforge_plugin_groups PRIVATE hexforge_ops_groups)
 
+hexforge_operator_library(hexforge_ops_targets
+  targets/named_target.cpp
+  targets/register.cpp
+  targets/target_add.cpp
+  targets/target_transform.cpp
+)
+hexforge_add_plugin(targets targets/plugin.cpp)
+target_link_libraries(hexforge_plugin_targets PRIVATE hexforge_ops_targets)
+
+hexforge_operator_library(hexforge_ops_project
+  project/guarded_moves.cpp
+  project/hex_surface.cpp
+  project/project.cpp
+)
+# Queries over the hex surface and the target: the SDK's spatial component (Embree).
+target_link_libraries(hexforge_ops_project PUBLIC hexforge_ops_geometry hexforge_ops_targets Hexforge::spatial)
+hexforge_add_plugin(project project/plugin.cpp)
+target_link_libraries(hexforge_plugin_project PRIVATE hexforge_ops_project)
+
 # All families at once, for tests, fuzzers and benchmarks that link the operators.
 hexforge_operator_library(hexforge_ops_core core/core_operators.cpp)
 target_link_libraries(hexforge_ops_core PUBLIC hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform
-                                               hexforge_ops_geometry hexforge_ops_groups)
+                                               hexforge_ops_geometry hexforge_ops_groups hexforge_ops_targets
+                                               hexforge_ops_project)

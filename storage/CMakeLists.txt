@@ -37,6 +37,7 @@ add_library(hexforge_storage STATIC
   src/abaqus_writer.cpp
   src/atomic_write.cpp
   src/blob_codec.cpp
+  src/blobs.cpp
   src/creatable_path.cpp
   src/event_digest.cpp
   src/exodus_reader.cpp

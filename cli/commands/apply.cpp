@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 #include "hexforge/kernel/growth_limit.hpp"
 #include "hexforge/kernel/text.hpp"
 #include "hexforge/kernel/operator_arguments.hpp"
+#include "hexforge/storage/blobs.hpp"
 #include "hexforge/storage/project.hpp"
 #include "operators_session.hpp"
 
@@ -27,12 +29,18 @@ int runApply(const ApplyArgs& args) {
   const kernel::Operator& op = findOperator(ops, args.op);
   // Parse before opening: a typo costs nothing.
   const kernel::OperatorArguments parsed = kernel::parseOperatorArguments(op.declaration(), args.arguments);
+  // Files the operator reads (target-add file=...) are read before the project opens too.
+  std::vector<std::string> notes;
+  kernel::OperatorFiles files =
+      storage::readOperatorFiles(op.declaration(), parsed.parameters, std::filesystem::current_path(), &notes);
+  for (const auto& note : notes) std::cerr << "note: " << note << "\n";
   auto opened = storage::Project::open(args.project);
   if (!args.yes)
     if (const auto estimate = opened.document->estimate(op, parsed.parameters, parsed.selection))
       refuseHugeGrowth(op.declaration().id, *estimate);
   const auto result =
-      opened.document->apply(op, parsed.parameters, parsed.selection, {.plugin = ops.registry.pluginOf(op)});
+      opened.document->apply(op, parsed.parameters, parsed.selection,
+                             {.plugin = ops.registry.pluginOf(op), .files = std::move(files)});
   if (result.event == kernel::kNone) {
     std::cout << "nothing changed: " << kernel::printable(result.label) << "\n";
     return 0;

@@ -10,6 +10,7 @@
 #include "hexforge/kernel/text.hpp"
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/statistics.hpp"
+#include "hexforge/storage/blobs.hpp"
 #include "hexforge/storage/file_error.hpp"
 #include "hexforge/storage/mesh_files.hpp"
 #include "hexforge/storage/project.hpp"
@@ -129,6 +130,12 @@ int runJournalFile(const RunArgs& args) {
   };
   hooks.exportState = [&](const kernel::JournalCommand& c, const kernel::Document& doc) {
     exports.emplace_back(resolve(c.path), storage::exportedMesh(doc.mesh(), doc.state()));
+  };
+  hooks.readFiles = [&](const kernel::JournalCommand& c) {
+    std::vector<std::string> notes;
+    auto files = storage::readOperatorFiles(c.op->declaration(), c.parameters, base, &notes);
+    for (const auto& note : notes) std::cerr << "note: " << note << "\n";
+    return files;
   };
   kernel::JournalRun run;
   try {

@@ -241,7 +241,7 @@ Document::Run Document::run(const Operator& op, const Parameters& complete, cons
   static const Progress kNoProgress;
   const Progress& progress = options.progress ? *options.progress : kNoProgress;
   Transaction tx(mesh_, {.mayAllowInvertedElements = decl.mayInvertElements, .operationKind = decl.id}, &state_);
-  const OperatorInput input{complete, selection, dag_, progress, state_};
+  const OperatorInput input{complete, selection, dag_, progress, state_, options.files};
   OperatorResult result;
   try {
     result = op.run(input, tx);  // throws: tx's destructor rolls back

@@ -12,6 +12,34 @@ namespace hexforge::kernel {
 namespace {
 
 constexpr std::string_view kGroupPrefix = "group/";
+constexpr std::string_view kTargetPrefix = "target/";
+
+bool parseId(std::string_view text, std::uint32_t& id) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), id);
+  return ec == std::errc() && end == text.data() + text.size() && !text.empty();
+}
+
+// A target record's value (targetRecordValue): name, digest, 12 numbers.
+bool parseTargetValue(std::string_view value, Target& out) {
+  const auto nl1 = value.find('\n');
+  if (nl1 == std::string_view::npos || nl1 == 0) return false;
+  const auto nl2 = value.find('\n', nl1 + 1);
+  if (nl2 == std::string_view::npos) return false;
+  out.name = std::string(value.substr(0, nl1));
+  if (!parseDigest(value.substr(nl1 + 1, nl2 - nl1 - 1), out.surfaceDigest)) return false;
+  const char* p = value.data() + nl2 + 1;
+  const char* end = value.data() + value.size();
+  for (std::size_t i = 0; i < 12; ++i) {
+    if (i > 0) {
+      if (p == end || *p != ' ') return false;
+      ++p;
+    }
+    const auto [next, ec] = std::from_chars(p, end, out.placement.rows[i]);
+    if (ec != std::errc()) return false;
+    p = next;
+  }
+  return p == end;
+}
 
 // A group record's value: its kind, a newline, its name (names have no newline).
 bool parseGroupValue(std::string_view value, Group& out) {
@@ -117,9 +145,81 @@ void DocumentState::rebuildGroups() {
 void DocumentState::setRecord(const std::string& key, std::string_view expected, const std::string& value) {
   if (record(key) != expected)
     throw DeltaMismatch("state record '" + key + "' is not what the delta expects before it");
+  const bool target = key.starts_with(kTargetPrefix);
+  if (target && !value.empty()) {
+    // Checked before anything changes: a target names its triangles, which must be here.
+    Target t;
+    std::uint32_t id = 0;
+    if (!parseId(std::string_view(key).substr(kTargetPrefix.size()), id) || !parseTargetValue(value, t))
+      throw DeltaMismatch("state record '" + key + "' is not a target record");
+    if (!blobs_.contains(t.surfaceDigest))
+      throw DeltaMismatch("target record '" + key + "' refers to triangles (" + toHex(t.surfaceDigest) +
+                          ") no delta on the way here brought");
+  }
   if (value.empty()) records_.erase(key);
   else records_[key] = value;
   if (key.starts_with(kGroupPrefix)) rebuildGroups();
+  if (target) rebuildTargets();
+}
+
+BlobPtr DocumentState::blob(const BlobDigest& digest) const {
+  const auto it = blobs_.find(digest);
+  return it == blobs_.end() ? nullptr : it->second.blob;
+}
+
+const Target* DocumentState::target(std::uint32_t id) const {
+  const auto it = std::lower_bound(targets_.begin(), targets_.end(), id,
+                                   [](const Target& t, std::uint32_t i) { return t.id < i; });
+  return it != targets_.end() && it->id == id ? &*it : nullptr;
+}
+
+const Target* DocumentState::findTarget(std::string_view name) const {
+  for (const Target& t : targets_)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+std::uint32_t DocumentState::nextTargetId() const { return targets_.empty() ? 1 : targets_.back().id + 1; }
+
+void DocumentState::rebuildTargets() {
+  targets_.clear();
+  for (auto it = records_.lower_bound(kTargetPrefix); it != records_.end() && it->first.starts_with(kTargetPrefix);
+       ++it) {
+    Target t;
+    if (!parseId(std::string_view(it->first).substr(kTargetPrefix.size()), t.id) || !parseTargetValue(it->second, t))
+      continue;  // setRecord admits only well-formed ones
+    HeldBlob& held = blobs_.at(t.surfaceDigest);
+    if (!held.surface) held.surface = std::make_shared<const TriangleSurface>(decodeTriangleSurface(held.blob->bytes));
+    t.surface = held.surface;
+    targets_.push_back(std::move(t));
+  }
+  std::sort(targets_.begin(), targets_.end(), [](const Target& a, const Target& b) { return a.id < b.id; });
+}
+
+void DocumentState::apply(const BlobRef& ref) {
+  HeldBlob& held = blobs_[ref.digest()];
+  if (!held.blob) held.blob = ref.blob;
+  ++held.references;
+}
+
+void DocumentState::revert(const BlobRef& ref) {
+  const auto it = blobs_.find(ref.digest());
+  if (it == blobs_.end()) throw DeltaMismatch("blob " + toHex(ref.digest()) + " is not in the state");
+  if (it->second.references == 1) {
+    for (const Target& t : targets_)
+      if (t.surfaceDigest == ref.digest())
+        throw DeltaMismatch("blob " + toHex(ref.digest()) + " is still shown by target '" + t.name + "'");
+    blobs_.erase(it);
+  } else {
+    --it->second.references;
+  }
+}
+
+std::vector<BlobDigest> DocumentState::blobDigests() const {
+  std::vector<BlobDigest> out;
+  out.reserve(blobs_.size());
+  for (const auto& [digest, held] : blobs_) out.push_back(digest);
+  return out;
 }
 
 void DocumentState::toggle(SetId set, std::uint32_t element, bool add) {
@@ -142,23 +242,27 @@ void DocumentState::apply(const SetEdit& e) { toggle(e.set, e.element, e.added);
 void DocumentState::revert(const SetEdit& e) { toggle(e.set, e.element, !e.added); }
 
 void DocumentState::apply(const Delta& d) {
-  std::size_t records = 0, sets = 0;
+  std::size_t blobs = 0, records = 0, sets = 0;
   try {
+    for (; blobs < d.blobs.size(); ++blobs) apply(d.blobs[blobs]);
     for (; records < d.records.size(); ++records) apply(d.records[records]);
     for (; sets < d.setEdits.size(); ++sets) apply(d.setEdits[sets]);
   } catch (...) {
     while (sets > 0) revert(d.setEdits[--sets]);
     while (records > 0) revert(d.records[--records]);
+    while (blobs > 0) revert(d.blobs[--blobs]);
     throw;
   }
 }
 
 void DocumentState::revert(const Delta& d) {
-  std::size_t sets = d.setEdits.size(), records = d.records.size();
+  std::size_t sets = d.setEdits.size(), records = d.records.size(), blobs = d.blobs.size();
   try {
     for (; sets > 0; --sets) revert(d.setEdits[sets - 1]);
     for (; records > 0; --records) revert(d.records[records - 1]);
+    for (; blobs > 0; --blobs) revert(d.blobs[blobs - 1]);
   } catch (...) {
+    for (; blobs < d.blobs.size(); ++blobs) apply(d.blobs[blobs]);
     for (; sets < d.setEdits.size(); ++sets) apply(d.setEdits[sets]);
     for (; records < d.records.size(); ++records) apply(d.records[records]);
     throw;

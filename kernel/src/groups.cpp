@@ -32,13 +32,16 @@ void requireFreeName(const Transaction& tx, std::string_view name) {
 
 }  // namespace
 
-std::string groupNameProblem(std::string_view name) {
-  if (name.empty()) return "a group needs a name";
+std::string groupNameProblem(std::string_view name) { return stateNameProblem("group", name); }
+
+std::string stateNameProblem(std::string_view what, std::string_view name) {
+  const std::string w(what);
+  if (name.empty()) return "a " + w + " needs a name";
   if (name.size() > kMaxNameLength)
-    return "group name '" + std::string(name.substr(0, 20)) + "…' is longer than " + std::to_string(kMaxNameLength) +
+    return w + " name '" + std::string(name.substr(0, 20)) + "…' is longer than " + std::to_string(kMaxNameLength) +
            " characters";
   if (!firstNameChar(name.front()) || !std::all_of(name.begin(), name.end(), nameChar))
-    return "group name '" + std::string(name) +
+    return w + " name '" + std::string(name) +
            "' is not one every solver format can carry: use letters, digits, '_', '-' and '.', starting with a "
            "letter or '_'";
   return {};

@@ -20,11 +20,26 @@ EventId resolveTarget(const JournalCommand& c, const JournalRun& run) {
   throw KernelError("no bookmark '" + c.name + "' (bookmark NAME names the head state first)");
 }
 
+bool namesFiles(const Operator& op, const Parameters& parameters) {
+  for (const ParamDeclaration& p : op.declaration().parameters) {
+    if (p.fileKind.empty()) continue;
+    const auto it = parameters.find(p.name);
+    if (it != parameters.end())
+      if (const auto* name = std::get_if<std::string>(&it->second); name && !name->empty()) return true;
+  }
+  return false;
+}
+
 void runOne(const JournalCommand& c, const Registry& registry, const JournalHooks& hooks, JournalRun& run) {
   Document& doc = *run.document;
   switch (c.kind) {
     case JournalCommandKind::Operator: {
-      const auto result = doc.apply(*c.op, c.parameters, c.selection, {.plugin = registry.pluginOf(*c.op)});
+      ApplyOptions options{.plugin = registry.pluginOf(*c.op)};
+      if (namesFiles(*c.op, c.parameters)) {
+        if (!hooks.readFiles) throw KernelError("this line reads a file, which is not available here");
+        options.files = hooks.readFiles(c);
+      }
+      const auto result = doc.apply(*c.op, c.parameters, c.selection, options);
       if (result.event == kNone) ++run.unchanged;
       return;
     }

@@ -56,6 +56,12 @@ ParamValue coerce(const OperatorDeclaration& decl, const ParamDeclaration& p, co
 
 }  // namespace
 
+BlobPtr OperatorInput::file(std::string_view parameter) const {
+  for (const auto& [name, blob] : files)
+    if (name == parameter) return blob;
+  return nullptr;
+}
+
 std::string describeSelectionKinds(unsigned kinds) {
   std::string out;
   auto add = [&](unsigned flag, const char* name) {

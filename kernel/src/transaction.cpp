@@ -114,6 +114,17 @@ void Transaction::removeFromSet(SetId set, std::uint32_t element) {
   delta_.setEdits.push_back(edit);
 }
 
+void Transaction::addBlob(BlobPtr blob) {
+  requireOpen();
+  state();
+  if (!blob) throw KernelError("no blob to add");
+  for (const BlobRef& held : delta_.blobs)
+    if (held.digest() == blob->digest) return;
+  BlobRef ref{.blob = std::move(blob)};
+  state_->apply(ref);
+  delta_.blobs.push_back(std::move(ref));
+}
+
 void Transaction::checkTouched() const {
   InvariantOptions opts;
   opts.requirePositiveJacobian = !invertedElementsAllowed();

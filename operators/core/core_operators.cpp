@@ -7,7 +7,9 @@
 #include "conform/conform_operators.hpp"
 #include "geometry/geometry_operators.hpp"
 #include "groups/group_operators.hpp"
+#include "project/project_operators.hpp"
 #include "refine/refine_operators.hpp"
+#include "targets/target_operators.hpp"
 #include "topology/topology_operators.hpp"
 
 namespace hexforge::operators {
@@ -18,6 +20,8 @@ void registerCoreOperators(kernel::Registry& registry) {
   registerConformOperators(registry);
   registerGeometryOperators(registry);
   registerGroupOperators(registry);
+  registerTargetOperators(registry);
+  registerProjectOperators(registry);
 }
 
 const kernel::Registry& coreRegistry(const char* version) {

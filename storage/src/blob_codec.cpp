@@ -148,8 +148,35 @@ void readStateEdits(ByteReader& r, kernel::Delta& d) {
     if (added > 1) r.fail("set edit: flag " + std::to_string(added) + " is neither 0 nor 1");
     e.added = added == 1;
   }
-  // Written only when non-empty: one encoding per delta.
-  if (!d.changesState()) r.fail("an empty state section (written only when there are state edits)");
+}
+
+// The blobs a delta brings, by digest and kind; their bytes are rows of the project's
+// `blobs` table (stored once however many deltas refer to them).
+void writeBlobRefs(ByteWriter& w, const kernel::Delta& d) {
+  w.varint(d.blobs.size());
+  for (const auto& ref : d.blobs) {
+    w.bytes(std::string_view(reinterpret_cast<const char*>(ref.digest().data()), ref.digest().size()));
+    writeText(w, ref.blob->kind);
+  }
+}
+
+void readBlobRefs(ByteReader& r, kernel::Delta& d, const kernel::BlobLookup& lookup) {
+  const std::size_t n = r.count("blob reference", 33);
+  if (n == 0) r.fail("an empty blob section (written only when there are blobs)");
+  if (!lookup) r.fail("refers to stored blobs (a target's triangles), but none are available here");
+  for (std::size_t i = 0; i < n; ++i) {
+    kernel::BlobDigest digest{};
+    const std::string_view raw = r.bytes(digest.size(), "blob reference");
+    std::copy(raw.begin(), raw.end(), digest.begin());
+    const std::string kind = readText(r, "blob kind");
+    kernel::BlobPtr blob = lookup(digest);
+    if (!blob) r.fail("refers to blob " + kernel::toHex(digest) + ", which the project does not hold");
+    if (blob->kind != kind)
+      r.fail("refers to blob " + kernel::toHex(digest) + " as '" + kind + "', but it holds '" + blob->kind + "'");
+    for (const auto& earlier : d.blobs)
+      if (earlier.digest() == digest) r.fail("names blob " + kernel::toHex(digest) + " twice");
+    d.blobs.push_back({.blob = std::move(blob)});
+  }
 }
 
 }  // namespace
@@ -162,9 +189,9 @@ std::string encodeDelta(const kernel::Delta& d) {
                                 std::to_string(d.bornLive.size()) + " liveness flags");
   ByteWriter w(16 + 24 * d.addedVertices.size() + 50 * d.moves.size() + 2 * d.killedHexes.size() +
                12 * d.bornHexes.size());
-  // Format 2 says a state section follows the mesh part: a truncated blob cannot pass
-  // for a delta without one.
-  w.byte(d.changesState() ? kDeltaWithStateFormat : kBlobFormat);
+  // Format 2 says a state section follows the mesh part, format 3 that blob references
+  // follow that: a truncated blob cannot pass for a delta without them.
+  w.byte(!d.blobs.empty() ? kDeltaWithBlobsFormat : d.changesState() ? kDeltaWithStateFormat : kBlobFormat);
   w.varint(d.firstVertex);
   w.varint(d.addedVertices.size());
   for (const auto& p : d.addedVertices) writeVec(w, p);
@@ -185,15 +212,16 @@ std::string encodeDelta(const kernel::Delta& d) {
   // The state beyond the mesh follows only when there is some, so deltas of mesh edits
   // read and write as they always did.
   if (d.changesState()) writeStateEdits(w, d);
+  if (!d.blobs.empty()) writeBlobRefs(w, d);
   return w.take();
 }
 
-kernel::Delta decodeDelta(std::string_view blob) {
+kernel::Delta decodeDelta(std::string_view blob, const kernel::BlobLookup& lookup) {
   ByteReader r(blob, "delta blob");
   const std::uint8_t format = r.byte("format");
-  if (format != kBlobFormat && format != kDeltaWithStateFormat)
+  if (format != kBlobFormat && format != kDeltaWithStateFormat && format != kDeltaWithBlobsFormat)
     r.fail("unknown format " + std::to_string(format) + " (this build reads formats " + std::to_string(kBlobFormat) +
-           " and " + std::to_string(kDeltaWithStateFormat) + ")");
+           " to " + std::to_string(kDeltaWithBlobsFormat) + ")");
   kernel::Delta d;
   d.firstVertex = r.u32("first vertex");
   const std::size_t added = r.count("added vertex", 24);
@@ -215,7 +243,12 @@ kernel::Delta decodeDelta(std::string_view blob) {
   requireIdRange(r, d.firstHex, born, kernel::kMaxHexes, "born hex");
   d.bornHexes = readHexes(r, born, d.firstVertex, "born hex");
   d.bornLive = readFlags(r, born, "born hex liveness");
-  if (format == kDeltaWithStateFormat) readStateEdits(r, d);
+  if (format != kBlobFormat) readStateEdits(r, d);
+  if (format == kDeltaWithBlobsFormat) readBlobRefs(r, d, lookup);
+  // Written only when non-empty: one encoding per delta.
+  if (format != kBlobFormat && !d.changesState())
+    r.fail("an empty state section (written only when there are state edits)");
+  if (format == kDeltaWithStateFormat && !d.blobs.empty()) r.fail("blob references in a format-2 delta");
   r.finish();
   return d;
 }

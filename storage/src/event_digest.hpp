@@ -12,9 +12,11 @@
 #include <string_view>
 #include <vector>
 
+#include "hexforge/kernel/blob.hpp"
+
 namespace hexforge::storage {
 
-using Digest = std::array<unsigned char, 32>;
+using Digest = kernel::BlobDigest;
 
 // The fields of one stored event, as the project holds them.
 struct StoredEventRow {
@@ -35,8 +37,8 @@ struct StoredEventRow {
 Digest digestOf(const Digest& previous, const StoredEventRow& row);
 inline constexpr Digest kNoDigest{};  // before the root
 
-std::string toHex(const Digest& d);
+using kernel::toHex;
 // False when `text` is not 64 hex digits.
-bool fromHex(std::string_view text, Digest& out);
+inline bool fromHex(std::string_view text, Digest& out) { return kernel::parseDigest(text, out); }
 
 }  // namespace hexforge::storage

@@ -5,7 +5,10 @@
 #include "head_move_kinds.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/text.hpp"
+#include <map>
+
 #include "hexforge/storage/blob_codec.hpp"
+#include "hexforge/storage/blobs.hpp"
 #include "hexforge/storage/parameters_json.hpp"
 #include "stored_events.hpp"
 
@@ -19,8 +22,31 @@ namespace {
 
 std::string eventName(EventId e) { return "event " + std::to_string(e); }
 
+// The rows of table `blobs` (schema 4), each read once, checked against its digest, and
+// shared by every delta that refers to it.
+class StoredBlobs {
+ public:
+  StoredBlobs(sql::Database& db, int version) : db_(db), hasTable_(version >= 4) {}
+  kernel::BlobPtr find(const kernel::BlobDigest& digest) {
+    if (const auto it = cache_.find(digest); it != cache_.end()) return it->second;
+    if (!hasTable_) return nullptr;
+    sql::Statement s(db_.get(), "SELECT kind, data FROM blobs WHERE digest = ?1");
+    s.bindBlob(1, std::string_view(reinterpret_cast<const char*>(digest.data()), digest.size()));
+    if (!s.step()) return nullptr;
+    kernel::BlobPtr blob = makeBlob(std::string(s.text(0)), std::string(s.blob(1)));
+    if (blob->digest != digest)
+      throw Damage("blob " + kernel::toHex(digest) + " is damaged: its bytes do not have its digest");
+    return cache_[digest] = blob;
+  }
+
+ private:
+  sql::Database& db_;
+  bool hasTable_;
+  std::map<kernel::BlobDigest, kernel::BlobPtr> cache_;
+};
+
 // One stored event decoded; any decode error names the event.
-Event eventFromRow(const StoredEventRow& row, std::int64_t expectedId, bool withDelta) {
+Event eventFromRow(const StoredEventRow& row, std::int64_t expectedId, bool withDelta, StoredBlobs* blobs = nullptr) {
   const std::int64_t id = row.id;
   if (id != expectedId)
     throw Damage("events are not numbered 0, 1, 2, ...: found event " + std::to_string(id) + " where event " +
@@ -46,7 +72,11 @@ Event eventFromRow(const StoredEventRow& row, std::int64_t expectedId, bool with
     e.timeMs = row.timeMs;
     if (row.inverts != 0 && row.inverts != 1) throw Damage("inverts is " + std::to_string(row.inverts) + ", not 0 or 1");
     e.invertsElements = row.inverts == 1;
-    if (withDelta) e.delta = decodeDelta(row.delta);
+    if (withDelta)
+      e.delta = decodeDelta(row.delta, blobs ? kernel::BlobLookup([blobs](const kernel::BlobDigest& d) {
+                                                 return blobs->find(d);
+                                               })
+                                             : kernel::BlobLookup());
     for (const auto& op : row.operations) {
       const std::size_t index = e.delta.operations.size();
       if (op.ordinal != std::int64_t(index))
@@ -163,11 +193,12 @@ LoadedFile read(sql::Database& db, int version) {
   std::vector<Digest> digests;
   Digest chain = kNoDigest;
   std::optional<std::int64_t> stray;  // reported after the events: a missing event is named as such first
+  StoredBlobs blobs(db, version);
   forEachStoredEvent(
       db, true,
       [&](const StoredEventRow& row) {
         if (file.events.size() >= kNone) throw Damage("too many events");
-        file.events.push_back(eventFromRow(row, std::int64_t(file.events.size()), true));
+        file.events.push_back(eventFromRow(row, std::int64_t(file.events.size()), true, &blobs));
         if (version >= 3) digests.push_back(chain = digestOf(chain, row));
       },
       [&](std::int64_t event, std::int64_t) {

@@ -50,10 +50,19 @@ const std::vector<Object> kAddedIn3 = {
     {"table", "event_digests", "CREATE TABLE event_digests(event INTEGER PRIMARY KEY, digest BLOB NOT NULL)"},
 };
 
+// Large payloads (a target's triangles), content-addressed: `digest` is SHA-256 over kind
+// and data (storage/blobs.hpp), checked whenever a row is read; deltas refer to rows by
+// digest, so a payload is stored once however many events bring it.
+const std::vector<Object> kAddedIn4 = {
+    {"table", "blobs", "CREATE TABLE blobs(digest BLOB PRIMARY KEY, kind TEXT NOT NULL, data BLOB NOT NULL)"},
+    {"index", "sqlite_autoindex_blobs_1", nullptr},
+};
+
 std::vector<Object> objectsOf(int version) {
   std::vector<Object> all = kVersion1;
   if (version >= 2) all.insert(all.end(), kAddedIn2.begin(), kAddedIn2.end());
   if (version >= 3) all.insert(all.end(), kAddedIn3.begin(), kAddedIn3.end());
+  if (version >= 4) all.insert(all.end(), kAddedIn4.begin(), kAddedIn4.end());
   return all;
 }
 
@@ -72,6 +81,7 @@ void fill(sql::Database& db, int version, const std::string& appVersion, std::in
   createObjects(db, objectsOf(1));
   if (version >= 2) createObjects(db, kAddedIn2);
   if (version >= 3) createObjects(db, kAddedIn3);
+  if (version >= 4) createObjects(db, kAddedIn4);
   setVersion(db, version);
   sql::Statement meta(db.get(), "INSERT INTO meta(key, value) VALUES(?1, ?2)");
   meta.bindText(1, "app_version").bindText(2, appVersion).run();
@@ -172,6 +182,8 @@ void migrate(sql::Database& db, int version) {
     createObjects(db, kAddedIn3);
     writeDigestChain(db);
   }
+  // Older files hold no blobs (they could not have targets): the table starts empty.
+  if (version < 4) createObjects(db, kAddedIn4);
   setVersion(db, kProjectSchemaVersion);
   tx.commit();
 }

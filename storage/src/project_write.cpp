@@ -14,7 +14,8 @@ ProjectWriter::ProjectWriter(sql::Database& db)
       insertCheckpoint_(db.get(), "INSERT INTO checkpoints(event, mesh, dag) VALUES(?1, ?2, ?3)"),
       insertHeadMove_(db.get(), "INSERT INTO head_moves(event, kind, time_ms) VALUES(?1, ?2, ?3)"),
       insertDigest_(db.get(), "INSERT INTO event_digests(event, digest) VALUES(?1, ?2)"),
-      setChainHead_(db.get(), "INSERT OR REPLACE INTO meta(key, value) VALUES('chain_head', ?1)") {}
+      setChainHead_(db.get(), "INSERT OR REPLACE INTO meta(key, value) VALUES('chain_head', ?1)"),
+      insertBlob_(db.get(), "INSERT OR IGNORE INTO blobs(digest, kind, data) VALUES(?1, ?2, ?3)") {}
 
 void ProjectWriter::continueChain() {
   sql::Statement s(db_.get(), "SELECT value FROM meta WHERE key = 'chain_head'");
@@ -56,6 +57,13 @@ void ProjectWriter::writeEvent(const kernel::Event& e) {
     insertOperation_.bind(1, e.id).bind(2, std::int64_t(i)).bindText(3, op.kind).bindBlob(4, blobs[i].first).bindBlob(5, blobs[i].second).run();
     row.operations.push_back({std::int64_t(i), op.kind, blobs[i].first, blobs[i].second});
   }
+  // Content-addressed: a blob already stored (an earlier event brought it) is not again.
+  for (const kernel::BlobRef& ref : e.delta.blobs)
+    insertBlob_
+        .bindBlob(1, std::string_view(reinterpret_cast<const char*>(ref.digest().data()), ref.digest().size()))
+        .bindText(2, ref.blob->kind)
+        .bindBlob(3, ref.blob->bytes)
+        .run();
   const Digest next = digestOf(chain_, row);
   insertDigest_.bind(1, e.id).bindBlob(2, std::string_view(reinterpret_cast<const char*>(next.data()), next.size())).run();
   setChainHead_.bindText(1, toHex(next)).run();

@@ -33,6 +33,7 @@ class ProjectWriter {
   sql::Statement insertHeadMove_;
   sql::Statement insertDigest_;
   sql::Statement setChainHead_;
+  sql::Statement insertBlob_;
   Digest chain_ = kNoDigest;
 };
 

@@ -2,12 +2,13 @@
 // A Delta is the only way a mesh changes. It is self-contained: applied to the state it
 // was recorded on it produces the new state, and revert() restores the old one bit for
 // bit. Application order: new vertices, moves, kills of pre-existing hexes, new hexes;
-// then the document state beyond the mesh (records, then set edits).
+// then the document state beyond the mesh (blobs, records, then set edits).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "hexforge/kernel/blob.hpp"
 #include "hexforge/kernel/dag.hpp"
 #include "hexforge/kernel/ids.hpp"
 
@@ -54,12 +55,15 @@ struct Delta {
   // Document state: applied in order after the mesh changes, reverted in reverse order.
   std::vector<RecordEdit> records;
   std::vector<SetEdit> setEdits;
+  // Blobs the records refer to (a target's triangles): the state holds each while some
+  // delta on the path to it brought it. A project stores the bytes once, by digest.
+  std::vector<BlobRef> blobs;
 
   bool empty() const {
     return addedVertices.empty() && moves.empty() && killedHexes.empty() && bornHexes.empty() && operations.empty() &&
-           records.empty() && setEdits.empty();
+           records.empty() && setEdits.empty() && blobs.empty();
   }
-  bool changesState() const { return !records.empty() || !setEdits.empty(); }
+  bool changesState() const { return !records.empty() || !setEdits.empty() || !blobs.empty(); }
   friend bool operator==(const Delta&, const Delta&) = default;
 };
 

@@ -52,6 +52,8 @@ struct ApplyOptions {
   std::int64_t timeMs = -1;          // -1: now
   const Progress* progress = nullptr;
   bool checkWholeMesh = false;       // also run checkInvariants over the whole mesh (tests, debug)
+  // The files of parameters that declare a fileKind (OperatorInput::files).
+  OperatorFiles files;
 };
 
 // A group the root event creates with the initial mesh (an imported file's blocks and

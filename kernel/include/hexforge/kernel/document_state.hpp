@@ -14,7 +14,9 @@
 #include <string_view>
 #include <vector>
 
+#include "hexforge/kernel/blob.hpp"
 #include "hexforge/kernel/delta.hpp"
+#include "hexforge/kernel/targets.hpp"
 
 namespace hexforge::kernel {
 
@@ -58,25 +60,40 @@ class DocumentState {
   // live vertices (a removed element leaves its groups; undo brings it back with them).
   std::vector<std::uint32_t> liveMembers(const Group& group, const Mesh& mesh) const;
 
+  // ---- blobs (large payloads the records refer to by digest) ----
+  // The blob with this digest that a delta on the way here brought; nullptr when none.
+  BlobPtr blob(const BlobDigest& digest) const;
+  std::size_t blobCount() const { return blobs_.size(); }
+
+  // ---- targets (the typed view over records "target/<id>") ----
+  const std::vector<Target>& targets() const { return targets_; }  // ascending ids
+  const Target* target(std::uint32_t id) const;
+  const Target* findTarget(std::string_view name) const;
+  std::uint32_t nextTargetId() const;  // one past the largest id in use, from 1
+
   // ---- changes ----
   // The delta's records and set edits, in order; DeltaMismatch (state unchanged) when
   // an edit does not fit (a record's `before` is not what is there, an element added
-  // twice or removed when absent).
+  // twice or removed when absent). The delta's blobs come in first and leave last.
   void apply(const Delta& delta);
   void revert(const Delta& delta);  // exact inverse
   void apply(const RecordEdit& edit);
   void revert(const RecordEdit& edit);
   void apply(const SetEdit& edit);
   void revert(const SetEdit& edit);
+  void apply(const BlobRef& blob);   // one more reference
+  void revert(const BlobRef& blob);  // one fewer; gone at none
 
   friend bool operator==(const DocumentState& a, const DocumentState& b) {
-    return a.records_ == b.records_ && a.sets_ == b.sets_;
+    return a.records_ == b.records_ && a.sets_ == b.sets_ && a.blobDigests() == b.blobDigests();
   }
 
  private:
   void setRecord(const std::string& key, std::string_view expected, const std::string& value);
   void toggle(SetId set, std::uint32_t element, bool add);
   void rebuildGroups();
+  void rebuildTargets();
+  std::vector<BlobDigest> blobDigests() const;
 
   struct Bits {
     std::vector<std::uint64_t> words;
@@ -86,6 +103,13 @@ class DocumentState {
   std::map<std::string, std::string, std::less<>> records_;
   std::map<SetId, Bits> sets_;  // non-empty sets only, so equal states compare equal
   std::vector<Group> groups_;
+  struct HeldBlob {
+    BlobPtr blob;
+    std::size_t references = 0;
+    std::shared_ptr<const TriangleSurface> surface;  // decoded once, when a target shows it
+  };
+  std::map<BlobDigest, HeldBlob> blobs_;
+  std::vector<Target> targets_;
 };
 
 }  // namespace hexforge::kernel

@@ -16,6 +16,8 @@ namespace hexforge::kernel {
 // digits, '_', '-' and '.', starting with a letter or '_'. Empty when `name` is fine,
 // else why not.
 std::string groupNameProblem(std::string_view name);
+// The same rules for other named state (targets), `what` naming it in the message.
+std::string stateNameProblem(std::string_view what, std::string_view name);
 // A valid name made from any text (a file's physical name "Inlet 2" → "Inlet_2"), not
 // among `taken`.
 std::string sanitizedGroupName(std::string_view text, const std::vector<std::string>& taken);

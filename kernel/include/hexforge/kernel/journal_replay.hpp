@@ -19,6 +19,9 @@ struct JournalHooks {
   std::function<Document(const JournalCommand&)> import;
   // Called for each `export` line with the state at that point.
   std::function<void(const JournalCommand&, const Document&)> exportState;
+  // The files of an operator line's file parameters (ParamDeclaration::fileKind), e.g.
+  // `target-add file=torus.stl`; called only for lines that name one.
+  std::function<OperatorFiles(const JournalCommand&)> readFiles;
 };
 
 struct JournalRun {

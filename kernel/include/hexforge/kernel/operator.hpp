@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hexforge/kernel/blob.hpp"
 #include "hexforge/kernel/parameters.hpp"
 #include "hexforge/kernel/progress.hpp"
 #include "hexforge/kernel/transaction.hpp"
@@ -26,6 +27,11 @@ struct ParamDeclaration {
   std::optional<double> min, max;      // inclusive, for Int and Real, and each component of a Vec3
   std::vector<std::string> choices;    // non-empty: a String parameter is one of these
   std::string help;
+  // Non-empty: a String parameter naming a file the host reads for the operator into a
+  // blob of this kind (kTriangleSurfaceBlobKind), handed over in OperatorInput::files.
+  // The event keeps the name as given; the blob comes with its delta, so the project
+  // needs the file no more.
+  std::string fileKind;
 };
 
 // What an operator works on. Flags: an operator may accept several kinds.
@@ -57,12 +63,19 @@ struct OperatorDeclaration {
   std::string shortcut;
 };
 
+using OperatorFiles = std::vector<std::pair<std::string, BlobPtr>>;  // parameter name → file
+inline const OperatorFiles kNoOperatorFiles{};
+
 struct OperatorInput {
   const Parameters& parameters;  // complete: defaults filled in, ranges checked
   const Selection& selection;    // only the kinds the operator accepts
   const Dag& dag;                // the DAG of the state being edited
   const Progress& progress;
   const DocumentState& state;    // groups and the rest of the state beyond the mesh
+  // The files of the parameters that declare a fileKind, read by the host, by parameter
+  // name (a host that could not read one refused before the operator ran).
+  const OperatorFiles& files = kNoOperatorFiles;
+  BlobPtr file(std::string_view parameter) const;  // nullptr when not given
 };
 
 struct OperatorResult {

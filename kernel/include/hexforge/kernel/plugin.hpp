@@ -13,7 +13,7 @@
 #include "hexforge/kernel/registry.hpp"
 
 // Bumped whenever a type that crosses the plugin boundary changes layout or meaning.
-#define HEXFORGE_PLUGIN_ABI_VERSION 4  // 2: Operator::estimate; 3: Vec3 parameters; 4: document state (groups) in OperatorInput and Transaction
+#define HEXFORGE_PLUGIN_ABI_VERSION 5  // 2: Operator::estimate; 3: Vec3 parameters; 4: document state (groups) in OperatorInput and Transaction; 5: blobs, targets, file parameters
 // The SDK the plugin was compiled against (the kernel's version).
 #define HEXFORGE_SDK_VERSION "0.1.0"
 

@@ -67,6 +67,9 @@ class Transaction {
   void setRecord(const std::string& key, std::string value);
   void addToSet(SetId set, std::uint32_t element);       // no-op when already there
   void removeFromSet(SetId set, std::uint32_t element);  // no-op when absent
+  // Brings a blob into the state for the records that will refer to it (no-op when this
+  // transaction already brought it).
+  void addBlob(BlobPtr blob);
   // A side set's face that a new hex covers moves to the face the new hex shows outwards
   // (an extrusion's cap, a layer's outside); false: the face just leaves its side sets.
   void carryCoveredFaceGroups(bool carry) { carryCoveredFaces_ = carry; }

@@ -36,12 +36,17 @@ inline constexpr std::uint8_t kBlobFormat = 1;
 // A delta with document state edits (groups): the mesh part, then its records and set
 // edits. Deltas without any keep format 1, byte for byte as earlier releases wrote them.
 inline constexpr std::uint8_t kDeltaWithStateFormat = 2;
+// A delta that also brings blobs (a target's triangles): format 2's parts, then each
+// blob's digest and kind. The bytes are the project's `blobs` rows, found by `lookup`.
+inline constexpr std::uint8_t kDeltaWithBlobsFormat = 3;
 
 // A delta without its DAG operations (those are rows of dag_operations): decodeDelta
 // returns it with `operations` empty. Throws std::invalid_argument for a malformed
 // delta (bornLive and bornHexes of different lengths).
 std::string encodeDelta(const kernel::Delta& delta);
-kernel::Delta decodeDelta(std::string_view blob);
+// A format-3 delta needs `lookup` to find its blobs (BlobError without, or for a digest
+// it does not know).
+kernel::Delta decodeDelta(std::string_view blob, const kernel::BlobLookup& lookup = {});
 
 // Hex id lists (the inputs and outputs of a DAG operation).
 std::string encodeIds(const std::vector<kernel::HexId>& ids);

@@ -26,9 +26,9 @@
 namespace hexforge::storage {
 
 // 1: first layout; 2: adds `bookmarks`; 3: adds `event_digests` (a checksum chain over
-// the events). Older files are migrated on open (in a copy-safe SQLite transaction);
-// newer ones are refused.
-inline constexpr int kProjectSchemaVersion = 3;
+// the events); 4: adds `blobs` (content-addressed payloads: target surfaces). Older files
+// are migrated on open (in a copy-safe SQLite transaction); newer ones are refused.
+inline constexpr int kProjectSchemaVersion = 4;
 inline constexpr const char* kProjectExtension = ".hexf";
 
 class ProjectError : public FileError {

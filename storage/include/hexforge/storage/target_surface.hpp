@@ -15,15 +15,13 @@
 #include <vector>
 
 #include "hexforge/kernel/ids.hpp"
+#include "hexforge/kernel/triangle_surface.hpp"
 #include "hexforge/storage/file_error.hpp"
 
 namespace hexforge::storage {
 
-struct TargetSurface {
-  std::vector<kernel::Vec3> points;
-  std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into points, file order
-  friend bool operator==(const TargetSurface&, const TargetSurface&) = default;
-};
+// The document's triangle surface (points and triangles in file order).
+using TargetSurface = kernel::TriangleSurface;
 
 struct TargetReport {
   std::size_t boundaryLoops = 0;        // holes: connected chains of edges used by one triangle

@@ -1,0 +1,266 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/geometry_operators.hpp"
+#include "hexforge/kernel/document_state.hpp"
+#include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/face_geometry.hpp"
+#include "hexforge/spatial/boundary_surface.hpp"
+#include "hexforge/spatial/surface_bvh.hpp"
+#include "hexforge/spatial/triangle_bvh.hpp"
+#include "project/guarded_moves.hpp"
+#include "project/hex_surface.hpp"
+#include "project/project_operators.hpp"
+#include "targets/target_operators.hpp"
+
+namespace hexforge::operators {
+
+using namespace kernel;
+
+namespace {
+
+constexpr const char* kId = "core.project";
+
+enum class Weighting { Bilinear, Length, InverseDistance };
+
+struct Settings {
+  int iterations = 10;
+  bool bilinear = true, length = false, inverseDistance = false;
+  int fillSweeps = 20;
+  int interiorSteps = 3;
+  bool inverse = true;  // false: forward (closest point on the target) in every iteration
+  bool forwardFinish = true;
+  double floor = 0.05;
+  bool free = false;
+};
+
+Settings settingsOf(const Parameters& p) {
+  Settings s;
+  s.iterations = int(std::get<std::int64_t>(p.at("iterations")));
+  const std::string w = std::get<std::string>(p.at("weights"));
+  s.bilinear = w.find("bilinear") != std::string::npos;
+  s.length = w.find("length") != std::string::npos;
+  s.inverseDistance = w.find("inverse-distance") != std::string::npos;
+  s.fillSweeps = int(std::get<std::int64_t>(p.at("fill-sweeps")));
+  s.interiorSteps = int(std::get<std::int64_t>(p.at("interior-steps")));
+  s.inverse = std::get<std::string>(p.at("method")) == "inverse";
+  s.forwardFinish = std::get<bool>(p.at("finish-forward"));
+  s.floor = std::get<double>(p.at("min-quality"));
+  s.free = std::get<bool>(p.at("free"));
+  return s;
+}
+
+// Where each hex surface vertex should go in one inverse step: every target point is
+// sent to its closest point on the hex surface, and the vector back to it is shared by
+// the corners of the quad it lands on (by the weights asked for). Vertices no vector
+// reaches take the mean of their neighbours' displacements, sweep by sweep.
+std::vector<Vec3> inverseDisplacements(const Mesh& mesh, const HexSurface& surface,
+                                       const std::vector<Vec3>& targetPoints, const Settings& s) {
+  spatial::BoundarySurface boundary(mesh);
+  spatial::SurfaceBvh bvh(boundary);
+  bvh.reset();
+  const auto hits = bvh.closestPoints(targetPoints);
+  std::vector<Vec3> sum(surface.vertices.size(), Vec3::Zero());
+  std::vector<double> weight(surface.vertices.size(), 0.0);
+  // Summed in target point order: the same bits for any number of threads.
+  for (std::size_t i = 0; i < targetPoints.size(); ++i) {
+    if (!hits[i]) continue;
+    const auto q = mesh.faceVertices(hits[i]->face);
+    const std::array<Vec3, 4> corners{mesh.position(q[0]), mesh.position(q[1]), mesh.position(q[2]),
+                                      mesh.position(q[3])};
+    const Vec3 d = targetPoints[i] - hits[i]->point;
+    double u = 0.5, v = 0.5;
+    if (const auto uv = closestBilinearParameters(corners, hits[i]->point)) {
+      u = std::clamp((*uv)[0], 0.0, 1.0);
+      v = std::clamp((*uv)[1], 0.0, 1.0);
+    }
+    const std::array<double, 4> bilinear{(1 - u) * (1 - v), u * (1 - v), u * v, (1 - u) * v};
+    double w = 1;
+    if (s.length) w *= d.norm();
+    if (s.inverseDistance) w /= d.norm() + 1e-12 * (1 + hits[i]->point.norm());
+    if (s.length && w == 0) w = 1e-300;  // a point already on the surface still holds its quad there
+    for (int c = 0; c < 4; ++c) {
+      const double wc = (s.bilinear ? bilinear[c] : 0.25) * w;
+      const std::uint32_t slot = surface.slotOf[q[c]];
+      sum[slot] += wc * d;
+      weight[slot] += wc;
+    }
+  }
+  std::vector<Vec3> displacement(surface.vertices.size(), Vec3::Zero());
+  std::vector<std::uint8_t> reached(surface.vertices.size(), 0);
+  for (std::size_t i = 0; i < displacement.size(); ++i)
+    if (weight[i] > 0) {
+      displacement[i] = sum[i] / weight[i];
+      reached[i] = 1;
+    }
+  // Jacobi sweeps: the unreached take the mean of their reached (or filled) neighbours.
+  for (int sweep = 0; sweep < s.fillSweeps; ++sweep) {
+    std::vector<std::uint32_t> filled;
+    std::vector<Vec3> values;
+    for (std::uint32_t i = 0; i < displacement.size(); ++i) {
+      if (reached[i]) continue;
+      Vec3 mean = Vec3::Zero();
+      int n = 0;
+      for (std::uint32_t j : surface.neighboursOf(i))
+        if (reached[j]) mean += displacement[j], ++n;
+      if (n > 0) filled.push_back(i), values.push_back(mean / n);
+    }
+    if (filled.empty()) break;
+    for (std::size_t k = 0; k < filled.size(); ++k) {
+      displacement[filled[k]] = values[k];
+      reached[filled[k]] = 1;
+    }
+  }
+  return displacement;
+}
+
+std::string distanceText(double d) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", d);
+  return buffer;
+}
+
+}  // namespace
+
+const OperatorDeclaration& Project::declaration() const {
+  static const OperatorDeclaration d{
+      .id = kId,
+      .label = "Project onto target",
+      .description =
+          "Fits the mesh's surface to a target surface. Inverse projection (HexBox §3.2): every target vertex is "
+          "sent to its closest point on the hex surface and the vector back is shared by the corners of the quad "
+          "it lands on; surface vertices no vector reaches follow their neighbours, interior vertices follow by "
+          "smoothing; a last forward step puts every surface vertex on its closest target point. Every move is "
+          "shortened (halved up to 5 times, else skipped) while a hex around it would fall below min-quality or "
+          "below what it had, unless free=true.",
+      .parameters =
+          {
+              {.name = "target",
+               .type = ParamType::String,
+               .defaultValue = std::string(),
+               .help = "the target's name (default: the only one)"},
+              {.name = "iterations",
+               .type = ParamType::Int,
+               .defaultValue = std::int64_t(10),
+               .min = 1,
+               .max = 1000,
+               .help = "projection steps, each followed by interior smoothing"},
+              {.name = "method",
+               .type = ParamType::String,
+               .defaultValue = std::string("inverse"),
+               .choices = {"inverse", "forward"},
+               .help = "inverse: target vertices pull the hex surface; forward: each surface vertex moves to its "
+                       "closest target point"},
+              {.name = "weights",
+               .type = ParamType::String,
+               .defaultValue = std::string("bilinear"),
+               .choices = {"bilinear", "length", "inverse-distance", "bilinear-length", "bilinear-inverse-distance",
+                           "uniform"},
+               .help = "how a vector landing on a quad is shared by its corners: by the bilinear coordinates of "
+                       "where it lands, its length, the inverse of its length, a product, or equally"},
+              {.name = "fill-sweeps",
+               .type = ParamType::Int,
+               .defaultValue = std::int64_t(20),
+               .min = 0,
+               .max = 1000,
+               .help = "Laplacian sweeps that carry the displacement to surface vertices no vector reached"},
+              {.name = "interior-steps",
+               .type = ParamType::Int,
+               .defaultValue = std::int64_t(3),
+               .min = 0,
+               .max = 100,
+               .help = "smoothing passes of the interior vertices after each step"},
+              {.name = "finish-forward",
+               .type = ParamType::Bool,
+               .defaultValue = true,
+               .help = "end with a forward step: each surface vertex to its closest point on the target"},
+              {.name = "min-quality",
+               .type = ParamType::Real,
+               .defaultValue = 0.05,
+               .min = 0.0,
+               .max = 1.0,
+               .help = "floor of the scaled Jacobian no move may take a hex below (unless it already was)"},
+              {.name = "free",
+               .type = ParamType::Bool,
+               .defaultValue = false,
+               .help = "take every step whole, even when it inverts hexes (recorded in the event; untangle after)"},
+          },
+      .accepts = kSelectNothing,
+      .mayInvertElements = true,
+      .shortcut = "Ctrl+P",
+  };
+  return d;
+}
+
+OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
+  const Settings s = settingsOf(input.parameters);
+  const Target target = namedTarget(tx.state(), std::get<std::string>(input.parameters.at("target")), kId);
+  if (s.free) tx.allowInvertedElements();
+  const Mesh& mesh = tx.mesh();
+  const std::vector<Vec3> points = target.placedPoints();
+  GuardedMoves moves(tx, s.floor, s.free);
+  const Smooth smooth;
+  const Parameters smoothing =
+      completeParameters(smooth.declaration(), {{"iterations", std::int64_t(std::max(1, s.interiorSteps))},
+                                                {"part", std::string("interior")},
+                                                {"min-quality", s.floor}});
+  std::unique_ptr<spatial::TriangleBvh> targetBvh;
+  auto targetTree = [&]() -> const spatial::TriangleBvh& {
+    if (!targetBvh) targetBvh = std::make_unique<spatial::TriangleBvh>(points, target.surface->triangles);
+    return *targetBvh;
+  };
+  auto forwardStep = [&](const HexSurface& surface) {
+    std::vector<Vec3> at(surface.vertices.size());
+    for (std::size_t i = 0; i < at.size(); ++i) at[i] = mesh.position(surface.vertices[i]);
+    const auto closest = targetTree().closestPoints(at);
+    for (std::size_t i = 0; i < at.size(); ++i)
+      if (closest[i].triangle != spatial::kNoTriangle) moves.move(surface.vertices[i], closest[i].point);
+  };
+
+  for (int it = 0; it < s.iterations; ++it) {
+    input.progress.checkpoint();
+    input.progress.report(double(it) / s.iterations, "projection step " + std::to_string(it + 1));
+    const HexSurface surface = hexSurface(mesh);
+    if (surface.vertices.empty()) throw KernelError(std::string(kId) + ": the mesh has no surface to project");
+    if (s.inverse) {
+      const std::vector<Vec3> d = inverseDisplacements(mesh, surface, points, s);
+      for (std::size_t i = 0; i < d.size(); ++i)
+        moves.move(surface.vertices[i], mesh.position(surface.vertices[i]) + d[i]);
+    } else {
+      forwardStep(surface);
+    }
+    if (s.interiorSteps > 0) {
+      input.progress.checkpoint();
+      try {
+        smooth.run(OperatorInput{smoothing, {}, input.dag, input.progress, input.state}, tx);
+      } catch (const Cancelled&) {
+        throw;
+      } catch (const KernelError&) {
+        // No interior vertex could move (there are none, or all are held by the floor).
+      }
+    }
+  }
+  if (s.forwardFinish && s.inverse) {
+    input.progress.checkpoint();
+    forwardStep(hexSurface(mesh));
+  }
+  // How far the surface is from the target now: the farthest surface vertex.
+  const HexSurface surface = hexSurface(mesh);
+  std::vector<Vec3> at(surface.vertices.size());
+  for (std::size_t i = 0; i < at.size(); ++i) at[i] = mesh.position(surface.vertices[i]);
+  double farthest = 0;
+  for (const auto& c : targetTree().closestPoints(at)) farthest = std::max(farthest, c.distance);
+  std::string label = "Project onto " + target.name + ": " + std::to_string(s.iterations) +
+                      (s.iterations == 1 ? " step" : " steps") + ", surface within " + distanceText(farthest);
+  if (moves.held() > 0) label += ", " + std::to_string(moves.held()) + " moves held by the quality floor";
+  return {label};
+}
+
+std::optional<WorkEstimate> Project::estimate(const OperatorInput&, const Mesh& mesh) const {
+  return WorkEstimate{.liveHexesAfter = mesh.liveHexCount()};
+}
+
+void registerProjectOperators(Registry& registry) { registry.addOperator(std::make_unique<Project>()); }
+
+}  // namespace hexforge::operators
