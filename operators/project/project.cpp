@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "geometry/geometry_operators.hpp"
+#include "geometry/smoothing_roles.hpp"
 #include "hexforge/kernel/document_state.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/face_geometry.hpp"
@@ -28,11 +29,13 @@ struct Settings {
   int iterations = 10;
   bool bilinear = true, length = false, inverseDistance = false;
   int fillSweeps = 20;
-  int interiorSteps = 3;
+  int interiorLayers = 3;
+  int smoothPasses = 1;
   bool inverse = true;  // false: forward (closest point on the target) in every iteration
   bool forwardFinish = true;
   double floor = 0.05;
   bool free = false;
+  bool normalOnly = true;
 };
 
 Settings settingsOf(const Parameters& p) {
@@ -43,11 +46,13 @@ Settings settingsOf(const Parameters& p) {
   s.length = w.find("length") != std::string::npos;
   s.inverseDistance = w.find("inverse-distance") != std::string::npos;
   s.fillSweeps = int(std::get<std::int64_t>(p.at("fill-sweeps")));
-  s.interiorSteps = int(std::get<std::int64_t>(p.at("interior-steps")));
+  s.interiorLayers = int(std::get<std::int64_t>(p.at("interior-layers")));
+  s.smoothPasses = int(std::get<std::int64_t>(p.at("smooth")));
   s.inverse = std::get<std::string>(p.at("method")) == "inverse";
   s.forwardFinish = std::get<bool>(p.at("finish-forward"));
   s.floor = std::get<double>(p.at("min-quality"));
   s.free = std::get<bool>(p.at("free"));
+  s.normalOnly = !std::get<bool>(p.at("tangential"));
   return s;
 }
 
@@ -89,9 +94,22 @@ std::vector<Vec3> inverseDisplacements(const Mesh& mesh, const HexSurface& surfa
   }
   std::vector<Vec3> displacement(surface.vertices.size(), Vec3::Zero());
   std::vector<std::uint8_t> reached(surface.vertices.size(), 0);
+  // Only the part along the vertex normal: the tangential part of the landing vectors
+  // drags vertices along the surface (towards where target points crowd), which skews the
+  // quads step by step; along the normal the surface converges without drifting.
+  std::vector<Vec3> normal(surface.vertices.size(), Vec3::Zero());
+  if (s.normalOnly)
+    for (std::size_t f = 0; f < surface.faces.size(); ++f) {
+      const Vec3 n = faceNormal(mesh, surface.faces[f]);
+      for (VertexId v : surface.quads[f]) normal[surface.slotOf[v]] += n;
+    }
   for (std::size_t i = 0; i < displacement.size(); ++i)
     if (weight[i] > 0) {
       displacement[i] = sum[i] / weight[i];
+      if (s.normalOnly && normal[i].squaredNorm() > 0) {
+        const Vec3 n = normal[i].normalized();
+        displacement[i] = displacement[i].dot(n) * n;
+      }
       reached[i] = 1;
     }
   // Jacobi sweeps: the unreached take the mean of their reached (or filled) neighbours.
@@ -113,6 +131,59 @@ std::vector<Vec3> inverseDisplacements(const Mesh& mesh, const HexSurface& surfa
     }
   }
   return displacement;
+}
+
+// The interior's share of a surface displacement: the vertices up to `layers` edges in
+// from the surface take the mean of their neighbours' displacements (Jacobi sweeps, the
+// surface's fixed, the vertices beyond at rest), so a padded layer moves with the surface
+// it pads instead of being crushed by it. Returns (vertex, displacement) ascending.
+std::vector<std::pair<VertexId, Vec3>> interiorDisplacements(const Mesh& mesh, const HexSurface& surface,
+                                                             const std::vector<Vec3>& surfaceDisplacement, int layers) {
+  std::vector<std::pair<VertexId, Vec3>> out;
+  if (layers <= 0) return out;
+  constexpr std::uint32_t kFar = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> ring(mesh.vertexCount(), kFar);
+  for (VertexId v : surface.vertices) ring[v] = 0;
+  std::vector<VertexId> front = surface.vertices, inner, next, around;
+  for (int layer = 1; layer <= layers && !front.empty(); ++layer) {
+    next.clear();
+    for (VertexId v : front) {
+      edgeNeighbours(mesh, v, around);
+      for (VertexId w : around)
+        if (ring[w] == kFar) ring[w] = std::uint32_t(layer), next.push_back(w);
+    }
+    inner.insert(inner.end(), next.begin(), next.end());
+    front.swap(next);
+  }
+  std::sort(inner.begin(), inner.end());
+  // Neighbour lists of the inner vertices, once (CSR), and the displacement of every
+  // vertex a sweep reads: the surface's as given, the inner ones from zero.
+  std::vector<std::uint32_t> start{0};
+  std::vector<VertexId> neighbours;
+  for (VertexId v : inner) {
+    edgeNeighbours(mesh, v, around);
+    neighbours.insert(neighbours.end(), around.begin(), around.end());
+    start.push_back(std::uint32_t(neighbours.size()));
+  }
+  std::vector<std::uint32_t> innerSlot(mesh.vertexCount(), kFar);
+  for (std::uint32_t i = 0; i < inner.size(); ++i) innerSlot[inner[i]] = i;
+  std::vector<Vec3> d(inner.size(), Vec3::Zero()), nextD(inner.size());
+  auto displacementOf = [&](VertexId w) -> Vec3 {
+    if (ring[w] == 0) return surfaceDisplacement[surface.slotOf[w]];
+    if (innerSlot[w] != kFar) return d[innerSlot[w]];
+    return Vec3::Zero();
+  };
+  for (int sweep = 0; sweep < 2 * layers; ++sweep) {
+    for (std::size_t i = 0; i < inner.size(); ++i) {
+      Vec3 mean = Vec3::Zero();
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) mean += displacementOf(neighbours[k]);
+      nextD[i] = start[i + 1] > start[i] ? Vec3(mean / double(start[i + 1] - start[i])) : Vec3::Zero();
+    }
+    d.swap(nextD);
+  }
+  out.reserve(inner.size());
+  for (std::size_t i = 0; i < inner.size(); ++i) out.emplace_back(inner[i], d[i]);
+  return out;
 }
 
 std::string distanceText(double d) {
@@ -159,18 +230,30 @@ const OperatorDeclaration& Project::declaration() const {
                            "uniform"},
                .help = "how a vector landing on a quad is shared by its corners: by the bilinear coordinates of "
                        "where it lands, its length, the inverse of its length, a product, or equally"},
+              {.name = "tangential",
+               .type = ParamType::Bool,
+               .defaultValue = false,
+               .help = "move surface vertices along the landing vectors as they are, not only along the vertex "
+                       "normal"},
               {.name = "fill-sweeps",
                .type = ParamType::Int,
                .defaultValue = std::int64_t(20),
                .min = 0,
                .max = 1000,
                .help = "Laplacian sweeps that carry the displacement to surface vertices no vector reached"},
-              {.name = "interior-steps",
+              {.name = "interior-layers",
                .type = ParamType::Int,
                .defaultValue = std::int64_t(3),
                .min = 0,
                .max = 100,
-               .help = "smoothing passes of the interior vertices after each step"},
+               .help = "how many layers of interior vertices share each step's surface displacement (Laplacian "
+                       "sweeps of the displacement, fading to zero beyond)"},
+              {.name = "smooth",
+               .type = ParamType::Int,
+               .defaultValue = std::int64_t(1),
+               .min = 0,
+               .max = 100,
+               .help = "passes of core.smooth over the interior vertices after each step"},
               {.name = "finish-forward",
                .type = ParamType::Bool,
                .defaultValue = true,
@@ -202,20 +285,28 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
   GuardedMoves moves(tx, s.floor, s.free);
   const Smooth smooth;
   const Parameters smoothing =
-      completeParameters(smooth.declaration(), {{"iterations", std::int64_t(std::max(1, s.interiorSteps))},
-                                                {"part", std::string("interior")},
+      completeParameters(smooth.declaration(), {{"iterations", std::int64_t(std::max(1, s.smoothPasses))},
+                                                {"part", std::string("all")},
                                                 {"min-quality", s.floor}});
   std::unique_ptr<spatial::TriangleBvh> targetBvh;
   auto targetTree = [&]() -> const spatial::TriangleBvh& {
     if (!targetBvh) targetBvh = std::make_unique<spatial::TriangleBvh>(points, target.surface->triangles);
     return *targetBvh;
   };
-  auto forwardStep = [&](const HexSurface& surface) {
+  auto forwardDisplacements = [&](const HexSurface& surface) {
     std::vector<Vec3> at(surface.vertices.size());
     for (std::size_t i = 0; i < at.size(); ++i) at[i] = mesh.position(surface.vertices[i]);
     const auto closest = targetTree().closestPoints(at);
+    std::vector<Vec3> d(at.size(), Vec3::Zero());
     for (std::size_t i = 0; i < at.size(); ++i)
-      if (closest[i].triangle != spatial::kNoTriangle) moves.move(surface.vertices[i], closest[i].point);
+      if (closest[i].triangle != spatial::kNoTriangle) d[i] = closest[i].point - at[i];
+    return d;
+  };
+  // The interior first, making room, then the surface; each move line-searched.
+  auto step = [&](const HexSurface& surface, const std::vector<Vec3>& d) {
+    for (const auto& [v, dv] : interiorDisplacements(mesh, surface, d, s.interiorLayers))
+      moves.move(v, mesh.position(v) + dv);
+    for (std::size_t i = 0; i < d.size(); ++i) moves.move(surface.vertices[i], mesh.position(surface.vertices[i]) + d[i]);
   };
 
   for (int it = 0; it < s.iterations; ++it) {
@@ -223,14 +314,8 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
     input.progress.report(double(it) / s.iterations, "projection step " + std::to_string(it + 1));
     const HexSurface surface = hexSurface(mesh);
     if (surface.vertices.empty()) throw KernelError(std::string(kId) + ": the mesh has no surface to project");
-    if (s.inverse) {
-      const std::vector<Vec3> d = inverseDisplacements(mesh, surface, points, s);
-      for (std::size_t i = 0; i < d.size(); ++i)
-        moves.move(surface.vertices[i], mesh.position(surface.vertices[i]) + d[i]);
-    } else {
-      forwardStep(surface);
-    }
-    if (s.interiorSteps > 0) {
+    step(surface, s.inverse ? inverseDisplacements(mesh, surface, points, s) : forwardDisplacements(surface));
+    if (s.smoothPasses > 0) {
       input.progress.checkpoint();
       try {
         smooth.run(OperatorInput{smoothing, {}, input.dag, input.progress, input.state}, tx);
@@ -243,7 +328,8 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
   }
   if (s.forwardFinish && s.inverse) {
     input.progress.checkpoint();
-    forwardStep(hexSurface(mesh));
+    const HexSurface surface = hexSurface(mesh);
+    step(surface, forwardDisplacements(surface));
   }
   // How far the surface is from the target now: the farthest surface vertex.
   const HexSurface surface = hexSurface(mesh);

@@ -14,6 +14,8 @@ add_executable(operator_tests
   subdivide2_test.cpp
   fit_test.cpp
   groups_test.cpp
+  projection_test.cpp
+  targets_test.cpp
   loop_cut_test.cpp
   pad_test.cpp
   preview_test.cpp
@@ -32,7 +34,9 @@ target_compile_definitions(operator_tests PRIVATE
   HEXFORGE_TOPOLOGY_MODULE="$<TARGET_FILE:hexforge_plugin_topology>"
   HEXFORGE_CONFORM_MODULE="$<TARGET_FILE:hexforge_plugin_conform>"
   HEXFORGE_GEOMETRY_MODULE="$<TARGET_FILE:hexforge_plugin_geometry>"
-  HEXFORGE_GROUPS_MODULE="$<TARGET_FILE:hexforge_plugin_groups>")
+  HEXFORGE_GROUPS_MODULE="$<TARGET_FILE:hexforge_plugin_groups>"
+  HEXFORGE_TARGETS_MODULE="$<TARGET_FILE:hexforge_plugin_targets>"
+  HEXFORGE_PROJECT_MODULE="$<TARGET_FILE:hexforge_plugin_project>")
 add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology hexforge_plugin_conform
-                 hexforge_plugin_geometry hexforge_plugin_groups)
+                 hexforge_plugin_geometry hexforge_plugin_groups hexforge_plugin_targets hexforge_plugin_project)
 gtest_discover_tests(operator_tests DISCOVERY_MODE PRE_TEST)

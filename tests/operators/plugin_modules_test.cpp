@@ -23,6 +23,8 @@ TEST(PluginModules, LoadAndRegisterTheirOperators) {
       {HEXFORGE_CONFORM_MODULE, "core-conform", {"core.make-conforming"}},
       {HEXFORGE_GEOMETRY_MODULE, "core-geometry", {"core.fit", "core.smooth", "core.transform"}},
       {HEXFORGE_GROUPS_MODULE, "core-groups", {"core.group-add", "core.group-remove", "core.group-rename"}},
+      {HEXFORGE_TARGETS_MODULE, "core-targets", {"core.target-add", "core.target-remove", "core.target-transform"}},
+      {HEXFORGE_PROJECT_MODULE, "core-project", {"core.project"}},
   };
   Registry registry;
   plugins::PluginHost host(registry);

@@ -19,6 +19,7 @@ add_executable(storage_tests
   project_bad_files_test.cpp
   project_crash_test.cpp
   project_migration_test.cpp
+  project_targets_test.cpp
   project_persistence_test.cpp
   project_save_as_test.cpp
   project_verify_test.cpp

@@ -177,7 +177,7 @@ TEST(BlobCodec, MessagesNameTheProblem) {
     return std::string("no error");
   };
   EXPECT_EQ(message(""), "delta blob: format: needs 1 bytes at offset 0, 0 remain");
-  EXPECT_EQ(message("\x07"), "delta blob: unknown format 7 (this build reads formats 1 and 2)");
+  EXPECT_EQ(message("\x07"), "delta blob: unknown format 7 (this build reads formats 1 to 3)");
   // format 1, first vertex 0, added-vertex count 2^32-1 with nothing after it.
   EXPECT_EQ(message(std::string("\x01\x00\xff\xff\xff\xff\x0f", 7)),
             "delta blob: added vertex count 4294967295 exceeds remaining 0 bytes");

@@ -109,9 +109,9 @@ TEST(ProjectBadFiles, NewerSchema) {
   makeProject(path, 5);
   {
     RawDb db(path);
-    db.exec("UPDATE meta SET value = '4' WHERE key = 'schema_version'; PRAGMA user_version = 4");
+    db.exec("UPDATE meta SET value = '5' WHERE key = 'schema_version'; PRAGMA user_version = 5");
   }
-  expectRefused(path, "written by a newer Hexforge (schema 4; this build reads up to 3)");
+  expectRefused(path, "written by a newer Hexforge (schema 5; this build reads up to 4)");
 }
 
 TEST(ProjectBadFiles, CorruptedDeltaBlob) {

@@ -54,8 +54,9 @@ TEST(ProjectMigration, Version1FileOpensAndBecomesTheCurrentVersion) {
     for (int i = 0; i < 5; ++i) editor.edit(*opened.document);
   }
   RawDb db(old);
-  EXPECT_EQ(db.column("SELECT value FROM meta WHERE key = 'schema_version'"), std::vector<std::string>{"3"});
-  EXPECT_EQ(db.column("PRAGMA user_version"), std::vector<std::string>{"3"});
+  EXPECT_EQ(db.column("SELECT value FROM meta WHERE key = 'schema_version'"), std::vector<std::string>{"4"});
+  EXPECT_EQ(db.column("PRAGMA user_version"), std::vector<std::string>{"4"});
+  EXPECT_EQ(db.column("SELECT count(*) FROM blobs"), std::vector<std::string>{"0"});
   EXPECT_EQ(db.column("PRAGMA journal_mode"), std::vector<std::string>{"wal"});
   EXPECT_EQ(db.column("SELECT name FROM bookmarks"), std::vector<std::string>{"root"});
   EXPECT_EQ(db.column("SELECT value FROM meta WHERE key = 'app_version'"), std::vector<std::string>{"0.0.1"});
@@ -99,7 +100,7 @@ TEST(ProjectMigration, TheFrozenSchema2FileOpensMigratesAndKeepsItsState) {
     opened.document->redo();
   }
   RawDb db(path);
-  EXPECT_EQ(db.column("PRAGMA user_version"), std::vector<std::string>{"3"});
+  EXPECT_EQ(db.column("PRAGMA user_version"), std::vector<std::string>{"4"});
   EXPECT_EQ(db.column("SELECT count(*) FROM event_digests"), std::vector<std::string>{"6"});
   EXPECT_TRUE(Project::verify(path).problems.empty()) << joined(Project::verify(path).problems);
   // And from now on a change shows.

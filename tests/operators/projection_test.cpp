@@ -1,0 +1,120 @@
+// core.project onto targets generated here (a sphere, a torus): fidelity measured as the
+// symmetric Hausdorff distance over the bounding-box diagonal, quality as the scaled
+// Jacobian of every hex, exactness as undo, redo and re-application bit for bit.
+
+#include <gtest/gtest.h>
+
+#include "hexforge/kernel/quality.hpp"
+#include "hexforge/storage/blobs.hpp"
+#include "operator_test_support.hpp"
+#include "project/project_operators.hpp"
+#include "refine/refine_operators.hpp"
+#include "projection_fidelity.hpp"
+#include "target_shapes.hpp"
+#include "targets/target_operators.hpp"
+#include "topology/topology_operators.hpp"
+
+namespace hexforge::operators::test {
+namespace {
+
+using hexforge::test::hausdorff;
+
+const TargetAdd kTargetAdd;
+const Project kProject;
+const Refine3 kRefine3;
+const Subdivide2 kSubdivide2;
+const Pad kPad;
+
+void addTarget(Document& doc, const TriangleSurface& surface, const std::string& name) {
+  ApplyOptions options = kChecked;
+  options.files = {{"file", storage::triangleSurfaceBlob(surface)}};
+  doc.apply(kTargetAdd, {{"file", name + ".obj"}}, {}, options);
+}
+
+double minScaledJacobian(const Mesh& m) {
+  double least = 1;
+  for (HexId h = 0; h < m.hexCount(); ++h)
+    if (m.isLive(h)) least = std::min(least, scaledJacobian(m, h));
+  return least;
+}
+
+// A cube [0,1]³ in n³ hexes (n = 6 or 9) with a padded layer: no hex has two faces on the
+// surface, so every corner can bend onto a curved target.
+Document paddedCube(int n = 6) {
+  Document doc(makeGrid(1, 1, 1), "cube", 0);
+  applyChecked(doc, kRefine3, {}, hexes({0}));
+  if (n == 9) {
+    std::vector<HexId> all;
+    for (HexId h = 0; h < doc.mesh().hexCount(); ++h)
+      if (doc.mesh().isLive(h)) all.push_back(h);
+    applyChecked(doc, kRefine3, {}, hexes(all));
+  } else {
+    applyChecked(doc, kSubdivide2, {}, {});
+  }
+  applyChecked(doc, kPad, {}, {});
+  return doc;
+}
+
+TEST(Projection, CubeOntoSphereWithinHalfAPercent) {
+  Document doc = paddedCube(9);
+  const TriangleSurface sphere = hexforge::test::icosphere(0.7, 4, Vec3(0.5, 0.5, 0.5));
+  addTarget(doc, sphere, "sphere");
+  const double before = hausdorff(doc.mesh(), sphere) / hexforge::test::boundingDiagonal(sphere);
+  applyChecked(doc, kProject, {}, {});
+  const double after = hausdorff(doc.mesh(), sphere) / hexforge::test::boundingDiagonal(sphere);
+  EXPECT_GT(before, 0.05);
+  EXPECT_LE(after, 0.005) << "before " << before;
+  EXPECT_GT(minScaledJacobian(doc.mesh()), 0.05);
+  EXPECT_FALSE(doc.history().event(doc.head()).invertsElements);
+}
+
+TEST(Projection, RingOntoTorusWithinHalfAPercent) {
+  // A square ring around the torus tube (R = 2, r = 0.5): the tube fits inside it.
+  Document doc(hexforge::test::hexRing(1.45, 2.55, -0.55, 0.55, 48, 4), "ring", 0);
+  applyChecked(doc, kPad, {}, {});
+  const TriangleSurface torus = hexforge::test::torus(2, 0.5, 96, 32);
+  addTarget(doc, torus, "torus");
+  applyChecked(doc, kProject, {{"iterations", std::int64_t(20)}}, {});
+  const double after = hausdorff(doc.mesh(), torus) / hexforge::test::boundingDiagonal(torus);
+  EXPECT_LE(after, 0.005);
+  EXPECT_GT(minScaledJacobian(doc.mesh()), 0.05);
+}
+
+TEST(Projection, UndoRedoAndReapplyAreExact) {
+  Document doc = paddedCube();
+  addTarget(doc, hexforge::test::icosphere(0.7, 3, Vec3(0.5, 0.5, 0.5)), "sphere");
+  const Parameters p{{"iterations", std::int64_t(3)}, {"weights", std::string("bilinear-length")}};
+  expectUndoAndReplayExact(doc, [&] { applyChecked(doc, kProject, p, {}); });
+  const Mesh projected = doc.mesh();
+  doc.undo();
+  doc.redo();
+  EXPECT_TRUE(doc.mesh() == projected);
+}
+
+TEST(Projection, FreeProjectionMayInvertAndSaysSo) {
+  // A sphere well inside the cube's interior vertices (at 1/3 and 2/3): the surface cannot
+  // shrink onto it without passing them.
+  Document doc(makeGrid(1, 1, 1), "cube", 0);
+  applyChecked(doc, kRefine3, {}, hexes({0}));
+  addTarget(doc, hexforge::test::icosphere(0.1, 3, Vec3(0.5, 0.5, 0.5)), "sphere");
+  applyChecked(doc, kProject, {{"iterations", std::int64_t(3)}}, {});
+  EXPECT_GE(minScaledJacobian(doc.mesh()), 0.05);
+  EXPECT_FALSE(doc.history().event(doc.head()).invertsElements);
+  doc.undo();
+  const auto free = doc.apply(kProject, {{"free", true}, {"iterations", std::int64_t(3)}}, {}, kChecked);
+  ASSERT_NE(free.event, kNone);
+  EXPECT_TRUE(doc.history().event(free.event).invertsElements);
+  EXPECT_LT(minScaledJacobian(doc.mesh()), 0);
+}
+
+TEST(Projection, RefusesWithoutATargetAndNamesTheChoices) {
+  Document doc = paddedCube();
+  expectRefusal(doc, [&] { doc.apply(kProject, {}, {}, kChecked); }, {"no target surface", "target-add"});
+  addTarget(doc, hexforge::test::icosphere(0.7, 2), "a");
+  addTarget(doc, hexforge::test::icosphere(0.5, 2), "b");
+  expectRefusal(doc, [&] { doc.apply(kProject, {}, {}, kChecked); }, {"2 targets", "a, b", "target=NAME"});
+  expectRefusal(doc, [&] { doc.apply(kProject, {{"target", std::string("c")}}, {}, kChecked); }, {"no target named 'c'"});
+}
+
+}  // namespace
+}  // namespace hexforge::operators::test
