@@ -13,7 +13,14 @@
 #include <random>
 
 #include "harness.hpp"
+#include "hexforge/kernel/document.hpp"
+#include "hexforge/spatial/boundary_surface.hpp"
+#include "hexforge/spatial/surface_bvh.hpp"
 #include "hexforge/spatial/triangle_bvh.hpp"
+#include "hexforge/storage/blobs.hpp"
+#include "project/project_operators.hpp"
+#include "target_shapes.hpp"
+#include "targets/target_operators.hpp"
 #include "hexforge/storage/target_surface.hpp"
 
 namespace hexforge::bench {
@@ -106,6 +113,45 @@ Register closestPoint("spatial.closest_point", [](const Context& ctx) {
   Result each{"spatial.closest_point.per_query", s.triangles.size(), "us", {}};
   for (double ms : batch.samples) each.samples.push_back(ms * 1000.0 / double(kQueries));
   return std::vector<Result>{batch, each};
+});
+
+}  // namespace
+}  // namespace hexforge::bench
+
+namespace hexforge::bench {
+namespace {
+
+// One core.project step of a ~100K-hex ring (400 sectors × 16 × 16) around the 1M-triangle
+// torus, and its parts measured alone: the BVH over the target (for the forward step),
+// the hex surface's BVH with the target vertices' closest points on it (the inverse step).
+Register projectionStep("project.step", [](const Context& ctx) {
+  const storage::TargetSurface target = torus(ctx);
+  const int sectors = ctx.quick ? 100 : 400, across = ctx.quick ? 6 : 16;
+  auto document = [&] {
+    auto doc = std::make_unique<kernel::Document>(
+        hexforge::test::hexRing(kRingRadius - 0.6, kRingRadius + 0.6, -0.6, 0.6, sectors, across), "ring", 0);
+    static const operators::TargetAdd add;
+    doc->apply(add, {{"file", std::string("torus.stl")}}, {},
+               {.plugin = "bench@0", .timeMs = 0, .files = {{"file", storage::triangleSurfaceBlob(target)}}});
+    return doc;
+  };
+  std::unique_ptr<kernel::Document> doc;
+  const std::size_t hexes = document()->mesh().liveHexCount();
+  static const operators::Project project;
+  Result step{"project.step", hexes, "ms", {}};
+  step.samples = timeRuns(ctx.quick ? 2 : 5, [&] { doc = document(); },
+                          [&] { doc->apply(project, {{"iterations", std::int64_t(1)}}, {}, {.plugin = "bench@0"}); });
+  Result bvh{"project.step.target_bvh_build", hexes, "ms", {}};
+  bvh.samples = timeRuns(ctx.quick ? 2 : 5, nullptr, [&] { spatial::TriangleBvh t(target.points, target.triangles); });
+  doc = document();
+  Result inverse{"project.step.inverse_queries", hexes, "ms", {}};
+  inverse.samples = timeRuns(ctx.quick ? 2 : 5, nullptr, [&] {
+    spatial::BoundarySurface surface(doc->mesh());
+    spatial::SurfaceBvh hexBvh(surface);
+    hexBvh.reset();
+    (void)hexBvh.closestPoints(target.points);
+  });
+  return std::vector<Result>{step, bvh, inverse};
 });
 
 }  // namespace

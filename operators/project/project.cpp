@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "geometry/geometry_operators.hpp"
 #include "geometry/smoothing_roles.hpp"
@@ -22,6 +24,7 @@ using namespace kernel;
 namespace {
 
 constexpr const char* kId = "core.project";
+constexpr int kFinishRounds = 8;
 
 enum class Weighting { Bilinear, Length, InverseDistance };
 
@@ -56,6 +59,32 @@ Settings settingsOf(const Parameters& p) {
   return s;
 }
 
+// The points' indices along a Z-order curve over their bounding box (21 bits an axis).
+std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& points) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Vec3 scale = (hi - lo).cwiseMax(Vec3::Constant(1e-300)).cwiseInverse() * double((1u << 21) - 1);
+  auto spread = [](std::uint64_t x) {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 q = (points[i] - lo).cwiseProduct(scale);
+    keyed[i] = {spread(std::uint64_t(q.x())) | spread(std::uint64_t(q.y())) << 1 | spread(std::uint64_t(q.z())) << 2,
+                std::uint32_t(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(points.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
 // Where each hex surface vertex should go in one inverse step: every target point is
 // sent to its closest point on the hex surface, and the vector back to it is shared by
 // the corners of the quad it lands on (by the weights asked for). Vertices no vector
@@ -65,7 +94,14 @@ std::vector<Vec3> inverseDisplacements(const Mesh& mesh, const HexSurface& surfa
   spatial::BoundarySurface boundary(mesh);
   spatial::SurfaceBvh bvh(boundary);
   bvh.reset();
-  const auto hits = bvh.closestPoints(targetPoints);
+  // Queried in Morton order (neighbours in space one after the other: the BVH nodes a query
+  // visits are still in cache for the next), answered by index as before.
+  const std::vector<std::uint32_t> order = mortonOrder(targetPoints);
+  std::vector<Vec3> sorted(targetPoints.size());
+  for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = targetPoints[order[i]];
+  const auto sortedHits = bvh.closestPoints(sorted);
+  std::vector<std::optional<spatial::SurfaceClosestPoint>> hits(targetPoints.size());
+  for (std::size_t i = 0; i < order.size(); ++i) hits[order[i]] = sortedHits[i];
   std::vector<Vec3> sum(surface.vertices.size(), Vec3::Zero());
   std::vector<double> weight(surface.vertices.size(), 0.0);
   // Summed in target point order: the same bits for any number of threads.
@@ -302,11 +338,17 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
       if (closest[i].triangle != spatial::kNoTriangle) d[i] = closest[i].point - at[i];
     return d;
   };
-  // The interior first, making room, then the surface; each move line-searched.
+  // The interior first, making room, then the surface; each move line-searched. Returns
+  // the farthest any surface vertex stays from where it was sent.
   auto step = [&](const HexSurface& surface, const std::vector<Vec3>& d) {
     for (const auto& [v, dv] : interiorDisplacements(mesh, surface, d, s.interiorLayers))
       moves.move(v, mesh.position(v) + dv);
-    for (std::size_t i = 0; i < d.size(); ++i) moves.move(surface.vertices[i], mesh.position(surface.vertices[i]) + d[i]);
+    double left = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const double taken = moves.move(surface.vertices[i], mesh.position(surface.vertices[i]) + d[i]);
+      left = std::max(left, (1 - taken) * d[i].norm());
+    }
+    return left;
   };
 
   for (int it = 0; it < s.iterations; ++it) {
@@ -326,19 +368,24 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
       }
     }
   }
-  if (s.forwardFinish && s.inverse) {
-    input.progress.checkpoint();
-    const HexSurface surface = hexSurface(mesh);
-    step(surface, forwardDisplacements(surface));
-  }
-  // How far the surface is from the target now: the farthest surface vertex.
-  const HexSurface surface = hexSurface(mesh);
-  std::vector<Vec3> at(surface.vertices.size());
-  for (std::size_t i = 0; i < at.size(); ++i) at[i] = mesh.position(surface.vertices[i]);
-  double farthest = 0;
-  for (const auto& c : targetTree().closestPoints(at)) farthest = std::max(farthest, c.distance);
   std::string label = "Project onto " + target.name + ": " + std::to_string(s.iterations) +
-                      (s.iterations == 1 ? " step" : " steps") + ", surface within " + distanceText(farthest);
+                      (s.iterations == 1 ? " step" : " steps");
+  if (s.forwardFinish || !s.inverse) {
+    // The last forward steps know how far each surface vertex is from the target and how
+    // much of the way it went: what is left is how close the surface now is. A step the
+    // line search shortened (an interior neighbour lagging behind) is tried again from
+    // there, while that gains something.
+    double left = std::numeric_limits<double>::infinity();
+    for (int round = 0; round < kFinishRounds; ++round) {
+      input.progress.checkpoint();
+      const HexSurface surface = hexSurface(mesh);
+      const double now = step(surface, forwardDisplacements(surface));
+      const bool stalled = now > 0.99 * left;
+      left = now;
+      if (left == 0 || stalled) break;
+    }
+    label += ", surface within " + distanceText(left);
+  }
   if (moves.held() > 0) label += ", " + std::to_string(moves.held()) + " moves held by the quality floor";
   return {label};
 }

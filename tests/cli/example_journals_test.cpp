@@ -68,6 +68,8 @@ const std::map<std::string, Expected>& expected() {
       {"valence11-prism.hexj", {11, 46, 0, 1, 0, 0, 44, {{1, 2, 11}}, 0.28, "val11.mesh"}},  // SJ min 0.2817
       // 27 refined + 3 face (13) + 3 edge (5) transitions + the far corner child.
       {"refine-conform.hexj", {82, 125, 0, 1, 0, 0, 66, {{1, 2, 3, 4, 5}}, 0.49}},  // min SJ 0.5
+      // 9³ hexes padded (+486) and projected onto examples/targets/sphere.obj: min SJ 0.526.
+      {"sphere.hexj", {1215, 1488, 0, 1, 0, 0, 486, {{2, 3, 4}}, 0.5}},
   };
   return table;
 }

@@ -2,6 +2,7 @@
 // replays to the same state, errors name FILE:LINE:COLUMN, outputs are never partial and
 // never replace an input or an existing file without --force.
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -221,6 +222,56 @@ TEST(CliJournal, GroupsSurviveReopeningAndJournalReplay) {
   const CommandResult wrong = hexforge("list " + q(p) + " hexes --group lid");
   EXPECT_NE(wrong.exitCode, 0);
   EXPECT_NE(wrong.err.find("group 'lid' holds faces, not hexes"), std::string::npos) << wrong.err;
+}
+
+}  // namespace
+
+namespace {
+
+// A target read by `target-add file=…` (in a journal, relative to it; with apply, to the
+// working folder): the project holds its triangles, so the journal of that project
+// replays to the same bits, and a project needs the file no more once it is added.
+TEST(CliJournal, TargetsAndProjectionReplayBitForBit) {
+  TempDir dir;
+  const fs::path sphere = fs::path(HEXFORGE_EXAMPLE_JOURNALS_DIR) / ".." / "targets" / "sphere.obj";
+  fs::copy_file(sphere, dir / "ball.obj");
+  const fs::path p = dir / "p.hexf";
+  for (const std::string& cmd : {"new " + q(p), "apply " + q(p) + " refine3 hexes=0", "apply " + q(p) + " pad",
+                                 "apply " + q(p) + " target-add file=" + q(dir / "ball.obj") + " translate=0.5,0.5,0.5 scale=0.7",
+                                 "apply " + q(p) + " project iterations=3"}) {
+    const CommandResult r = hexforge(cmd);
+    ASSERT_EQ(r.exitCode, 0) << cmd << ": " << r.err;
+  }
+  fs::remove(dir / "ball.obj");  // the project keeps the triangles
+  ASSERT_EQ(hexforge("verify " + q(p)).exitCode, 0);
+  ASSERT_EQ(hexforge("export " + q(p) + " " + q(dir / "p.mesh")).exitCode, 0);
+  const fs::path j = dir / "p.hexj";
+  ASSERT_EQ(hexforge("log " + q(p) + " --journal " + q(j)).exitCode, 0);
+  const std::string journal = readFile(j);
+  EXPECT_NE(journal.find("target-add file="), std::string::npos) << journal;
+  // Replaying needs the file again, where the journal says it was.
+  CommandResult r = hexforge("run " + q(j) + " --export " + q(dir / "q.mesh"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("ball.obj"), std::string::npos) << r.err;
+  fs::copy_file(sphere, dir / "ball.obj");
+  r = hexforge("run " + q(j) + " --export " + q(dir / "q.mesh"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readFile(dir / "q.mesh"), readFile(dir / "p.mesh"));
+}
+
+TEST(CliApply, AMissingOrBrokenTargetIsRefusedWithoutAnEvent) {
+  TempDir dir;
+  const fs::path p = dir / "p.hexf";
+  ASSERT_EQ(hexforge("new " + q(p)).exitCode, 0);
+  CommandResult r = hexforge("apply " + q(p) + " target-add file=" + q(dir / "none.stl"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("none.stl"), std::string::npos) << r.err;
+  writeFile(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n");
+  r = hexforge("apply " + q(p) + " target-add file=" + q(dir / "bad.obj"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("bad.obj:3"), std::string::npos) << r.err;
+  const std::string log = hexforge("log " + q(p)).out;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;  // the root only
 }
 
 }  // namespace
