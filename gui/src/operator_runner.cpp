@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 
 #include <QTimer>
 
 #include "hexforge/gui/session.hpp"
+#include "hexforge/storage/blobs.hpp"
 
 namespace hexforge::gui {
 
@@ -67,7 +69,13 @@ bool OperatorRunner::applyWith(const Operator& op, const Parameters& parameters,
   if (session_.busy()) return refuse("another operator is still running");
   cancelPreview();  // the document refuses to apply while one is open
   Document& document = *session_.document_;
-  const ApplyOptions base{.plugin = session_.registry_.pluginOf(op)};
+  ApplyOptions base{.plugin = session_.registry_.pluginOf(op)};
+  try {
+    // Files of file parameters (target-add file=…), relative to the working folder.
+    base.files = storage::readOperatorFiles(op.declaration(), parameters, std::filesystem::current_path());
+  } catch (const std::exception& e) {
+    return refuse(e.what());
+  }
   // By the work it will do, not by the mesh it starts from: a local edit of a million
   // hexes stays here, the 3×3×3 refinement of 36K hexes goes to the worker.
   bool onWorker = false;
