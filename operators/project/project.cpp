@@ -318,6 +318,16 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
   if (s.free) tx.allowInvertedElements();
   const Mesh& mesh = tx.mesh();
   const std::vector<Vec3> points = target.placedPoints();
+  // The points the inverse step sends: those of some triangle (a file's unused points,
+  // which targets keep, would pull the surface towards nothing).
+  std::vector<Vec3> surfacePoints;
+  {
+    std::vector<std::uint8_t> used(points.size(), 0);
+    for (const auto& t : target.surface->triangles)
+      for (std::uint32_t c : t) used[c] = 1;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (used[i]) surfacePoints.push_back(points[i]);
+  }
   GuardedMoves moves(tx, s.floor, s.free);
   const Smooth smooth;
   const Parameters smoothing =
@@ -356,7 +366,7 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
     input.progress.report(double(it) / s.iterations, "projection step " + std::to_string(it + 1));
     const HexSurface surface = hexSurface(mesh);
     if (surface.vertices.empty()) throw KernelError(std::string(kId) + ": the mesh has no surface to project");
-    step(surface, s.inverse ? inverseDisplacements(mesh, surface, points, s) : forwardDisplacements(surface));
+    step(surface, s.inverse ? inverseDisplacements(mesh, surface, surfacePoints, s) : forwardDisplacements(surface));
     if (s.smoothPasses > 0) {
       input.progress.checkpoint();
       try {

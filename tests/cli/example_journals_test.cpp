@@ -70,6 +70,8 @@ const std::map<std::string, Expected>& expected() {
       {"refine-conform.hexj", {82, 125, 0, 1, 0, 0, 66, {{1, 2, 3, 4, 5}}, 0.49}},  // min SJ 0.5
       // 9³ hexes padded (+486) and projected onto examples/targets/sphere.obj: min SJ 0.526.
       {"sphere.hexj", {1215, 1488, 0, 1, 0, 0, 486, {{2, 3, 4}}, 0.5}},
+      // A 16-sector ring padded and projected onto the paper's Torus: min SJ 0.156 (paper 0.082).
+      {"torus-remesh.hexj", {192, 272, 1, 1, 0, 0, 128, {{2, 3, 4}}, 0.15}},
   };
   return table;
 }

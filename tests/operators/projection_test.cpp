@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+
 #include "hexforge/kernel/quality.hpp"
+#include "hexforge/storage/mesh_files.hpp"
 #include "hexforge/storage/blobs.hpp"
 #include "operator_test_support.hpp"
 #include "project/project_operators.hpp"
@@ -78,6 +82,54 @@ TEST(Projection, RingOntoTorusWithinHalfAPercent) {
   const double after = hausdorff(doc.mesh(), torus) / hexforge::test::boundingDiagonal(torus);
   EXPECT_LE(after, 0.005);
   EXPECT_GT(minScaledJacobian(doc.mesh()), 0.05);
+}
+
+// The HexBox paper's Torus (Table 1: 192 hexes, scaled Jacobian min 0.0824, average 0.6618):
+// its boundary is the target, a 16-sector ring of 2 × 2 hexes across is padded around it
+// and projected. At least as good as the paper's on both figures, and close to the target.
+TEST(Projection, ThePapersTorusAtLeastAsGoodAsHexBox) {
+  auto loaded = storage::loadMesh(std::filesystem::path(HEXFORGE_MODELS_DIR) / "Torus.mesh");
+  // All the mesh's points, the interior ones too: a target's unused points are kept (as
+  // OBJ files may have them) and the projection must not be pulled by them.
+  TriangleSurface target;
+  target.points = loaded.mesh.positions();
+  for (const FaceRef f : loaded.mesh.boundaryFaces()) {
+    const auto q = loaded.mesh.faceVertices(f);
+    target.triangles.push_back({q[0], q[1], q[2]});
+    target.triangles.push_back({q[0], q[2], q[3]});
+  }
+  TriangleSurface used = target;  // for the measure: only the surface's own points
+  {
+    std::vector<std::uint32_t> id(used.points.size(), kNone);
+    std::vector<Vec3> points;
+    for (auto& t : used.triangles)
+      for (auto& c : t) {
+        if (id[c] == kNone) id[c] = std::uint32_t(points.size()), points.push_back(used.points[c]);
+        c = id[c];
+      }
+    used.points = std::move(points);
+  }
+  // The paper's torus turns about x, the ring about z: the target is turned to the ring.
+  Document doc(hexforge::test::hexRing(1.62 - 0.85, 1.62 + 0.85, -0.85, 0.85, 16, 2), "ring", 0);
+  applyChecked(doc, kPad, {}, {});
+  ApplyOptions options = kChecked;
+  options.files = {{"file", storage::triangleSurfaceBlob(target)}};
+  doc.apply(kTargetAdd, {{"file", std::string("Torus.obj")}, {"rotate", Vec3(0, -90, 0)}}, {}, options);
+  applyChecked(doc, kProject, {{"iterations", std::int64_t(20)}}, {});
+  const Target& placed = doc.state().targets().front();
+  TriangleSurface turned = used;
+  for (Vec3& p : turned.points) p = placed.placement.apply(p);
+  const double distance = hausdorff(doc.mesh(), turned) / hexforge::test::boundingDiagonal(turned);
+  const MeshStatistics stats = computeStatistics(doc.mesh());
+  EXPECT_EQ(doc.mesh().liveHexCount(), 192u);
+  EXPECT_GE(stats.sjMin, 0.0824);
+  EXPECT_GE(stats.sjAvg, 0.6618);
+  // Two surfaces of the same coarseness (16 × 8 quads), their vertices not at the same
+  // places: every hex surface vertex is on the target (the label says "within 0"), but the
+  // quads between them are chords of another polyhedron. Measured 1.65 %.
+  EXPECT_LE(distance, 0.02);
+  std::printf("paper's torus: Hausdorff %.4f %% of the diagonal, SJ min %.4f avg %.4f (HexBox: 0.0824, 0.6618)\n",
+              100 * distance, stats.sjMin, stats.sjAvg);
 }
 
 TEST(Projection, UndoRedoAndReapplyAreExact) {
