@@ -101,8 +101,21 @@ target_link_libraries(hexforge_ops_project PUBLIC hexforge_ops_geometry hexforge
 hexforge_add_plugin(project project/plugin.cpp)
 target_link_libraries(hexforge_plugin_project PRIVATE hexforge_ops_project)
 
+hexforge_operator_library(hexforge_ops_untangle
+  untangle/foldover_energy.cpp
+  untangle/lbfgs_memory.cpp
+  untangle/register.cpp
+  untangle/untangle.cpp
+  untangle/untangle_region.cpp
+  untangle/untangle_solver.cpp
+)
+# The solver is plain serial code over Eigen (the same bits for any thread count).
+target_link_libraries(hexforge_ops_untangle PUBLIC hexforge_ops_common)
+hexforge_add_plugin(untangle untangle/plugin.cpp)
+target_link_libraries(hexforge_plugin_untangle PRIVATE hexforge_ops_untangle)
+
 # All families at once, for tests, fuzzers and benchmarks that link the operators.
 hexforge_operator_library(hexforge_ops_core core/core_operators.cpp)
 target_link_libraries(hexforge_ops_core PUBLIC hexforge_ops_refine hexforge_ops_topology hexforge_ops_conform
                                                hexforge_ops_geometry hexforge_ops_groups hexforge_ops_targets
-                                               hexforge_ops_project)
+                                               hexforge_ops_project hexforge_ops_untangle)

@@ -11,6 +11,7 @@
 #include "refine/refine_operators.hpp"
 #include "targets/target_operators.hpp"
 #include "topology/topology_operators.hpp"
+#include "untangle/untangle_operators.hpp"
 
 namespace hexforge::operators {
 
@@ -22,6 +23,7 @@ void registerCoreOperators(kernel::Registry& registry) {
   registerGroupOperators(registry);
   registerTargetOperators(registry);
   registerProjectOperators(registry);
+  registerUntangleOperators(registry);
 }
 
 const kernel::Registry& coreRegistry(const char* version) {

@@ -7,8 +7,8 @@
 
 namespace hexforge::operators {
 
-// Registers core-refine, core-topology, core-conform and core-geometry into the plugin `registry` has
-// begun (Registry::beginPlugin).
+// Registers core-refine, core-topology, core-conform, core-geometry, core-groups and
+// core-untangle into the plugin `registry` has begun (Registry::beginPlugin).
 void registerCoreOperators(kernel::Registry& registry);
 
 // A registry holding only the core families, as plugin "core@<version>" (`version` says

@@ -22,6 +22,8 @@ add_executable(operator_tests
   smooth_test.cpp
   smooth_property_test.cpp
   transform_test.cpp
+  untangle_solver_test.cpp
+  untangle_test.cpp
   vec3_parameters_test.cpp
 )
 hexforge_require_tbb()  # the smoothing test limits the threads (tbb::global_control)
@@ -36,7 +38,9 @@ target_compile_definitions(operator_tests PRIVATE
   HEXFORGE_GEOMETRY_MODULE="$<TARGET_FILE:hexforge_plugin_geometry>"
   HEXFORGE_GROUPS_MODULE="$<TARGET_FILE:hexforge_plugin_groups>"
   HEXFORGE_TARGETS_MODULE="$<TARGET_FILE:hexforge_plugin_targets>"
-  HEXFORGE_PROJECT_MODULE="$<TARGET_FILE:hexforge_plugin_project>")
+  HEXFORGE_PROJECT_MODULE="$<TARGET_FILE:hexforge_plugin_project>"
+  HEXFORGE_UNTANGLE_MODULE="$<TARGET_FILE:hexforge_plugin_untangle>")
 add_dependencies(operator_tests hexforge_plugin_refine hexforge_plugin_topology hexforge_plugin_conform
-                 hexforge_plugin_geometry hexforge_plugin_groups hexforge_plugin_targets hexforge_plugin_project)
+                 hexforge_plugin_geometry hexforge_plugin_groups hexforge_plugin_targets hexforge_plugin_project
+                 hexforge_plugin_untangle)
 gtest_discover_tests(operator_tests DISCOVERY_MODE PRE_TEST)

@@ -25,6 +25,7 @@ TEST(PluginModules, LoadAndRegisterTheirOperators) {
       {HEXFORGE_GROUPS_MODULE, "core-groups", {"core.group-add", "core.group-remove", "core.group-rename"}},
       {HEXFORGE_TARGETS_MODULE, "core-targets", {"core.target-add", "core.target-remove", "core.target-transform"}},
       {HEXFORGE_PROJECT_MODULE, "core-project", {"core.project"}},
+      {HEXFORGE_UNTANGLE_MODULE, "core-untangle", {"core.untangle"}},
   };
   Registry registry;
   plugins::PluginHost host(registry);

@@ -1,0 +1,26 @@
+#pragma once
+// What core.untangle works on: the hexes that must end valid and the vertices that may
+// move to make them so.
+//  - No selection: every live hex; the free vertices are the interior ones (on no
+//    boundary face), with boundary=free the boundary ones too.
+//  - Hexes selected: those hexes; the free vertices are their vertices that lie on no face
+//    of the region's boundary — a face of a selected hex whose neighbour is not selected.
+//    A face on the mesh's boundary counts as the region's boundary unless boundary=free.
+// Either way the vertices of a non-conforming interface (what hangs on a face and that
+// face's corners) never move: moving them would open a crack.
+
+#include <vector>
+
+#include "hexforge/kernel/mesh.hpp"
+#include "hexforge/kernel/parameters.hpp"
+
+namespace hexforge::operators {
+
+struct UntangleRegion {
+  std::vector<kernel::HexId> hexes;     // ascending
+  std::vector<kernel::VertexId> free;   // ascending
+};
+
+UntangleRegion untangleRegion(const kernel::Mesh& mesh, const kernel::Selection& selection, bool freeBoundary);
+
+}  // namespace hexforge::operators
