@@ -13,6 +13,7 @@ add_executable(hexforge-bench
   operator_benchmarks.cpp
   storage_benchmarks.cpp
   target_benchmarks.cpp
+  untangle_benchmarks.cpp
 )
 # The document benchmarks drive the kernel with the tests' tiny operators, so their
 # figures measure the document and the project file, not an operator's algorithm.

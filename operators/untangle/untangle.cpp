@@ -34,6 +34,31 @@ std::string what(double floor) { return floor > 0 ? "at or below sj-floor " + nu
 
 bool valid(double sj, double floor) { return sj > floor && sj > 0; }
 
+// The solver's problem: the hexes around the vertices that may move, `active` (ascending;
+// no other hex can change), their vertices numbered locally in ascending id order. Only
+// `active` moves: a free vertex farther away stays, or a hex outside the problem could fold.
+untangle::UntangleProblem problemFor(const Mesh& mesh, const std::vector<HexId>& hexes,
+                                     const std::vector<VertexId>& active) {
+  untangle::UntangleProblem problem;
+  for (HexId h : hexes) problem.ids.insert(problem.ids.end(), mesh.vertices(h).begin(), mesh.vertices(h).end());
+  std::sort(problem.ids.begin(), problem.ids.end());
+  problem.ids.erase(std::unique(problem.ids.begin(), problem.ids.end()), problem.ids.end());
+  for (VertexId v : problem.ids) {
+    problem.positions.push_back(mesh.position(v));
+    problem.free.push_back(std::binary_search(active.begin(), active.end(), v));
+  }
+  auto local = [&](VertexId v) {
+    return std::uint32_t(std::lower_bound(problem.ids.begin(), problem.ids.end(), v) - problem.ids.begin());
+  };
+  problem.hexes.reserve(hexes.size());
+  for (HexId h : hexes) {
+    std::array<std::uint32_t, 8> hex;
+    for (int c = 0; c < 8; ++c) hex[c] = local(mesh.vertices(h)[c]);
+    problem.hexes.push_back(hex);
+  }
+  return problem;
+}
+
 }  // namespace
 
 const OperatorDeclaration& Untangle::declaration() const {
@@ -46,8 +71,10 @@ const OperatorDeclaration& Untangle::declaration() const {
           "and centre with L-BFGS for a decreasing barrier parameter, and stopping as soon as every hex is valid. "
           "Free vertices: the interior ones (boundary=free: the boundary ones too), or with hexes selected those "
           "inside the selected region (not on a face it shares with an unselected hex). Vertices of "
-          "non-conforming interfaces never move. When some hex cannot be made valid within the iterations, it "
-          "refuses naming the hexes that stay inverted and changes nothing.",
+          "non-conforming interfaces never move. It tries the free vertices within 2 rings of the hexes to mend "
+          "first, then 4, 8, … rings up to all of them, so the mesh away from a tangle keeps its bits. When some hex "
+          "cannot be made valid within the iterations, it refuses naming the hexes that stay inverted and changes "
+          "nothing.",
       .parameters =
           {
               {.name = "boundary",
@@ -66,7 +93,7 @@ const OperatorDeclaration& Untangle::declaration() const {
                .defaultValue = std::int64_t(2000),
                .min = 1,
                .max = 1000000,
-               .help = "L-BFGS iterations at most, over all barrier stages"},
+               .help = "L-BFGS iterations at most per attempt, over all its barrier stages"},
           },
       .accepts = kSelectHexes,
       .selectionRequired = false,
@@ -111,39 +138,33 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
                       (input.selection.empty() ? "change the boundary first" : "select a larger region") +
                       "; nothing was changed");
 
-  // The solver's problem: the hexes around the free vertices (no other hex can change),
-  // their vertices numbered locally in ascending id order.
-  const std::vector<HexId> around = mesh.hexesAroundVertices(region.free);
-  std::vector<std::uint32_t> local(mesh.vertexCount(), std::numeric_limits<std::uint32_t>::max());
+  // Mend with the free vertices near the tangle first (2 rings around the hexes to mend),
+  // then with twice as many rings, and so on up to every free vertex: the first success is
+  // kept, so the edit follows the tangle and the mesh far from it keeps its bits.
   untangle::UntangleProblem problem;
-  for (HexId h : around)
-    for (VertexId v : mesh.vertices(h)) local[v] = 0;
-  for (VertexId v = 0; v < mesh.vertexCount(); ++v)
-    if (local[v] == 0) {
-      local[v] = std::uint32_t(problem.positions.size());
-      problem.positions.push_back(mesh.position(v));
-      problem.ids.push_back(v);
-      problem.free.push_back(isFree[v]);
-    }
-  problem.hexes.reserve(around.size());
-  for (HexId h : around) {
-    std::array<std::uint32_t, 8> hex;
-    for (int c = 0; c < 8; ++c) hex[c] = local[mesh.vertices(h)[c]];
-    problem.hexes.push_back(hex);
+  untangle::UntangleResult result;
+  std::vector<HexId> around;
+  int totalIterations = 0;
+  for (int rings = 2;; rings *= 2) {
+    const std::vector<VertexId> active = freeVerticesNear(mesh, bad, isFree, rings);
+    const bool everything = active.size() == region.free.size();
+    around = mesh.hexesAroundVertices(active);
+    problem = problemFor(mesh, around, active);
+    input.progress.checkpoint();
+    result = untangle::untangle(problem, {},
+                                {.floor = floor,
+                                 .maxIterations = iterations,
+                                 .checkpoint = [&](double fraction) {
+                                   input.progress.checkpoint();
+                                   input.progress.report(fraction, "untangling");
+                                 }});
+    totalIterations += result.iterations;
+    if (result.untangled || everything) break;
   }
-  input.progress.checkpoint();
-  const untangle::UntangleResult result =
-      untangle::untangle(problem, {},
-                         {.floor = floor,
-                          .maxIterations = iterations,
-                          .checkpoint = [&](double fraction) {
-                            input.progress.checkpoint();
-                            input.progress.report(fraction, "untangling");
-                          }});
   if (!result.untangled) {
     std::vector<HexId> remaining;
     for (std::uint32_t i : result.invalid) remaining.push_back(around[i]);
-    throw KernelError(std::string(kId) + ": could not untangle within " + std::to_string(result.iterations) +
+    throw KernelError(std::string(kId) + ": could not untangle within " + std::to_string(iterations) +
                       " iterations; " + count(remaining.size(), "hex stays", "hexes stay") + " " + what(floor) + ": " +
                       hexList(remaining) + " (least scaled Jacobian " +
                       number(result.minScaledJacobianAfter, "%.3g") + "). The fixed vertices may leave them no valid " +
@@ -162,7 +183,7 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
   double after = std::numeric_limits<double>::infinity();
   for (HexId h : region.hexes) after = std::min(after, scaledJacobian(mesh, h));
   return {"Untangle " + count(bad.size(), "hex", "hexes") + ", " + count(moved, "vertex", "vertices") + " moved in " +
-          count(std::size_t(result.iterations), "iteration", "iterations") + " (min scaled Jacobian " +
+          count(std::size_t(totalIterations), "iteration", "iterations") + " (min scaled Jacobian " +
           number(before, "%.3f") + " → " + number(after, "%.3f") + ")"};
 }
 

@@ -43,4 +43,29 @@ UntangleRegion untangleRegion(const Mesh& mesh, const Selection& selection, bool
   return out;
 }
 
+std::vector<VertexId> freeVerticesNear(const Mesh& mesh, const std::vector<HexId>& hexes,
+                                       const std::vector<std::uint8_t>& isFree, int rings) {
+  std::vector<std::uint8_t> reached(mesh.vertexCount(), 0);
+  std::vector<VertexId> all, frontier;
+  for (HexId h : hexes)
+    for (VertexId v : mesh.vertices(h))
+      if (!reached[v]) reached[v] = 1, frontier.push_back(v);
+  all = frontier;
+  for (int r = 0; r < rings && !frontier.empty(); ++r) {
+    std::vector<VertexId> next;
+    for (VertexId v : frontier)
+      mesh.forEachCorner(v, [&](HexId h, int) {
+        for (VertexId w : mesh.vertices(h))
+          if (!reached[w]) reached[w] = 1, next.push_back(w);
+      });
+    all.insert(all.end(), next.begin(), next.end());
+    frontier = std::move(next);
+  }
+  std::vector<VertexId> out;
+  for (VertexId v : all)
+    if (isFree[v]) out.push_back(v);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace hexforge::operators

@@ -9,6 +9,7 @@
 // Either way the vertices of a non-conforming interface (what hangs on a face and that
 // face's corners) never move: moving them would open a crack.
 
+#include <cstdint>
 #include <vector>
 
 #include "hexforge/kernel/mesh.hpp"
@@ -22,5 +23,12 @@ struct UntangleRegion {
 };
 
 UntangleRegion untangleRegion(const kernel::Mesh& mesh, const kernel::Selection& selection, bool freeBoundary);
+
+// The vertices marked in `isFree` within `rings` rings of `hexes` — ring 0 their own
+// vertices, ring r + 1 the vertices of the hexes around ring r — ascending. core.untangle
+// first mends a tangle with the free vertices near it only, so that the edit (and its cost)
+// follows the tangle, not the mesh.
+std::vector<kernel::VertexId> freeVerticesNear(const kernel::Mesh& mesh, const std::vector<kernel::HexId>& hexes,
+                                               const std::vector<std::uint8_t>& isFree, int rings);
 
 }  // namespace hexforge::operators

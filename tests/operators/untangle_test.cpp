@@ -75,6 +75,24 @@ TEST(Untangle, AFreeMoveThatInvertsHexesIsUntangledWithTheBoundaryKept) {
   for (const auto& mv : e.delta.moves) EXPECT_FALSE(onGridBoundary(mv.from, kN)) << mv.vertex;
 }
 
+TEST(Untangle, OnlyVerticesNearTheTangleMove) {
+  // One vertex pushed past its neighbour: the first attempt, with the free vertices within
+  // two rings of the inverted hexes, mends it; the rest of the mesh keeps its bits.
+  Document doc(makeGrid(kN, kN, kN), "grid", 0);
+  doc.apply(kTransform, {{"by", Vec3(1.4, 0.2, 0.1)}, {"allow-inverted", true}}, vertices({gridVertex(3, 4, 5)}));
+  ASSERT_FALSE(invertedHexes(doc.mesh()).empty());
+  applyChecked(doc, kUntangle, {}, {});
+  EXPECT_TRUE(invertedHexes(doc.mesh()).empty());
+  const auto& moves = doc.history().event(doc.head()).delta.moves;
+  EXPECT_FALSE(moves.empty());
+  for (const auto& mv : moves) {
+    const int i = int(mv.vertex % (kN + 1)), j = int(mv.vertex / (kN + 1) % (kN + 1)), k = int(mv.vertex / ((kN + 1) * (kN + 1)));
+    // The inverted hexes are those at the pushed vertex: their vertices within 1 of it (in
+    // lattice steps), two rings more: 3.
+    EXPECT_LE(std::max({std::abs(i - 3), std::abs(j - 4), std::abs(k - 5)}), 3) << mv.vertex;
+  }
+}
+
 TEST(Untangle, UndoIsExactAndRedoAndApplyingAgainGiveTheSameBits) {
   Document doc = tangledGrid();
   const Mesh before = doc.mesh();
