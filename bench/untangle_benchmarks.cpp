@@ -1,6 +1,7 @@
 // The untangling figure of the remeshing issue: core.untangle on a ~10K-hex grid (22³ =
 // 10,648 hexes) with 5 % of its hexes inverted by a deterministic random perturbation of
 // interior vertices (target ≤ 2 s on the 2-core machine). Boundary fixed, sj-floor 0.
+// And a few tangles in the 1M grid: the cost of mending them.
 
 #include <random>
 
@@ -68,6 +69,26 @@ Register untangleGrid("untangle.grid_10k_5pct", [](const Context& ctx) {
   std::size_t left = 0;
   for (HexId h = 0; h < doc.mesh().hexCount(); ++h) left += !(scaledJacobian(doc.mesh(), h) > 0);
   if (left != 0 || doc.head() == tangled) throw KernelError("untangle.grid_10k_5pct: the mesh is still tangled");
+  return std::vector<Result>{r};
+});
+
+// The cost follows the tangle, not the mesh: ten vertices of the 1M grid (100³) pushed past
+// a neighbour, far apart; the first attempt (2 rings) mends each. What is left of the mesh
+// size: the region's scans (boundary, scaled Jacobians before) and the moves' commit checks.
+Register untangleLocal("untangle.grid_1m_local", [](const Context& ctx) {
+  const int n = ctx.quick ? 20 : 100;
+  Document doc(makeGrid(n, n, n), "grid", 0);
+  for (int t = 0; t < 10; ++t) {
+    const int i = 2 + (t * 37) % (n - 4), j = 2 + (t * 53) % (n - 4), k = 2 + (t * 71) % (n - 4);
+    doc.apply(kTransform, {{"by", Vec3(1.3, 0.2, -0.1)}, {"allow-inverted", true}},
+              Selection{.vertices = {gridVertexId(n, n, i, j, k)}});
+  }
+  const EventId tangled = doc.head();
+  Result r{"untangle.grid_1m_local", doc.mesh().liveHexCount(), "ms", {}};
+  r.samples = timeRuns(ctx.quick ? 1 : 5, [&] {
+    if (doc.head() != tangled) doc.undo();
+  }, [&] { doc.apply(kUntangle, {}, {}); });
+  if (doc.head() == tangled) throw KernelError("untangle.grid_1m_local: nothing was untangled");
   return std::vector<Result>{r};
 });
 

@@ -110,11 +110,14 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
 
   const UntangleRegion region = untangleRegion(mesh, input.selection, freeBoundary);
   std::vector<HexId> bad;
+  // Each region hex's scaled Jacobian before: the least after is then only measured again
+  // on the hexes the solver could change.
+  std::vector<double> sjBefore(region.hexes.size());
   double before = std::numeric_limits<double>::infinity();
-  for (HexId h : region.hexes) {
-    const double sj = scaledJacobian(mesh, h);
+  for (std::size_t i = 0; i < region.hexes.size(); ++i) {
+    const double sj = sjBefore[i] = scaledJacobian(mesh, region.hexes[i]);
     before = std::min(before, sj);
-    if (!valid(sj, floor)) bad.push_back(h);
+    if (!valid(sj, floor)) bad.push_back(region.hexes[i]);
   }
   const std::string where = input.selection.empty() ? "every hex" : "every selected hex";
   if (bad.empty())
@@ -181,7 +184,10 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
     if (problem.free[i] && problem.positions[i] != mesh.position(problem.ids[i]))
       tx.moveVertex(problem.ids[i], problem.positions[i]);
   double after = std::numeric_limits<double>::infinity();
-  for (HexId h : region.hexes) after = std::min(after, scaledJacobian(mesh, h));
+  for (std::size_t i = 0; i < region.hexes.size(); ++i) {
+    const HexId h = region.hexes[i];
+    after = std::min(after, std::binary_search(around.begin(), around.end(), h) ? scaledJacobian(mesh, h) : sjBefore[i]);
+  }
   return {"Untangle " + count(bad.size(), "hex", "hexes") + ", " + count(moved, "vertex", "vertices") + " moved in " +
           count(std::size_t(totalIterations), "iteration", "iterations") + " (min scaled Jacobian " +
           number(before, "%.3f") + " → " + number(after, "%.3f") + ")"};

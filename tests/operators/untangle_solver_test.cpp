@@ -93,6 +93,31 @@ TEST(UntangleSolver, UntanglesAndIsDeterministic) {
   EXPECT_TRUE(a.positions == b.positions);
 }
 
+TEST(UntangleSolver, RandomlyScrambledInteriorsAreUntangled) {
+  // Every interior vertex of a 6³ grid thrown up to `amount` spacings per axis: the grid
+  // itself shows a valid shape exists with this boundary, so the solver must find one.
+  int tangled = 0;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const kernel::HexSoup soup = kernel::makeGrid(6, 6, 6);
+    UntangleProblem pb;
+    pb.positions = soup.points;
+    for (const auto& h : soup.hexes) pb.hexes.push_back(h);
+    std::mt19937 rng(seed);
+    const double amount = 0.4 + 0.3 * (seed % 6);  // up to 1.9 spacings
+    std::uniform_real_distribution<double> push(-amount, amount);
+    for (Vec3& p : pb.positions) {
+      const bool boundary = (p.array() == 0).any() || (p.array() == 6).any();
+      pb.free.push_back(!boundary);
+      if (!boundary) p += Vec3(push(rng), push(rng), push(rng));
+    }
+    tangled += !invalidHexes(pb, 0).empty();
+    const UntangleResult r = untangle(pb);
+    EXPECT_TRUE(r.untangled) << "seed " << seed << ": " << r.invalid.size() << " left after " << r.iterations;
+    EXPECT_GT(r.minScaledJacobianAfter, 0) << seed;
+  }
+  EXPECT_GE(tangled, 8);
+}
+
 TEST(UntangleSolver, ConstrainedVerticesStayWhereTheHookPutsThem) {
   // Every boundary vertex free but kept on its face: the hook zeroes the motion across it,
   // which is what a target surface's projection does for a flat target.

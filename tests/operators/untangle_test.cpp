@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "common/interface_vertices.hpp"
 #include "core/core_operators.hpp"
 #include "geometry/geometry_operators.hpp"
 #include "hexforge/kernel/journal.hpp"
@@ -153,6 +154,24 @@ TEST(Untangle, AnImpossibleShapeIsRefused) {
   Document doc(makeGrid(2, 2, 2), "cube", 0);
   doc.apply(kTransform, {{"by", Vec3(0, 0, -2.5)}, {"allow-inverted", true}}, vertices({gridVertexId(2, 2, 1, 1, 2)}));
   expectRefusal(doc, [&] { doc.apply(kUntangle, {}, {}); }, {"core.untangle: could not untangle", "stay inverted"});
+}
+
+TEST(Untangle, NonConformingInterfacesStayPutEvenWithTheBoundaryFree) {
+  // A corner hex of a 4×4×4 grid refined 3×3×3: its neighbours' faces towards it have
+  // vertices hanging on them. A tangle right beside it is mended with boundary=free without
+  // moving any vertex of that interface (it would open a crack).
+  Document doc(makeGrid(4, 4, 4), "grid", 0);
+  applyChecked(doc, Refine3(), {}, hexes({0}));
+  const std::vector<VertexId> pinned = interfaceVertices(doc.mesh());
+  ASSERT_FALSE(pinned.empty());
+  doc.apply(kTransform, {{"by", Vec3(-1.3, 0.2, 0.1)}, {"allow-inverted", true}},
+            vertices({vertexAt(doc.mesh(), Vec3(2, 2, 2))}));
+  ASSERT_FALSE(invertedHexes(doc.mesh()).empty());
+  applyChecked(doc, kUntangle, {{"boundary", std::string("free")}}, {});
+  EXPECT_TRUE(invertedHexes(doc.mesh()).empty());
+  for (const auto& mv : doc.history().event(doc.head()).delta.moves)
+    EXPECT_FALSE(std::binary_search(pinned.begin(), pinned.end(), mv.vertex)) << mv.vertex;
+  EXPECT_EQ(interfaceVertices(doc.mesh()), pinned);
 }
 
 TEST(Untangle, NothingToUntangleIsRefusedWithoutAnEvent) {
