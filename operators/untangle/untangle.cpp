@@ -21,11 +21,11 @@ namespace {
 constexpr const char* kId = "core.untangle";
 constexpr std::size_t kNamed = 10;  // hexes a refusal names; the rest are counted
 
-// "12, 14, 30 (and 5 more)".
+// "12, 14, 30 and 5 more".
 std::string hexList(const std::vector<HexId>& hexes) {
   std::string out;
   for (std::size_t i = 0; i < hexes.size() && i < kNamed; ++i) out += (i ? ", " : "") + std::to_string(hexes[i]);
-  if (hexes.size() > kNamed) out += " (and " + std::to_string(hexes.size() - kNamed) + " more)";
+  if (hexes.size() > kNamed) out += " and " + std::to_string(hexes.size() - kNamed) + " more";
   return out;
 }
 
@@ -132,14 +132,19 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
     const auto& ids = mesh.vertices(h);
     if (std::none_of(ids.begin(), ids.end(), [&](VertexId v) { return isFree[v] != 0; })) stuck.push_back(h);
   }
-  if (!stuck.empty())
+  if (!stuck.empty()) {
+    // Why none of their vertices may move, and what would let them.
+    const std::string why =
+        !input.selection.empty()
+            ? std::string("on the selected region's boundary") +
+                  (freeBoundary ? "" : " or the mesh's, which boundary=fixed keeps") +
+                  "); select a larger region" + (freeBoundary ? "" : ", or pass boundary=free")
+        : freeBoundary ? "on non-conforming interfaces, which never move); run make-conforming first"
+                       : "on the boundary, which boundary=fixed keeps); pass boundary=free";
     throw KernelError(std::string(kId) + ": " + count(stuck.size(), "hex is", "hexes are") + " " + what(floor) +
-                      (stuck.size() == 1 ? " with none of its" : " with none of their") + " vertices free to move: " + hexList(stuck) + " (" +
-                      (freeBoundary ? "they are on the region's boundary or a non-conforming interface"
-                                    : "they are on the boundary, which boundary=fixed keeps") +
-                      "); " + (freeBoundary ? "" : "pass boundary=free, or ") +
-                      (input.selection.empty() ? "change the boundary first" : "select a larger region") +
-                      "; nothing was changed");
+                      " with none of " + (stuck.size() == 1 ? "its" : "their") + " vertices free to move: " +
+                      hexList(stuck) + " (they are all " + why + "; nothing was changed");
+  }
 
   // Mend with the free vertices near the tangle first (2 rings around the hexes to mend),
   // then with twice as many rings, and so on up to every free vertex: the first success is
@@ -148,9 +153,13 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
   untangle::UntangleResult result;
   std::vector<HexId> around;
   int totalIterations = 0;
+  std::size_t tried = 0;  // free vertices of the last attempt
   for (int rings = 2;; rings *= 2) {
     const std::vector<VertexId> active = freeVerticesNear(mesh, bad, isFree, rings);
-    const bool everything = active.size() == region.free.size();
+    // No free vertex more than last time (the rest is cut off from the tangle): the last
+    // attempt's answer stands.
+    if (active.size() == tried) break;
+    tried = active.size();
     around = mesh.hexesAroundVertices(active);
     problem = problemFor(mesh, around, active);
     input.progress.checkpoint();
@@ -162,13 +171,14 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
                                    input.progress.report(fraction, "untangling");
                                  }});
     totalIterations += result.iterations;
-    if (result.untangled || everything) break;
+    if (result.untangled || active.size() == region.free.size()) break;
   }
   if (!result.untangled) {
     std::vector<HexId> remaining;
     for (std::uint32_t i : result.invalid) remaining.push_back(around[i]);
-    throw KernelError(std::string(kId) + ": could not untangle within " + std::to_string(iterations) +
-                      " iterations; " + count(remaining.size(), "hex stays", "hexes stay") + " " + what(floor) + ": " +
+    throw KernelError(std::string(kId) + ": could not untangle within " +
+                      count(std::size_t(iterations), "iteration", "iterations") + "; " +
+                      count(remaining.size(), "hex stays", "hexes stay") + " " + what(floor) + ": " +
                       hexList(remaining) + " (least scaled Jacobian " +
                       number(result.minScaledJacobianAfter, "%.3g") + "). The fixed vertices may leave them no valid " +
                       "shape: " + (freeBoundary ? "" : "pass boundary=free, ") +
@@ -186,7 +196,8 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
   double after = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < region.hexes.size(); ++i) {
     const HexId h = region.hexes[i];
-    after = std::min(after, std::binary_search(around.begin(), around.end(), h) ? scaledJacobian(mesh, h) : sjBefore[i]);
+    const bool changed = std::binary_search(around.begin(), around.end(), h);
+    after = std::min(after, changed ? scaledJacobian(mesh, h) : sjBefore[i]);
   }
   return {"Untangle " + count(bad.size(), "hex", "hexes") + ", " + count(moved, "vertex", "vertices") + " moved in " +
           count(std::size_t(totalIterations), "iteration", "iterations") + " (min scaled Jacobian " +

@@ -36,7 +36,8 @@ std::vector<double> inverseScales(const UntangleProblem& pb) {
   std::size_t counted = 0;
   for (std::size_t h = 0; h < pb.hexes.size(); ++h) {
     double total = 0;
-    for (const auto& e : kernel::hex::kEdgeCorners) total += (pb.positions[pb.hexes[h][e[1]]] - pb.positions[pb.hexes[h][e[0]]]).norm();
+    const auto& hex = pb.hexes[h];
+    for (const auto& e : kernel::hex::kEdgeCorners) total += (pb.positions[hex[e[1]]] - pb.positions[hex[e[0]]]).norm();
     mean[h] = total / 12;
     if (mean[h] > 0 && std::isfinite(mean[h])) sum += mean[h], ++counted;
   }

@@ -71,6 +71,7 @@ UntangleResult untangle(UntangleProblem& problem, const UntangleConstraints& con
 
 // The hexes of `problem` (indices) whose scaled Jacobian at `problem.positions` is not
 // above `floor`, and the least scaled Jacobian.
-std::vector<std::uint32_t> invalidHexes(const UntangleProblem& problem, double floor, double* minScaledJacobian = nullptr);
+std::vector<std::uint32_t> invalidHexes(const UntangleProblem& problem, double floor,
+                                        double* minScaledJacobian = nullptr);
 
 }  // namespace hexforge::operators::untangle

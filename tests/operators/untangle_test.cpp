@@ -87,7 +87,8 @@ TEST(Untangle, OnlyVerticesNearTheTangleMove) {
   const auto& moves = doc.history().event(doc.head()).delta.moves;
   EXPECT_FALSE(moves.empty());
   for (const auto& mv : moves) {
-    const int i = int(mv.vertex % (kN + 1)), j = int(mv.vertex / (kN + 1) % (kN + 1)), k = int(mv.vertex / ((kN + 1) * (kN + 1)));
+    const int i = int(mv.vertex % (kN + 1)), j = int(mv.vertex / (kN + 1) % (kN + 1)),
+              k = int(mv.vertex / ((kN + 1) * (kN + 1)));
     // The inverted hexes are those at the pushed vertex: their vertices within 1 of it (in
     // lattice steps), two rings more: 3.
     EXPECT_LE(std::max({std::abs(i - 3), std::abs(j - 4), std::abs(k - 5)}), 3) << mv.vertex;
@@ -135,7 +136,8 @@ TEST(Untangle, AHexInvertedByItsBoundaryVerticesAloneIsRefusedNamingIt) {
   const auto bad = invertedHexes(doc.mesh());
   ASSERT_EQ(bad, (std::vector<HexId>{5, 6, 9, 10}));
   expectRefusal(doc, [&] { doc.apply(kUntangle, {}, {}); },
-                {"core.untangle", "4 hexes are inverted", "5, 6, 9, 10", "boundary=free", "nothing was changed"});
+                {"core.untangle: 4 hexes are inverted with none of their vertices free to move: 5, 6, 9, 10 (they are "
+                 "all on the boundary, which boundary=fixed keeps); pass boundary=free; nothing was changed"});
   // With the boundary free the slab can be mended.
   applyChecked(doc, kUntangle, {{"boundary", std::string("free")}}, {});
   EXPECT_TRUE(invertedHexes(doc.mesh()).empty());
@@ -144,7 +146,9 @@ TEST(Untangle, AHexInvertedByItsBoundaryVerticesAloneIsRefusedNamingIt) {
 TEST(Untangle, ABudgetTooSmallIsRefusedNamingTheHexesLeft) {
   Document doc = tangledGrid();
   expectRefusal(doc, [&] { doc.apply(kUntangle, {{"iterations", std::int64_t(1)}}, {}); },
-                {"core.untangle: could not untangle within 1 iterations", "stay inverted", "raise iterations",
+                {"core.untangle: could not untangle within 1 iteration; 20 hexes stay inverted: 223, 233, ",
+                 " and 10 more (least",
+                 "raise iterations",
                  "nothing was changed"});
 }
 
@@ -172,6 +176,22 @@ TEST(Untangle, NonConformingInterfacesStayPutEvenWithTheBoundaryFree) {
   for (const auto& mv : doc.history().event(doc.head()).delta.moves)
     EXPECT_FALSE(std::binary_search(pinned.begin(), pinned.end(), mv.vertex)) << mv.vertex;
   EXPECT_EQ(interfaceVertices(doc.mesh()), pinned);
+}
+
+TEST(Untangle, APartCutOffFromTheTangleEndsTheAttempts) {
+  // The impossible 2×2×2 beside a separate 3×3×3 block: the rings never reach the block's
+  // free vertices, so the attempts end when they stop growing instead of going on.
+  HexSoup soup = makeGrid(2, 2, 2);
+  const HexSoup block = makeGrid(3, 3, 3);
+  const VertexId offset = VertexId(soup.points.size());
+  for (const Vec3& p : block.points) soup.points.push_back(p + Vec3(10, 0, 0));
+  for (HexVertices h : block.hexes) {
+    for (VertexId& v : h) v += offset;
+    soup.hexes.push_back(h);
+  }
+  Document doc(std::move(soup), "two parts", 0);
+  doc.apply(kTransform, {{"by", Vec3(0, 0, -2.5)}, {"allow-inverted", true}}, vertices({gridVertexId(2, 2, 1, 1, 2)}));
+  expectRefusal(doc, [&] { doc.apply(kUntangle, {}, {}); }, {"could not untangle", "stay inverted"});
 }
 
 TEST(Untangle, NothingToUntangleIsRefusedWithoutAnEvent) {
