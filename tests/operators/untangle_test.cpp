@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
+
+#include <tbb/global_control.h>
 
 #include "common/interface_vertices.hpp"
 #include "core/core_operators.hpp"
@@ -120,6 +123,17 @@ TEST(Untangle, TwoDocumentsInTheSameStateGetTheSameBits) {
   applyChecked(b, kUntangle, {{"sj-floor", 0.1}}, {});
   EXPECT_TRUE(a.mesh() == b.mesh());
   EXPECT_EQ(a.mesh().stateHash(), b.mesh().stateHash());
+}
+
+TEST(Untangle, OneThreadOrTwoGiveTheSameBits) {
+  std::optional<Mesh> one;
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    Document doc = tangledGrid();
+    applyChecked(doc, kUntangle, {{"boundary", std::string("free")}}, {});
+    if (!one) one = doc.mesh();
+    else EXPECT_TRUE(doc.mesh() == *one);
+  }
 }
 
 TEST(Untangle, SjFloorIsReached) {
