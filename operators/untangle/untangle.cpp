@@ -59,6 +59,12 @@ untangle::UntangleProblem problemFor(const Mesh& mesh, const std::vector<HexId>&
   return problem;
 }
 
+// The boundary constraints of a run (untangle_solver.hpp, UntangleConstraints): none yet,
+// boundary=free moves the boundary vertices freely. This is where target surfaces plug in:
+// mark the problem's free boundary vertices (local indices; problem.ids gives their mesh
+// ids) in `projected` and project them onto their target in `project`.
+untangle::UntangleConstraints constraintsFor(const OperatorInput&, const untangle::UntangleProblem&) { return {}; }
+
 }  // namespace
 
 const OperatorDeclaration& Untangle::declaration() const {
@@ -163,7 +169,8 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
     around = mesh.hexesAroundVertices(active);
     problem = problemFor(mesh, around, active);
     input.progress.checkpoint();
-    result = untangle::untangle(problem, {},
+    const untangle::UntangleConstraints constraints = constraintsFor(input, problem);
+    result = untangle::untangle(problem, constraints,
                                 {.floor = floor,
                                  .maxIterations = iterations,
                                  .checkpoint = [&](double fraction) {
