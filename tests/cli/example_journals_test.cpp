@@ -70,6 +70,8 @@ const std::map<std::string, Expected>& expected() {
       {"refine-conform.hexj", {82, 125, 0, 1, 0, 0, 66, {{1, 2, 3, 4, 5}}, 0.49}},  // min SJ 0.5
       // 9³ hexes padded (+486) and projected onto examples/targets/sphere.obj: min SJ 0.526.
       {"sphere.hexj", {1215, 1488, 0, 1, 0, 0, 486, {{2, 3, 4}}, 0.5}},
+      // A free move inverts 9 hexes of the 8×8×8 cube; core.untangle mends them (inverted_hexes 0).
+      {"untangle.hexj", {512, 729, 0, 1, 0, 0, 384, {{1, 2, 4}}, 0.15}},  // min SJ 0.159
   };
   return table;
 }
