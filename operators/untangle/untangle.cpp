@@ -6,6 +6,7 @@
 
 #include "common/labels.hpp"
 #include "hexforge/kernel/errors.hpp"
+#include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
 #include "untangle/untangle_operators.hpp"
@@ -33,6 +34,28 @@ std::string hexList(const std::vector<HexId>& hexes) {
 std::string what(double floor) { return floor > 0 ? "at or below sj-floor " + number(floor) : "inverted"; }
 
 bool valid(double sj, double floor) { return sj > floor && sj > 0; }
+
+// A sample of h at or below the floor that no free vertex takes part in: a corner whose
+// frame (the corner, its three edge neighbours) is all fixed, or the centre when all eight
+// are. Its normalised determinant is computed as the kernel's scaled Jacobian does.
+bool fixedSampleFails(const Mesh& mesh, HexId h, const std::vector<std::uint8_t>& isFree, double floor) {
+  const auto& ids = mesh.vertices(h);
+  const auto fails = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    if (la == 0 || lb == 0 || lc == 0) return true;
+    const double sj = a.dot(b.cross(c)) / (la * lb * lc);
+    return !valid(sj, floor);
+  };
+  const auto p = mesh.cornerPositions(h);
+  bool allFixed = true;
+  for (int corner = 0; corner < 8; ++corner) {
+    const auto& n = hex::kCornerFrame[corner];
+    const bool fixed = !isFree[ids[corner]] && !isFree[ids[n[0]]] && !isFree[ids[n[1]]] && !isFree[ids[n[2]]];
+    allFixed = allFixed && !isFree[ids[corner]];
+    if (fixed && fails(p[n[0]] - p[corner], p[n[1]] - p[corner], p[n[2]] - p[corner])) return true;
+  }
+  return allFixed && !valid(scaledJacobian(p), floor);
+}
 
 // The solver's problem: the hexes around the vertices that may move, `active` (ascending;
 // no other hex can change), their vertices numbered locally in ascending id order. Only
@@ -133,13 +156,13 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
 
   std::vector<std::uint8_t> isFree(mesh.vertexCount(), 0);
   for (VertexId v : region.free) isFree[v] = 1;
+  // Hexes no solver can mend: a sample at or below the floor whose vertices are all fixed
+  // (a corner and its three edge neighbours; the centre takes all eight).
   std::vector<HexId> stuck;
-  for (HexId h : bad) {
-    const auto& ids = mesh.vertices(h);
-    if (std::none_of(ids.begin(), ids.end(), [&](VertexId v) { return isFree[v] != 0; })) stuck.push_back(h);
-  }
+  for (HexId h : bad)
+    if (fixedSampleFails(mesh, h, isFree, floor)) stuck.push_back(h);
   if (!stuck.empty()) {
-    // Why none of their vertices may move, and what would let them.
+    // Why those vertices may not move, and what would let them.
     const std::string why =
         !input.selection.empty()
             ? std::string("on the selected region's boundary") +
@@ -148,8 +171,9 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
         : freeBoundary ? "on non-conforming interfaces, which never move); run make-conforming first"
                        : "on the boundary, which boundary=fixed keeps); pass boundary=free";
     throw KernelError(std::string(kId) + ": " + count(stuck.size(), "hex is", "hexes are") + " " + what(floor) +
-                      " with none of " + (stuck.size() == 1 ? "its" : "their") + " vertices free to move: " +
-                      hexList(stuck) + " (they are all " + why + "; nothing was changed");
+                      " where no vertex may move: " + hexList(stuck) +
+                      " (a corner and its three edge neighbours, or all eight vertices, are " + why +
+                      "; nothing was changed");
   }
 
   // Mend with the free vertices near the tangle first (2 rings around the hexes to mend),
