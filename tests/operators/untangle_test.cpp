@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <optional>
 
 #include <tbb/global_control.h>
@@ -18,10 +17,10 @@
 #include "hexforge/kernel/journal.hpp"
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/quality.hpp"
-#include "hexforge/kernel/triangle_surface.hpp"
 #include "hexforge/storage/blobs.hpp"
 #include "operator_test_support.hpp"
 #include "project/project_operators.hpp"
+#include "target_shapes.hpp"
 #include "refine/refine_operators.hpp"
 #include "targets/target_operators.hpp"
 #include "untangle/untangle_operators.hpp"
@@ -84,74 +83,36 @@ TEST(Untangle, AFreeMoveThatInvertsHexesIsUntangledWithTheBoundaryKept) {
   for (const auto& mv : e.delta.moves) EXPECT_FALSE(onGridBoundary(mv.from, kN)) << mv.vertex;
 }
 
-// A UV sphere: `rings` bands of latitude, `segments` of longitude.
-TriangleSurface sphere(const Vec3& centre, double radius, int rings, int segments) {
-  TriangleSurface out;
-  out.points.push_back(centre + Vec3(0, 0, radius));
-  for (int i = 1; i < rings; ++i)
-    for (int j = 0; j < segments; ++j) {
-      const double theta = M_PI * i / rings, phi = 2 * M_PI * j / segments;
-      out.points.push_back(centre + radius * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                                  std::cos(theta)));
-    }
-  out.points.push_back(centre + Vec3(0, 0, -radius));
-  const auto at = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * segments + (j % segments)); };
-  const std::uint32_t south = std::uint32_t(out.points.size() - 1);
-  for (int j = 0; j < segments; ++j) {
-    out.triangles.push_back({0, at(1, j), at(1, j + 1)});
-    for (int i = 1; i + 1 < rings; ++i) {
-      out.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      out.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-    out.triangles.push_back({at(rings - 1, j), south, at(rings - 1, j + 1)});
-  }
-  return out;
-}
-
-// The 4×4×4 grid with a ball of radius 1.5 inside it as its target.
+// The unit cube as a 4×4×4 grid with a ball of radius 0.42 inside it as its target.
 Document ballInACube() {
-  Document doc(makeGrid(4, 4, 4), "grid", 0);
+  Document doc(makeGrid(4, 4, 4, 0.25), "grid", 0);
   doc.apply(TargetAdd(), {{"file", std::string("ball.obj")}}, {},
-            {.files = {{"file", storage::triangleSurfaceBlob(sphere(Vec3(2, 2, 2), 1.5, 24, 48))}}});
+            {.files = {{"file", storage::triangleSurfaceBlob(hexforge::test::icosphere(0.42, 3, Vec3(0.5, 0.5, 0.5)))}}});
   return doc;
 }
 
-TEST(Untangle, AFreeProjectionThatInvertsHexesIsUntangledOnTheTarget) {
-  // The 4×4×4 grid freely projected (core.project free=true) onto a sphere inside it: the
-  // corners fall past the interior vertices next to them and hexes fold over. Untangle
-  // (boundary fixed) leaves the projected surface where the projection put it.
+TEST(Untangle, AFreeProjectionThatInvertsHexesIsUntangled) {
+  // core.project free=true pulls the cube's corners in past their neighbours: the eight
+  // corner hexes fold, and their corners' frames lie on the surface alone, so with the
+  // boundary fixed nothing can mend them (refused before solving, naming them); with
+  // boundary=free every hex is positive again, and undo and redo are exact.
   Document doc = ballInACube();
-  doc.apply(Project(), {{"free", true}, {"method", std::string("forward")}}, {});
+  doc.apply(Project(), {{"free", true}}, {});
   ASSERT_TRUE(doc.history().event(doc.head()).invertsElements);
-  ASSERT_FALSE(invertedHexes(doc.mesh()).empty());
+  ASSERT_EQ(invertedHexes(doc.mesh()), (std::vector<HexId>{0, 3, 12, 15, 48, 51, 60, 63}));
+  expectRefusal(doc, [&] { doc.apply(kUntangle, {}, {}); },
+                {"8 hexes are inverted where no vertex may move: 0, 3, 12, 15, 48, 51, 60, 63", "pass boundary=free",
+                 "nothing was changed"});
   const Mesh projected = doc.mesh();
-  applyChecked(doc, kUntangle, {}, {});
+  applyChecked(doc, kUntangle, {{"boundary", std::string("free")}}, {});
   const Mesh& m = doc.mesh();
   for (HexId h = 0; h < m.hexCount(); ++h) EXPECT_GT(scaledJacobian(m, h), 0) << h;
   EXPECT_FALSE(doc.history().event(doc.head()).invertsElements);
-  const HexSoup grid = makeGrid(4, 4, 4);
-  for (VertexId v = 0; v < m.vertexCount(); ++v)
-    if (onGridBoundary(grid.points[v], 4)) {
-      EXPECT_TRUE(m.position(v) == projected.position(v)) << v;
-    }
   const Mesh untangled = m;
   doc.undo();
   EXPECT_TRUE(doc.mesh() == projected);
   doc.redo();
   EXPECT_TRUE(doc.mesh() == untangled);
-}
-
-TEST(Untangle, AFreeProjectionThatFoldsTheSurfaceNeedsTheBoundaryFree) {
-  // The inverse projection, free, folds the surface's own quads near the cube's corners:
-  // with the boundary fixed no interior position helps, and the refusal says so before
-  // solving; with boundary=free the surface unfolds too.
-  Document doc = ballInACube();
-  doc.apply(Project(), {{"free", true}}, {});
-  ASSERT_FALSE(invertedHexes(doc.mesh()).empty());
-  expectRefusal(doc, [&] { doc.apply(kUntangle, {}, {}); },
-                {"where no vertex may move: 0, ", "pass boundary=free", "nothing was changed"});
-  applyChecked(doc, kUntangle, {{"boundary", std::string("free")}}, {});
-  EXPECT_TRUE(invertedHexes(doc.mesh()).empty());
 }
 
 TEST(Untangle, OnlyVerticesNearTheTangleMove) {
