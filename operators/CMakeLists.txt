@@ -109,8 +109,9 @@ hexforge_operator_library(hexforge_ops_untangle
   untangle/untangle_region.cpp
   untangle/untangle_solver.cpp
 )
-# The solver is plain serial code over Eigen (the same bits for any thread count).
-target_link_libraries(hexforge_ops_untangle PUBLIC hexforge_ops_common)
+# The solver is plain serial code over Eigen (the same bits for any thread count);
+# boundary=target holds the boundary on a target (core-targets' state, spatial's BVH).
+target_link_libraries(hexforge_ops_untangle PUBLIC hexforge_ops_common hexforge_ops_targets Hexforge::spatial)
 hexforge_add_plugin(untangle untangle/plugin.cpp)
 target_link_libraries(hexforge_plugin_untangle PRIVATE hexforge_ops_untangle)
 

@@ -1,14 +1,18 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "common/labels.hpp"
+#include "hexforge/kernel/document_state.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/hex_tables.hpp"
 #include "hexforge/kernel/mesh.hpp"
 #include "hexforge/kernel/quality.hpp"
+#include "hexforge/spatial/triangle_bvh.hpp"
+#include "targets/target_operators.hpp"
 #include "untangle/untangle_operators.hpp"
 #include "untangle/untangle_region.hpp"
 #include "untangle/untangle_solver.hpp"
@@ -82,11 +86,23 @@ untangle::UntangleProblem problemFor(const Mesh& mesh, const std::vector<HexId>&
   return problem;
 }
 
-// The boundary constraints of a run (untangle_solver.hpp, UntangleConstraints): none yet,
-// boundary=free moves the boundary vertices freely. This is where target surfaces plug in:
-// mark the problem's free boundary vertices (local indices; problem.ids gives their mesh
-// ids) in `projected` and project them onto their target in `project`.
-untangle::UntangleConstraints constraintsFor(const OperatorInput&, const untangle::UntangleProblem&) { return {}; }
+// The boundary constraints of an attempt (untangle_solver.hpp, UntangleConstraints): with
+// boundary=target every free vertex on the mesh's boundary is put on its closest point of
+// the target after each trial step (TriangleBvh::closestPoint: the closest triangle, the
+// smallest index among equally close ones — the same bits on any machine). Otherwise none.
+untangle::UntangleConstraints constraintsFor(const untangle::UntangleProblem& problem,
+                                             const std::vector<std::uint8_t>& onBoundary,
+                                             const spatial::TriangleBvh* target) {
+  untangle::UntangleConstraints out;
+  if (!target) return out;
+  for (std::uint32_t i = 0; i < problem.ids.size(); ++i)
+    if (problem.free[i] && onBoundary[problem.ids[i]]) out.projected.push_back(i);
+  out.project = [target](VertexId, const Vec3& proposed) {
+    const spatial::ClosestTrianglePoint c = target->closestPoint(proposed);
+    return c.triangle == spatial::kNoTriangle ? proposed : c.point;
+  };
+  return out;
+}
 
 }  // namespace
 
@@ -98,7 +114,8 @@ const OperatorDeclaration& Untangle::declaration() const {
           "Restores positive Jacobians: moves the free vertices until every hex's scaled Jacobian is positive "
           "(above sj-floor), minimising the foldover-free energy of Garanzha et al. 2021 over each hex's corners "
           "and centre with L-BFGS for a decreasing barrier parameter, and stopping as soon as every hex is valid. "
-          "Free vertices: the interior ones (boundary=free: the boundary ones too), or with hexes selected those "
+          "Free vertices: the interior ones (boundary=free: the boundary ones too; boundary=target: those too, "
+          "each kept on its closest point of the target surface), or with hexes selected those "
           "inside the selected region (not on a face it shares with an unselected hex). Vertices of "
           "non-conforming interfaces never move. It tries the free vertices within 2 rings of the hexes to mend "
           "first, then 4, 8, … rings up to all of them, so the mesh away from a tangle keeps its bits. When some hex "
@@ -109,8 +126,13 @@ const OperatorDeclaration& Untangle::declaration() const {
               {.name = "boundary",
                .type = ParamType::String,
                .defaultValue = std::string("fixed"),
-               .choices = {"fixed", "free"},
-               .help = "whether the mesh's boundary vertices stay where they are (fixed) or may move too (free)"},
+               .choices = {"fixed", "free", "target"},
+               .help = "whether the mesh's boundary vertices stay where they are (fixed), may move too (free), or "
+                       "may move on the target surface (target: each is kept on its closest target point)"},
+              {.name = "target",
+               .type = ParamType::String,
+               .defaultValue = std::string(),
+               .help = "the target's name, for boundary=target (default: the only one)"},
               {.name = "sj-floor",
                .type = ParamType::Real,
                .defaultValue = 0.0,
@@ -133,7 +155,19 @@ const OperatorDeclaration& Untangle::declaration() const {
 OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const {
   const Mesh& mesh = tx.mesh();
   const Parameters& p = input.parameters;
-  const bool freeBoundary = std::get<std::string>(p.at("boundary")) == "free";
+  const std::string boundary = std::get<std::string>(p.at("boundary"));
+  // boundary=target frees the boundary like boundary=free, then holds it on the target.
+  const bool freeBoundary = boundary != "fixed";
+  std::unique_ptr<spatial::TriangleBvh> targetBvh;
+  std::vector<std::uint8_t> onBoundary;
+  if (boundary == "target") {
+    const Target& target = namedTarget(input.state, std::get<std::string>(p.at("target")), kId);
+    const std::vector<Vec3> points = target.placedPoints();
+    targetBvh = std::make_unique<spatial::TriangleBvh>(points, target.surface->triangles);
+    onBoundary.assign(mesh.vertexCount(), 0);
+    for (const FaceRef& f : mesh.boundaryFaces())
+      for (VertexId v : mesh.faceVertices(f)) onBoundary[v] = 1;
+  }
   const double floor = std::get<double>(p.at("sj-floor"));
   const int iterations = int(std::get<std::int64_t>(p.at("iterations")));
 
@@ -193,7 +227,7 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
     around = mesh.hexesAroundVertices(active);
     problem = problemFor(mesh, around, active);
     input.progress.checkpoint();
-    const untangle::UntangleConstraints constraints = constraintsFor(input, problem);
+    const untangle::UntangleConstraints constraints = constraintsFor(problem, onBoundary, targetBvh.get());
     result = untangle::untangle(problem, constraints,
                                 {.floor = floor,
                                  .maxIterations = iterations,

@@ -17,6 +17,7 @@
 #include "hexforge/kernel/journal.hpp"
 #include "hexforge/kernel/journal_replay.hpp"
 #include "hexforge/kernel/quality.hpp"
+#include "hexforge/spatial/triangle_bvh.hpp"
 #include "hexforge/storage/blobs.hpp"
 #include "operator_test_support.hpp"
 #include "project/project_operators.hpp"
@@ -112,6 +113,33 @@ TEST(Untangle, AFreeProjectionThatInvertsHexesIsUntangled) {
   doc.undo();
   EXPECT_TRUE(doc.mesh() == projected);
   doc.redo();
+  EXPECT_TRUE(doc.mesh() == untangled);
+}
+
+TEST(Untangle, BoundaryTargetUnfoldsTheSurfaceOnTheTarget) {
+  // The case: after the free projection, untangle with the boundary vertices
+  // constrained to the target — they slide on the ball until every hex is positive.
+  Document doc = ballInACube();
+  doc.apply(Project(), {{"free", true}}, {});
+  ASSERT_FALSE(invertedHexes(doc.mesh()).empty());
+  const Mesh projected = doc.mesh();
+  applyChecked(doc, kUntangle, {{"boundary", std::string("target")}}, {});
+  const Mesh& m = doc.mesh();
+  for (HexId h = 0; h < m.hexCount(); ++h) EXPECT_GT(scaledJacobian(m, h), 0) << h;
+  const TriangleSurface ball = hexforge::test::icosphere(0.42, 3, Vec3(0.5, 0.5, 0.5));
+  const spatial::TriangleBvh bvh(ball.points, ball.triangles);
+  std::size_t onTarget = 0;
+  for (const FaceRef& f : m.boundaryFaces())
+    for (VertexId v : m.faceVertices(f)) {
+      EXPECT_LE(bvh.closestPoint(m.position(v)).distance, 1e-12) << v;
+      ++onTarget;
+    }
+  EXPECT_GT(onTarget, 0u);
+  // Exact undo, and the same bits again from the same state.
+  const Mesh untangled = m;
+  doc.undo();
+  EXPECT_TRUE(doc.mesh() == projected);
+  applyChecked(doc, kUntangle, {{"boundary", std::string("target")}}, {});
   EXPECT_TRUE(doc.mesh() == untangled);
 }
 
