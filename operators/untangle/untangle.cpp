@@ -201,9 +201,9 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
         !input.selection.empty()
             ? std::string("on the selected region's boundary") +
                   (freeBoundary ? "" : " or the mesh's, which boundary=fixed keeps") +
-                  "); select a larger region" + (freeBoundary ? "" : ", or pass boundary=free")
+                  "); select a larger region" + (freeBoundary ? "" : ", or pass boundary=free or target")
         : freeBoundary ? "on non-conforming interfaces, which never move); run make-conforming first"
-                       : "on the boundary, which boundary=fixed keeps); pass boundary=free";
+                       : "on the boundary, which boundary=fixed keeps); pass boundary=free or target";
     throw KernelError(std::string(kId) + ": " + count(stuck.size(), "hex is", "hexes are") + " " + what(floor) +
                       " where no vertex may move: " + hexList(stuck) +
                       " (a corner and its three edge neighbours, or all eight vertices, are " + why +
@@ -246,7 +246,7 @@ OperatorResult Untangle::run(const OperatorInput& input, Transaction& tx) const 
                       count(remaining.size(), "hex stays", "hexes stay") + " " + what(floor) + ": " +
                       hexList(remaining) + " (least scaled Jacobian " +
                       number(result.minScaledJacobianAfter, "%.3g") + "). The fixed vertices may leave them no valid " +
-                      "shape: " + (freeBoundary ? "" : "pass boundary=free, ") +
+                      "shape: " + (freeBoundary ? "" : "pass boundary=free or target, ") +
                       (input.selection.empty() ? "" : "select a larger region, ") +
                       (floor > 0 ? "lower sj-floor, " : "") + "or raise iterations; nothing was changed");
   }

@@ -2,10 +2,10 @@
 // What core.untangle works on: the hexes that must end valid and the vertices that may
 // move to make them so.
 //  - No selection: every live hex; the free vertices are the interior ones (on no
-//    boundary face), with boundary=free the boundary ones too.
+//    boundary face), with boundary=free or target the boundary ones too.
 //  - Hexes selected: those hexes; the free vertices are their vertices that lie on no face
 //    of the region's boundary — a face of a selected hex whose neighbour is not selected.
-//    A face on the mesh's boundary counts as the region's boundary unless boundary=free.
+//    A face on the mesh's boundary counts as the region's boundary with boundary=fixed.
 // Either way the vertices of a non-conforming interface (what hangs on a face and that
 // face's corners) never move: moving them would open a crack.
 

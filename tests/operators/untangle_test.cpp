@@ -216,7 +216,7 @@ TEST(Untangle, AHexInvertedByItsBoundaryVerticesAloneIsRefusedNamingIt) {
   expectRefusal(doc, [&] { doc.apply(kUntangle, {}, {}); },
                 {"core.untangle: 4 hexes are inverted where no vertex may move: 5, 6, 9, 10 (a corner and its three "
                  "edge neighbours, or all eight vertices, are on the boundary, which boundary=fixed keeps); pass "
-                 "boundary=free; nothing was changed"});
+                 "boundary=free or target; nothing was changed"});
   // With the boundary free the slab can be mended.
   applyChecked(doc, kUntangle, {{"boundary", std::string("free")}}, {});
   EXPECT_TRUE(invertedHexes(doc.mesh()).empty());
