@@ -72,6 +72,8 @@ const std::map<std::string, Expected>& expected() {
       {"sphere.hexj", {1215, 1488, 0, 1, 0, 0, 486, {{2, 3, 4}}, 0.5}},
       // A free move inverts 9 hexes of the 8×8×8 cube; core.untangle mends them (inverted_hexes 0).
       {"untangle.hexj", {512, 729, 0, 1, 0, 0, 384, {{1, 2, 4}}, 0.15}},  // min SJ 0.159
+      // 4³ hexes freely projected onto examples/targets/sphere.obj (27 folded), untangled on it.
+      {"free-projection.hexj", {64, 125, 0, 1, 0, 0, 96, {{1, 2, 4}}, 0.2}},  // min SJ 0.202
   };
   return table;
 }
