@@ -92,6 +92,7 @@ hexforge_add_plugin(targets targets/plugin.cpp)
 target_link_libraries(hexforge_plugin_targets PRIVATE hexforge_ops_targets)
 
 hexforge_operator_library(hexforge_ops_project
+  project/feature_operators.cpp
   project/guarded_moves.cpp
   project/hex_surface.cpp
   project/project.cpp

@@ -11,6 +11,7 @@ hexforge_require_tbb()  # batched closest-point queries
 
 add_library(hexforge_spatial STATIC
   src/boundary_surface.cpp
+  src/sharp_features.cpp
   src/surface_bvh.cpp
   src/triangle_bvh.cpp
 )

@@ -13,6 +13,7 @@ namespace {
 
 constexpr std::string_view kGroupPrefix = "group/";
 constexpr std::string_view kTargetPrefix = "target/";
+constexpr std::string_view kFeaturePrefix = "feature/";
 
 bool parseId(std::string_view text, std::uint32_t& id) {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), id);
@@ -160,6 +161,31 @@ void DocumentState::setRecord(const std::string& key, std::string_view expected,
   else records_[key] = value;
   if (key.starts_with(kGroupPrefix)) rebuildGroups();
   if (target) rebuildTargets();
+  if (key.starts_with(kFeaturePrefix)) rebuildFeaturePairs();
+}
+
+std::uint32_t DocumentState::nextFeaturePairId() const {
+  return featurePairs_.empty() ? 1 : featurePairs_.back().id + 1;
+}
+
+void DocumentState::rebuildFeaturePairs() {
+  featurePairs_.clear();
+  for (auto it = records_.lower_bound(kFeaturePrefix); it != records_.end() && it->first.starts_with(kFeaturePrefix);
+       ++it) {
+    FeaturePair f;
+    if (!parseId(std::string_view(it->first).substr(kFeaturePrefix.size()), f.id)) continue;
+    // target \n curve \n angle
+    const std::string_view v = it->second;
+    const auto nl1 = v.find('\n'), nl2 = v.rfind('\n');
+    if (nl1 == std::string_view::npos || nl2 == nl1) continue;
+    f.target = std::string(v.substr(0, nl1));
+    const std::string_view curve = v.substr(nl1 + 1, nl2 - nl1 - 1), angle = v.substr(nl2 + 1);
+    if (!parseId(curve, f.curve)) continue;
+    if (std::from_chars(angle.data(), angle.data() + angle.size(), f.angle).ec != std::errc()) continue;
+    featurePairs_.push_back(std::move(f));
+  }
+  std::sort(featurePairs_.begin(), featurePairs_.end(),
+            [](const FeaturePair& a, const FeaturePair& b) { return a.id < b.id; });
 }
 
 BlobPtr DocumentState::blob(const BlobDigest& digest) const {

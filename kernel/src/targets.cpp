@@ -1,5 +1,6 @@
 #include "hexforge/kernel/targets.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -101,8 +102,37 @@ void placeTarget(Transaction& tx, std::uint32_t id, const Placement& placement) 
 }
 
 void removeTarget(Transaction& tx, std::uint32_t id) {
-  existing(tx, id);
+  const std::string name = existing(tx, id).name;
+  for (const FeaturePair& f : std::vector<FeaturePair>(tx.state().featurePairs()))
+    if (f.target == name) unpairFeature(tx, f.id);
   tx.setRecord(targetRecordKey(id), "");
+}
+
+std::string featurePairRecordKey(std::uint32_t id) { return "feature/" + std::to_string(id); }
+
+std::string featurePairRecordValue(std::string_view target, std::uint32_t curve, double angle) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, angle);
+  (void)ec;
+  return std::string(target) + "\n" + std::to_string(curve) + "\n" + std::string(buffer, end);
+}
+
+std::uint32_t pairFeature(Transaction& tx, std::string_view target, std::uint32_t curve, double angle,
+                          const std::vector<VertexId>& vertices) {
+  if (!tx.state().findTarget(target)) throw KernelError("there is no target named '" + std::string(target) + "'");
+  if (vertices.empty()) throw KernelError("a feature pairing needs hex surface vertices");
+  const std::uint32_t id = tx.state().nextFeaturePairId();
+  tx.setRecord(featurePairRecordKey(id), featurePairRecordValue(target, curve, angle));
+  for (VertexId v : vertices) tx.addToSet(kFeatureSetBase + id, v);
+  return id;
+}
+
+void unpairFeature(Transaction& tx, std::uint32_t id) {
+  const auto& pairs = tx.state().featurePairs();
+  if (std::none_of(pairs.begin(), pairs.end(), [&](const FeaturePair& f) { return f.id == id; }))
+    throw KernelError("there is no feature pairing " + std::to_string(id));
+  for (std::uint32_t v : tx.state().members(kFeatureSetBase + id)) tx.removeFromSet(kFeatureSetBase + id, v);
+  tx.setRecord(featurePairRecordKey(id), "");
 }
 
 }  // namespace hexforge::kernel

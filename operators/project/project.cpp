@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <limits>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/face_geometry.hpp"
 #include "hexforge/spatial/boundary_surface.hpp"
+#include "hexforge/spatial/sharp_features.hpp"
 #include "hexforge/spatial/surface_bvh.hpp"
 #include "hexforge/spatial/triangle_bvh.hpp"
 #include "project/guarded_moves.hpp"
@@ -222,6 +224,66 @@ std::vector<std::pair<VertexId, Vec3>> interiorDisplacements(const Mesh& mesh, c
   return out;
 }
 
+// Where the feature pairings hold hex surface vertices: on their curve (its polyline through
+// the placed target points), or — an end of an open chain of paired vertices — on the
+// curve's nearer end corner. By vertex id.
+struct HeldVertex {
+  const spatial::FeatureCurve* curve = nullptr;
+  bool end = false;  // goes to the nearer end of the curve
+};
+
+class FeatureHolds {
+ public:
+  FeatureHolds(const DocumentState& state, const Target& target, const std::vector<Vec3>& points, const Mesh& mesh)
+      : points_(points) {
+    std::vector<double> angles;
+    for (const kernel::FeaturePair& f : state.featurePairs())
+      if (f.target == target.name) angles.push_back(f.angle);
+    angles.push_back(30);  // the report of unpaired curves
+    std::sort(angles.begin(), angles.end());
+    angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
+    for (double a : angles) features_.emplace(a, spatial::sharpFeatures(*target.surface, a));
+    const HexSurface surface = hexSurface(mesh);
+    for (const kernel::FeaturePair& f : state.featurePairs()) {
+      if (f.target != target.name) continue;
+      const auto& curves = features_.at(f.angle).curves;
+      if (f.curve >= curves.size()) continue;  // the target was replaced since; nothing to hold
+      const spatial::FeatureCurve* curve = &curves[f.curve];
+      const std::vector<std::uint32_t> members = state.members(f.vertexSet());
+      for (std::uint32_t v : members) {
+        if (v >= surface.slotOf.size() || surface.slotOf[v] == kNone) continue;  // removed or now interior
+        int along = 0;
+        for (std::uint32_t n : surface.neighboursOf(surface.slotOf[v]))
+          along += std::binary_search(members.begin(), members.end(), surface.vertices[n]);
+        held_[v] = {.curve = curve, .end = !curve->closed && along != 2};
+      }
+      if (f.angle == 30) paired_.push_back(f.curve);
+    }
+    std::sort(paired_.begin(), paired_.end());
+    paired_.erase(std::unique(paired_.begin(), paired_.end()), paired_.end());
+  }
+  bool empty() const { return held_.empty(); }
+  // Where v must go, or nullopt when no pairing holds it.
+  std::optional<Vec3> place(VertexId v, const Vec3& at) const {
+    const auto it = held_.find(v);
+    if (it == held_.end()) return std::nullopt;
+    const spatial::FeatureCurve& c = *it->second.curve;
+    if (it->second.end) {
+      const Vec3 &a = points_[c.points.front()], &b = points_[c.points.back()];
+      return (a - at).squaredNorm() <= (b - at).squaredNorm() ? a : b;
+    }
+    return spatial::closestPointOnCurve(points_, c, at).point;
+  }
+  // The target's sharp curves (at 30 degrees) no pairing names.
+  std::size_t unpairedCurves() const { return features_.at(30).curves.size() - paired_.size(); }
+
+ private:
+  const std::vector<Vec3>& points_;
+  std::map<double, spatial::SharpFeatures> features_;
+  std::map<VertexId, HeldVertex> held_;
+  std::vector<std::uint32_t> paired_;
+};
+
 std::string distanceText(double d) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g", d);
@@ -348,9 +410,16 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
       if (closest[i].triangle != spatial::kNoTriangle) d[i] = closest[i].point - at[i];
     return d;
   };
+  const FeatureHolds holds(tx.state(), target, points, mesh);
   // The interior first, making room, then the surface; each move line-searched. Returns
-  // the farthest any surface vertex stays from where it was sent.
-  auto step = [&](const HexSurface& surface, const std::vector<Vec3>& d) {
+  // the farthest any surface vertex stays from where it was sent. Vertices a feature
+  // pairing holds are sent to their curve whatever the step proposed.
+  auto step = [&](const HexSurface& surface, std::vector<Vec3> d) {
+    if (!holds.empty())
+      for (std::size_t i = 0; i < d.size(); ++i) {
+        const Vec3& at = mesh.position(surface.vertices[i]);
+        if (const auto p = holds.place(surface.vertices[i], at)) d[i] = *p - at;
+      }
     for (const auto& [v, dv] : interiorDisplacements(mesh, surface, d, s.interiorLayers))
       moves.move(v, mesh.position(v) + dv);
     double left = 0;
@@ -397,6 +466,9 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
     label += ", surface within " + distanceText(left);
   }
   if (moves.held() > 0) label += ", " + std::to_string(moves.held()) + " moves held by the quality floor";
+  if (const std::size_t unpaired = holds.unpairedCurves(); unpaired > 0)
+    label += ", " + std::to_string(unpaired) + " sharp curve" + (unpaired == 1 ? "" : "s") + " of " + target.name +
+             " unpaired (feature-pair)";
   return {label};
 }
 
@@ -404,6 +476,10 @@ std::optional<WorkEstimate> Project::estimate(const OperatorInput&, const Mesh& 
   return WorkEstimate{.liveHexesAfter = mesh.liveHexCount()};
 }
 
-void registerProjectOperators(Registry& registry) { registry.addOperator(std::make_unique<Project>()); }
+void registerProjectOperators(Registry& registry) {
+  registry.addOperator(std::make_unique<Project>());
+  registry.addOperator(std::make_unique<PairFeature>());
+  registry.addOperator(std::make_unique<UnpairFeature>());
+}
 
 }  // namespace hexforge::operators

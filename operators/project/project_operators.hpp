@@ -17,6 +17,23 @@ class Project : public kernel::Operator {
   std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
 };
 
+// core.feature-pair: the selected hex surface vertices (or edges) are held on a sharp
+// curve of a target by core.project (document state, kernel/targets.hpp).
+class PairFeature : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+  std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
+};
+
+// core.feature-unpair: ends one pairing, or all.
+class UnpairFeature : public kernel::Operator {
+ public:
+  const kernel::OperatorDeclaration& declaration() const override;
+  kernel::OperatorResult run(const kernel::OperatorInput& input, kernel::Transaction& tx) const override;
+  std::optional<kernel::WorkEstimate> estimate(const kernel::OperatorInput& input, const kernel::Mesh& mesh) const override;
+};
+
 void registerProjectOperators(kernel::Registry& registry);
 
 }  // namespace hexforge::operators

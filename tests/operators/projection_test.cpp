@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "hexforge/kernel/quality.hpp"
+#include "hexforge/spatial/sharp_features.hpp"
 #include "hexforge/storage/mesh_files.hpp"
 #include "hexforge/storage/blobs.hpp"
 #include "operator_test_support.hpp"
@@ -130,6 +131,67 @@ TEST(Projection, ThePapersTorusAtLeastAsGoodAsHexBox) {
   EXPECT_LE(distance, 0.02);
   std::printf("paper's torus: Hausdorff %.4f %% of the diagonal, SJ min %.4f avg %.4f (HexBox: 0.0824, 0.6618)\n",
               100 * distance, stats.sjMin, stats.sjAvg);
+}
+
+// A block with sharp rims: the box's top and bottom edge loops are paired with the
+// cylinder's rim circles, so they end on them (to rounding) instead of being rounded off.
+TEST(Projection, BlockOntoCylinderKeepsTheRimsSharp) {
+  HexSoup soup = makeGrid(6, 6, 6);
+  for (Vec3& p : soup.points) p = Vec3(-0.8 + 1.6 * p.x() / 6, -0.8 + 1.6 * p.y() / 6, 0.2 + 1.6 * p.z() / 6);
+  Document doc(soup, "block", 0);
+  applyChecked(doc, kPad, {}, {});
+  const TriangleSurface cylinder = hexforge::test::cylinder(1, 2, 256, 16, 8);
+  addTarget(doc, cylinder, "cylinder");
+  // The rim loops: surface vertices on the top (bottom) face's border.
+  auto rim = [&](double z) {
+    std::vector<VertexId> out;
+    for (VertexId v = 0; v < doc.mesh().vertexCount(); ++v) {
+      const Vec3& p = doc.mesh().position(v);
+      if (doc.mesh().isVertexLive(v) && std::abs(p.z() - z) < 1e-12 &&
+          (std::abs(std::abs(p.x()) - 0.8) < 1e-12 || std::abs(std::abs(p.y()) - 0.8) < 1e-12))
+        out.push_back(v);
+    }
+    return out;
+  };
+  const std::vector<VertexId> top = rim(1.8), bottom = rim(0.2);
+  ASSERT_EQ(top.size(), 24u);
+  const PairFeature pair;
+  const auto paired = applyChecked(doc, pair, {}, vertices(top));
+  EXPECT_NE(paired.label.find("closed"), std::string::npos) << paired.label;
+  applyChecked(doc, pair, {}, vertices(bottom));
+  ASSERT_EQ(doc.state().featurePairs().size(), 2u);
+  const auto projected = applyChecked(doc, kProject, {{"iterations", std::int64_t(10)}}, {});
+  EXPECT_EQ(projected.label.find("unpaired"), std::string::npos) << projected.label;
+  const spatial::SharpFeatures features = spatial::sharpFeatures(cylinder, 30);
+  ASSERT_EQ(features.curves.size(), 2u);
+  for (const auto* loop : {&top, &bottom})
+    for (VertexId v : *loop) {
+      double d = INFINITY;
+      for (const auto& c : features.curves)
+        d = std::min(d, spatial::closestPointOnCurve(cylinder.points, c, doc.mesh().position(v)).distance);
+      EXPECT_LT(d, 1e-9) << "rim vertex " << v;
+    }
+  EXPECT_GT(minScaledJacobian(doc.mesh()), 0.05);
+  EXPECT_LE(hausdorff(doc.mesh(), cylinder) / hexforge::test::boundingDiagonal(cylinder), 0.005);
+  // Without the pairings the rims are rounded off: farther from the target.
+  Document plain(soup, "block", 0);
+  applyChecked(plain, kPad, {}, {});
+  addTarget(plain, cylinder, "cylinder");
+  const auto unpaired = applyChecked(plain, kProject, {{"iterations", std::int64_t(10)}}, {});
+  EXPECT_NE(unpaired.label.find("2 sharp curves of cylinder unpaired"), std::string::npos) << unpaired.label;
+  const double withPairs = hausdorff(doc.mesh(), cylinder), without = hausdorff(plain.mesh(), cylinder);
+  EXPECT_GT(without, 2 * withPairs);
+  std::printf("cylinder: Hausdorff %.3f %% of the diagonal with the rims paired, %.3f %% without; min SJ %.3f\n",
+              100 * withPairs / hexforge::test::boundingDiagonal(cylinder),
+              100 * without / hexforge::test::boundingDiagonal(cylinder), minScaledJacobian(doc.mesh()));
+  // Undo of a pairing is exact; removing the target ends its pairings.
+  doc.undo();
+  doc.undo();
+  EXPECT_EQ(doc.state().featurePairs().size(), 1u);
+  const TargetRemove remove;
+  applyChecked(doc, remove, {}, {});
+  EXPECT_TRUE(doc.state().featurePairs().empty());
+  EXPECT_FALSE(doc.state().anySets());
 }
 
 TEST(Projection, UndoRedoAndReapplyAreExact) {

@@ -63,6 +63,45 @@ inline TriangleSurface torus(double R, double r, int nu, int nv) {
   return s;
 }
 
+// A closed cylinder about the z axis, radius r, z in [0, h]: n around, m along the side,
+// each cap a fan of rings (k rings) — its two rims are sharp (90°) circles of n points.
+inline TriangleSurface cylinder(double r, double h, int n, int m, int k) {
+  TriangleSurface s;
+  auto ring = [&](double radius, double z) {
+    const auto first = std::uint32_t(s.points.size());
+    for (int i = 0; i < n; ++i)
+      s.points.push_back({radius * std::cos(2 * kPi * i / n), radius * std::sin(2 * kPi * i / n), z});
+    return first;
+  };
+  std::vector<std::uint32_t> side;
+  for (int j = 0; j <= m; ++j) side.push_back(ring(r, h * j / m));
+  auto quad = [&](std::uint32_t a0, std::uint32_t b0, bool flip) {
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t a = a0 + i, b = a0 + (i + 1) % n, c = b0 + (i + 1) % n, d = b0 + i;
+      if (flip) s.triangles.push_back({a, c, b}), s.triangles.push_back({a, d, c});
+      else s.triangles.push_back({a, b, c}), s.triangles.push_back({a, c, d});
+    }
+  };
+  for (int j = 0; j < m; ++j) quad(side[j], side[j + 1], false);
+  for (int cap = 0; cap < 2; ++cap) {
+    const double z = cap == 0 ? 0 : h;
+    std::uint32_t outer = cap == 0 ? side.front() : side.back();
+    for (int ringIndex = k - 1; ringIndex >= 1; --ringIndex) {
+      const std::uint32_t inner = ring(r * ringIndex / k, z);
+      quad(outer, inner, cap == 0);
+      outer = inner;
+    }
+    const auto centre = std::uint32_t(s.points.size());
+    s.points.push_back({0, 0, z});
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t a = outer + i, b = outer + (i + 1) % n;
+      if (cap == 0) s.triangles.push_back({a, centre, b});
+      else s.triangles.push_back({a, b, centre});
+    }
+  }
+  return s;
+}
+
 // A structured ring of hexes around the z axis: radii [r0, r1], heights [z0, z1],
 // n around, m across (radial and vertical alike).
 inline HexSoup hexRing(double r0, double r1, double z0, double z1, int n, int m) {

@@ -70,6 +70,9 @@ class DocumentState {
   const Target* target(std::uint32_t id) const;
   const Target* findTarget(std::string_view name) const;
   std::uint32_t nextTargetId() const;  // one past the largest id in use, from 1
+  // Feature pairings (records "feature/<id>"), ascending ids.
+  const std::vector<FeaturePair>& featurePairs() const { return featurePairs_; }
+  std::uint32_t nextFeaturePairId() const;
 
   // ---- changes ----
   // The delta's records and set edits, in order; DeltaMismatch (state unchanged) when
@@ -93,6 +96,7 @@ class DocumentState {
   void toggle(SetId set, std::uint32_t element, bool add);
   void rebuildGroups();
   void rebuildTargets();
+  void rebuildFeaturePairs();
   std::vector<BlobDigest> blobDigests() const;
 
   struct Bits {
@@ -110,6 +114,7 @@ class DocumentState {
   };
   std::map<BlobDigest, HeldBlob> blobs_;
   std::vector<Target> targets_;
+  std::vector<FeaturePair> featurePairs_;
 };
 
 }  // namespace hexforge::kernel

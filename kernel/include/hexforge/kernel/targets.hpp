@@ -46,11 +46,31 @@ std::string targetRecordKey(std::uint32_t id);  // "target/<id>"
 // each part; numbers in shortest round-trip form, so the record is exact.
 std::string targetRecordValue(std::string_view name, const BlobDigest& surface, const Placement& placement);
 
+// A sharp feature curve of a target paired with vertices of the hex surface (HexBox
+// §3.2.2): record "feature/<id>" → the target's name, the curve's index among the target's
+// sharp features at `angle` degrees (spatial/sharp_features.hpp), and the angle; the hex
+// vertices are element set kFeatureSetBase + id. The projection holds them on the curve.
+inline constexpr std::uint32_t kFeatureSetBase = 0x40000000u;  // above every group's set id
+struct FeaturePair {
+  std::uint32_t id = 0;
+  std::string target;
+  std::uint32_t curve = 0;
+  double angle = 30;
+  std::uint32_t vertexSet() const { return kFeatureSetBase + id; }
+};
+std::string featurePairRecordKey(std::uint32_t id);  // "feature/<id>"
+std::string featurePairRecordValue(std::string_view target, std::uint32_t curve, double angle);
+
 // ---- what a transaction does with targets (operators/targets) ----
 // A new target showing `surface` (a blob of kind triangle-surface): KernelError for a bad
 // or taken name, or a blob that is not a triangle surface. Returns its id.
 std::uint32_t addTarget(Transaction& tx, std::string_view name, BlobPtr surface, const Placement& placement = {});
 void placeTarget(Transaction& tx, std::uint32_t target, const Placement& placement);
+// Also ends the target's feature pairings (they name it).
 void removeTarget(Transaction& tx, std::uint32_t target);
+// A new pairing of `vertices` (hex surface vertex ids) with curve `curve` of `target`.
+std::uint32_t pairFeature(Transaction& tx, std::string_view target, std::uint32_t curve, double angle,
+                          const std::vector<VertexId>& vertices);
+void unpairFeature(Transaction& tx, std::uint32_t pair);
 
 }  // namespace hexforge::kernel
