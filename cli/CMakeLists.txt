@@ -20,7 +20,7 @@ add_executable(hexforge
   statistics_report.cpp
 )
 target_include_directories(hexforge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexforge PRIVATE hexforge_kernel hexforge_storage hexforge_plugins CLI11::CLI11
+target_link_libraries(hexforge PRIVATE hexforge_kernel hexforge_storage hexforge_spatial hexforge_plugins CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(hexforge PRIVATE HEXFORGE_VERSION="${PROJECT_VERSION}")
 # The executable finds the kernel library next to itself, in the build tree and installed.

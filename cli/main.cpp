@@ -65,9 +65,12 @@ int main(int argc, char** argv) {
   auto* listCmd = app.add_subcommand("list", "List the live elements at head, as ids scripts can select with "
                                              "(faces as HEX:LOCALFACE).");
   listCmd->add_option("FILE", listArgs.project, "Project file")->required();
-  listCmd->add_option("WHAT", listArgs.what, "hexes, faces, vertices, or groups (name, kind, live members)")
+  listCmd->add_option("WHAT", listArgs.what,
+                      "hexes, faces, vertices, groups (name, kind, live members), targets (name, triangles, sharp "
+                      "curves) or features (the targets' sharp curves, as feature-pair curve=N names them, and the "
+                      "pairings)")
       ->required()
-      ->check(CLI::IsMember({"hexes", "faces", "vertices", "groups"}));
+      ->check(CLI::IsMember({"hexes", "faces", "vertices", "groups", "targets", "features"}));
   listCmd->add_option("--group", listArgs.group, "Only the members of this group (an element block, side set or node set)");
   listCmd->add_flag("--boundary", listArgs.boundary,
                     "Only what is on the surface: boundary faces that extrude accepts (not the two sides of a "

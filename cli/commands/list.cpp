@@ -5,6 +5,7 @@
 
 #include "commands/commands.hpp"
 #include "hexforge/kernel/interfaces.hpp"
+#include "hexforge/spatial/sharp_features.hpp"
 #include "hexforge/storage/project.hpp"
 
 namespace hexforge::cli {
@@ -29,6 +30,58 @@ int runList(const ListArgs& args) {
       const std::size_t n = state.liveMembers(g, m).size();
       if (args.json) out.push_back({{"name", g.name}, {"kind", kernel::toString(g.kind)}, {"members", n}});
       else std::cout << g.name << " " << kernel::toString(g.kind) << " " << n << "\n";
+    }
+    if (args.json) std::cout << out.dump() << "\n";
+    return 0;
+  }
+  if (args.what == "targets") {
+    nlohmann::json out = nlohmann::json::array();
+    for (const kernel::Target& t : state.targets()) {
+      const auto sharp = spatial::sharpFeatures(*t.surface, 30);
+      if (args.json)
+        out.push_back({{"name", t.name},
+                       {"points", t.surface->points.size()},
+                       {"triangles", t.surface->triangles.size()},
+                       {"placement", t.placement.rows},
+                       {"feature_curves", sharp.curves.size()}});
+      else
+        std::cout << t.name << " " << t.surface->triangles.size() << " triangles, " << sharp.curves.size()
+                  << " sharp curves" << (t.placement.isIdentity() ? "" : ", placed") << "\n";
+    }
+    if (args.json) std::cout << out.dump() << "\n";
+    return 0;
+  }
+  if (args.what == "features") {
+    // Every target's sharp curves at 30 degrees (what feature-pair curve=N names), and
+    // the pairings.
+    nlohmann::json out = {{"curves", nlohmann::json::array()}, {"pairings", nlohmann::json::array()}};
+    for (const kernel::Target& t : state.targets()) {
+      const auto sharp = spatial::sharpFeatures(*t.surface, 30);
+      const std::vector<kernel::Vec3> points = t.placedPoints();
+      for (std::size_t c = 0; c < sharp.curves.size(); ++c) {
+        const auto& curve = sharp.curves[c];
+        const double length = spatial::curveLength(points, curve);
+        kernel::Vec3 centre = kernel::Vec3::Zero();
+        for (std::uint32_t p : curve.points) centre += points[p] / double(curve.points.size());
+        if (args.json)
+          out["curves"].push_back({{"target", t.name},
+                                   {"curve", c},
+                                   {"closed", curve.closed},
+                                   {"points", curve.points.size()},
+                                   {"length", length},
+                                   {"centre", {centre.x(), centre.y(), centre.z()}}});
+        else
+          std::cout << t.name << " curve " << c << ": " << (curve.closed ? "closed" : "open") << ", "
+                    << curve.points.size() << " points, length " << length << ", centre " << centre.x() << ","
+                    << centre.y() << "," << centre.z() << "\n";
+      }
+    }
+    for (const kernel::FeaturePair& f : state.featurePairs()) {
+      const std::size_t n = state.size(f.vertexSet());
+      if (args.json)
+        out["pairings"].push_back({{"feature", f.id}, {"target", f.target}, {"curve", f.curve}, {"vertices", n}});
+      else
+        std::cout << "feature " << f.id << ": " << n << " vertices on " << f.target << " curve " << f.curve << "\n";
     }
     if (args.json) std::cout << out.dump() << "\n";
     return 0;
