@@ -24,7 +24,7 @@ TEST(PluginModules, LoadAndRegisterTheirOperators) {
       {HEXFORGE_GEOMETRY_MODULE, "core-geometry", {"core.fit", "core.smooth", "core.transform"}},
       {HEXFORGE_GROUPS_MODULE, "core-groups", {"core.group-add", "core.group-remove", "core.group-rename"}},
       {HEXFORGE_TARGETS_MODULE, "core-targets", {"core.target-add", "core.target-remove", "core.target-transform"}},
-      {HEXFORGE_PROJECT_MODULE, "core-project", {"core.project"}},
+      {HEXFORGE_PROJECT_MODULE, "core-project", {"core.feature-pair", "core.feature-unpair", "core.project"}},
       {HEXFORGE_UNTANGLE_MODULE, "core-untangle", {"core.untangle"}},
   };
   Registry registry;
