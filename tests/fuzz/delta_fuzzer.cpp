@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -34,7 +35,15 @@ void roundTrip(const char* what, std::string_view blob, Decode&& decode, Encode&
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hexforge::storage;
   const std::string_view blob(reinterpret_cast<const char*>(data), size);
-  roundTrip("delta", blob, decodeDelta, encodeDelta);
+  roundTrip("delta", blob, [](std::string_view b) { return decodeDelta(b); }, encodeDelta);
+  // Format 3 (blob references): a project that holds every digest, as triangle surfaces.
+  const hexforge::kernel::BlobLookup anyDigest = [](const hexforge::kernel::BlobDigest& d) {
+    auto blob = std::make_shared<hexforge::kernel::Blob>();
+    blob->digest = d;
+    blob->kind = "triangle-surface";
+    return hexforge::kernel::BlobPtr(blob);
+  };
+  roundTrip("delta with blobs", blob, [&](std::string_view b) { return decodeDelta(b, anyDigest); }, encodeDelta);
   roundTrip("ids", blob, decodeIds, encodeIds);
   roundTrip("mesh checkpoint", blob, decodeMeshCheckpoint, encodeMeshCheckpoint);
   // A DAG checkpoint is decoded for a mesh of a given size; take the smallest that its
