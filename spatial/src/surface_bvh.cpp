@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "closest_point_on_triangle.hpp"
+#include "coherent_queries.hpp"
 #include "embree_ray.hpp"
 
 namespace hexforge::spatial {
@@ -204,11 +205,10 @@ std::optional<SurfaceClosestPoint> SurfaceBvh::closestPoint(const Vec3& p, doubl
 std::vector<std::optional<SurfaceClosestPoint>> SurfaceBvh::closestPoints(std::span<const Vec3> queries,
                                                                           double maxDistance) const {
   commit();  // once, before the threads: commit() changes the BVH
-  std::vector<std::optional<SurfaceClosestPoint>> out(queries.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = closestPoint(queries[i], maxDistance);
-  });
-  return out;
+  return detail::coherentClosestPoints<std::optional<SurfaceClosestPoint>>(
+      queries, maxDistance, [&](const Vec3& p, double bound) { return closestPoint(p, bound); },
+      [](const std::optional<SurfaceClosestPoint>& c) { return c.has_value(); },
+      [](const std::optional<SurfaceClosestPoint>& c) { return c->distance; });
 }
 
 bool SurfaceBvh::occluded(const Vec3& from, const Vec3& to) const {

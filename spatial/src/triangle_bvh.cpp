@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "closest_point_on_triangle.hpp"
+#include "coherent_queries.hpp"
 #include "embree_ray.hpp"
 #include "hexforge/kernel/huge_pages.hpp"
 
@@ -107,11 +108,10 @@ ClosestTrianglePoint TriangleBvh::closestPoint(const Vec3& p, double maxDistance
 }
 
 std::vector<ClosestTrianglePoint> TriangleBvh::closestPoints(std::span<const Vec3> queries, double maxDistance) const {
-  std::vector<ClosestTrianglePoint> out(queries.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = closestPoint(queries[i], maxDistance);
-  });
-  return out;
+  return detail::coherentClosestPoints<ClosestTrianglePoint>(
+      queries, maxDistance, [&](const Vec3& p, double bound) { return closestPoint(p, bound); },
+      [](const ClosestTrianglePoint& c) { return c.triangle != kNoTriangle; },
+      [](const ClosestTrianglePoint& c) { return c.distance; });
 }
 
 std::optional<TriangleRayHit> TriangleBvh::intersect(const Vec3& origin, const Vec3& direction) const {
