@@ -52,11 +52,21 @@ bool OperatorRunner::apply(const Operator& op, const Parameters& parameters, std
   return applyWith(op, parameters, selection, error);
 }
 
+std::size_t OperatorRunner::workOf(const WorkEstimate& estimate, const Selection& selection) {
+  const std::size_t growth = estimate.newHexes + estimate.newVertices;
+  // No growth says nothing about the time: an operator that makes nothing new and was
+  // given no selection works on the whole mesh (projection, untangling, smoothing every
+  // vertex), so its work is the mesh's hexes. Without this, core.project of a 1M-hex mesh
+  // ran on the GUI thread with no progress and no Cancel.
+  if (growth == 0 && selection.empty()) return estimate.liveHexesAfter;
+  return growth;
+}
+
 std::optional<std::size_t> OperatorRunner::estimatedWork(const Operator& op, const Parameters& parameters,
                                                          const Selection& selection) const {
   const auto estimate = session_.document_->estimate(op, parameters, selection);
   if (!estimate) return std::nullopt;
-  return estimate->newHexes + estimate->newVertices;
+  return workOf(*estimate, selection);
 }
 
 bool OperatorRunner::applyWith(const Operator& op, const Parameters& parameters, const Selection& selection,
@@ -81,7 +91,7 @@ bool OperatorRunner::applyWith(const Operator& op, const Parameters& parameters,
   bool onWorker = false;
   try {
     const auto estimate = document.estimate(op, parameters, selection);
-    onWorker = estimate ? estimate->newHexes + estimate->newVertices >= asyncThreshold_
+    onWorker = estimate ? workOf(*estimate, selection) >= asyncThreshold_
                         : document.mesh().liveHexCount() >= asyncThreshold_;
     if (estimate)
       if (const std::string beyond = kernel::growthBeyond(*estimate, growthLimit_, op.declaration().id); !beyond.empty())

@@ -40,7 +40,8 @@ class OperatorRunner : public QObject {
   // Runs `op` on the selection the SelectionModel gives for it (the selected elements it
   // accepts, else the hovered one). Returns false with `error` set when it refused
   // (nothing changed). Runs on the worker with a progress dialog when the work is big:
-  // the operator's estimate (new hexes + new vertices) reaches asyncThreshold(); when it
+  // the operator's estimate (workOf: new hexes + new vertices, or the whole mesh for
+  // an operator that makes nothing and has no selection) reaches asyncThreshold(); when it
   // cannot estimate, when the mesh has that many live hexes; then returns true at once
   // and busyChanged(false) follows. Asked while the background reader runs, the run is
   // deferred until it ends (returns true).
@@ -51,8 +52,12 @@ class OperatorRunner : public QObject {
   std::size_t asyncThreshold() const { return asyncThreshold_; }
   void setGrowthLimit(kernel::GrowthLimit limit) { growthLimit_ = limit; }
   void setGrowthQuestion(std::function<bool(const std::string& what)> question) { growthQuestion_ = std::move(question); }
-  // Work of one run as the worker decision counts it; nullopt when the operator cannot
-  // estimate (throws as Document::estimate does).
+  // Work of one run as the worker decision counts it: new hexes + new vertices, or the
+  // mesh's live hexes for an operator that makes nothing new and is given no selection
+  // (core.project, core.untangle, core.smooth of everything: their estimates report no
+  // growth, yet they work on the whole mesh); nullopt when the operator cannot estimate
+  // (throws as Document::estimate does).
+  static std::size_t workOf(const kernel::WorkEstimate& estimate, const kernel::Selection& selection);
   std::optional<std::size_t> estimatedWork(const kernel::Operator& op, const kernel::Parameters& parameters,
                                            const kernel::Selection& selection) const;
 
