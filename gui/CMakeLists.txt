@@ -14,6 +14,7 @@ add_library(hexforge_gui_core STATIC
   src/scene.cpp
   src/selection_geometry.cpp
   src/surface_geometry.cpp
+  src/target_geometry.cpp
 )
 target_include_directories(hexforge_gui_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexforge_gui_core PUBLIC hexforge_kernel hexforge_spatial)
@@ -32,6 +33,9 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/start_dialog.hpp
   include/hexforge/gui/statistics_panel.hpp
   include/hexforge/gui/groups_panel.hpp
+  include/hexforge/gui/target_display.hpp
+  include/hexforge/gui/target_renderer.hpp
+  include/hexforge/gui/targets_panel.hpp
   include/hexforge/gui/tool_mode.hpp
   include/hexforge/gui/transform_tool.hpp
   include/hexforge/gui/viewport.hpp
@@ -53,6 +57,8 @@ add_library(hexforge_gui STATIC
   src/session.cpp
   src/statistics_panel.cpp
   src/groups_panel.cpp
+  src/target_renderer.cpp
+  src/targets_panel.cpp
   src/tool_mode.cpp
   src/transform_tool.cpp
   src/viewport.cpp

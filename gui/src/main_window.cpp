@@ -43,6 +43,7 @@
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/start_dialog.hpp"
 #include "hexforge/gui/groups_panel.hpp"
+#include "hexforge/gui/targets_panel.hpp"
 #include "hexforge/gui/mesh_file_filters.hpp"
 #include "hexforge/gui/statistics_panel.hpp"
 #include "hexforge/gui/transform_tool.hpp"
@@ -235,6 +236,19 @@ void MainWindow::runOperator(const std::string& id) {
   session_.apply(*op, params);
 }
 
+bool MainWindow::showOperatorPanel(const std::string& id) {
+  for (int i = 0; i < tools_->count(); ++i) {
+    QListWidgetItem* item = tools_->item(i);
+    if (item->data(Qt::UserRole).toString().toStdString() != id) continue;
+    tools_->setCurrentItem(item);  // the operator becomes the active one, its panel shown
+    toolsDock_->show();
+    toolsDock_->raise();
+    return true;
+  }
+  showError(tr("Operator %1 is not available (its plugin is not loaded)").arg(QString::fromStdString(id)));
+  return false;
+}
+
 void MainWindow::startTransform(int kind) {
   QString why;
   if (!viewport_->startTool(std::make_unique<TransformTool>(*viewport_, session_, TransformKind(kind)), &why))
@@ -293,6 +307,16 @@ void MainWindow::buildDocks() {
   groupsDock->setWidget(groups_);
   addDockWidget(Qt::RightDockWidgetArea, groupsDock);
 
+  targets_ = new TargetsPanel(session_, viewport_->targetDisplay(), this);
+  connect(targets_, &TargetsPanel::error, this, &MainWindow::showError);
+  connect(targets_, &TargetsPanel::projectRequested, this, [this](const QString& target) {
+    if (showOperatorPanel("core.project")) panel_->setParameter("target", target.toStdString());
+  });
+  auto* targetsDock = new QDockWidget(tr("Targets"), this);
+  targetsDock->setObjectName("dock:targets");
+  targetsDock->setWidget(targets_);
+  addDockWidget(Qt::RightDockWidgetArea, targetsDock);
+
   history_ = new HistoryPanel(session_, this);
   connect(history_, &HistoryPanel::error, this, &MainWindow::showError);
   auto* historyDock = new QDockWidget(tr("History"), this);
@@ -302,6 +326,7 @@ void MainWindow::buildDocks() {
   // Groups share the Statistics place as a tab: four docks one above the other would not
   // fit a laptop's height.
   tabifyDockWidget(statsDock, groupsDock);
+  tabifyDockWidget(statsDock, targetsDock);
   statsDock->raise();
   rightDocks_ = {inspectorDock, statsDock, historyDock};
   // The viewport gets most of the width.

@@ -198,13 +198,16 @@ void MeshRenderer::sync(SurfaceGeometry& geometry) {
 }
 
 void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int hoverSlot,
-                          const std::vector<Overlay>& overlays) {
+                          const std::vector<Overlay>& overlays, const std::function<void()>& transparentPass) {
   glViewport(0, 0, camera.width(), camera.height());
   glClearColor(style.background.redF(), style.background.greenF(), style.background.blueF(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  if (slots_ == 0) return;
+  if (slots_ == 0) {
+    if (transparentPass) transparentPass();
+    return;
+  }
   const QMatrix4x4 view = toQt(camera.view());
   const QMatrix4x4 mvp = toQt(camera.projection()) * view;
 
@@ -231,6 +234,11 @@ void MeshRenderer::render(const Camera& camera, const RenderStyle& style, int ho
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
+  if (transparentPass) {
+    transparentPass();
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+  }
 
   flatProgram_->bind();
   flatProgram_->setUniformValue("mvp", mvp);

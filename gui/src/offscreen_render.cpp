@@ -21,6 +21,7 @@
 #include "hexforge/gui/camera.hpp"
 #include "hexforge/gui/mesh_renderer.hpp"
 #include "hexforge/gui/scene.hpp"
+#include "hexforge/gui/target_renderer.hpp"
 #include "hexforge/storage/atomic_write.hpp"
 #include "hexforge/storage/mesh_files.hpp"
 #include "hexforge/storage/project.hpp"
@@ -51,6 +52,7 @@ struct GlTarget {
   QOpenGLContext context;
   std::unique_ptr<QOpenGLFramebufferObject> fbo;
   MeshRenderer renderer;
+  TargetRenderer targets;
 
   GlTarget(int w, int h) {
     QSurfaceFormat format;
@@ -69,10 +71,12 @@ struct GlTarget {
     f.setSamples(samples && *samples ? std::atoi(samples) : 4);
     fbo = std::make_unique<QOpenGLFramebufferObject>(w, h, f);
     renderer.initialize();
+    targets.initialize();
   }
   ~GlTarget() {
     context.makeCurrent(&surface);
     renderer.release();
+    targets.release();
     fbo.reset();
     context.doneCurrent();
   }
@@ -80,11 +84,12 @@ struct GlTarget {
 
 }  // namespace
 
-QImage renderScene(Scene& scene, const Camera& camera, const RenderStyle& style) {
+QImage renderScene(Scene& scene, const Camera& camera, const RenderStyle& style, const kernel::DocumentState* state) {
   GlTarget gl(camera.width(), camera.height());
   gl.fbo->bind();
   gl.renderer.sync(scene.geometry());
-  gl.renderer.render(camera, style, -1, {});
+  if (state) gl.targets.sync(*state);
+  gl.renderer.render(camera, style, -1, {}, [&] { gl.targets.render(camera, {}); });
   gl.context.functions()->glFinish();
   QImage image = gl.fbo->toImage();
   gl.fbo->release();
@@ -125,6 +130,7 @@ int renderFile(const RenderRequest& request) {
   if (opened.document) scene.setTint([&](kernel::FaceRef f) { return groupTint(opened.document->state(), f); });
   Vec3 lo, hi;
   scene.bounds(lo, hi);
+  if (opened.document) TargetBounds().grow(opened.document->state().targets(), lo, hi);
   camera.fit(lo, hi);
   RenderStyle style;
   style.colorBySj = request.colorBySj;
@@ -150,7 +156,7 @@ int renderFile(const RenderRequest& request) {
     camera.setStandardView(request.view);
     camera.fit(lo, hi);
   }
-  const QImage image = renderScene(scene, camera, style);
+  const QImage image = renderScene(scene, camera, style, opened.document ? &opened.document->state() : nullptr);
   // Encoded in memory, then written like every other file (never over a project or an
   // input, whatever the path names; all or nothing).
   QByteArray png;

@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -182,6 +183,48 @@ void OperatorPanel::rebuild() {
 
 QWidget* OperatorPanel::parameterWidget(const std::string& name) const {
   return form_->findChild<QWidget*>(QString::fromStdString("param:" + name));
+}
+
+bool OperatorPanel::setParameter(const std::string& name, const ParamValue& value) {
+  QWidget* w = parameterWidget(name);
+  if (!w) return false;
+  if (w->property("vec3").toBool()) {
+    const Vec3* v = std::get_if<Vec3>(&value);
+    if (!v) return false;
+    for (int k = 0; k < 3; ++k) {
+      auto* s = w->findChild<QDoubleSpinBox*>(QString("xyz").mid(k, 1));
+      const QSignalBlocker quiet(s);
+      s->setValue((*v)[k]);
+    }
+    remember();
+    return true;
+  }
+  const QSignalBlocker quiet(w);  // not the user's edit: no preview
+  if (auto* c = qobject_cast<QCheckBox*>(w)) {
+    const bool* b = std::get_if<bool>(&value);
+    if (!b) return false;
+    c->setChecked(*b);
+  } else if (auto* i = qobject_cast<QSpinBox*>(w)) {
+    const std::int64_t* n = std::get_if<std::int64_t>(&value);
+    if (!n) return false;
+    i->setValue(int(*n));
+  } else if (auto* d = qobject_cast<QDoubleSpinBox*>(w)) {
+    const double* x = std::get_if<double>(&value);
+    if (!x) return false;
+    d->setValue(*x);
+  } else if (auto* b = qobject_cast<QComboBox*>(w)) {
+    const std::string* t = std::get_if<std::string>(&value);
+    if (!t || b->findText(QString::fromStdString(*t)) < 0) return false;
+    b->setCurrentText(QString::fromStdString(*t));
+  } else if (auto* l = qobject_cast<QLineEdit*>(w)) {
+    const std::string* t = std::get_if<std::string>(&value);
+    if (!t) return false;
+    l->setText(QString::fromStdString(*t));
+  } else {
+    return false;
+  }
+  remember();
+  return true;
 }
 
 Parameters OperatorPanel::parameters() const {

@@ -25,6 +25,7 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
   setMinimumSize(200, 150);
   camera_.setStandardView("iso");
   connect(&session_, &Session::documentReplaced, this, &Viewport::onDocumentReplaced);
+  connect(&targetDisplay_, &TargetDisplay::changed, this, qOverload<>(&QWidget::update));
   connect(&session_, &Session::meshChanged, this, [this] {
     repick();  // the faces under the cursor changed
     update();
@@ -48,11 +49,13 @@ Viewport::~Viewport() {
   }
   makeCurrent();
   renderer_.release();
+  targets_.release();
   doneCurrent();
 }
 
 void Viewport::onDocumentReplaced() {
   cancelTool();  // its selection named the old document's elements
+  targetDisplay_.reset();  // its target ids name the old document's targets
   hanging_.clear();
   if (clipAxis_ >= 0) setClip(clipAxis_, clipFraction_);
   fitAll();
@@ -86,6 +89,7 @@ void Viewport::fitAll() {
   if (session_.busy()) return;  // the worker owns the mesh; the scene catches up after it
   Vec3 lo, hi;
   session_.scene().bounds(lo, hi);
+  targetBounds_.grow(session_.document().state().targets(), lo, hi);
   camera_.setViewport(std::max(width(), 1), std::max(height(), 1));
   camera_.fit(lo, hi);
   navigated_ = false;
@@ -148,7 +152,10 @@ void Viewport::setClip(int axis, double fraction) {
   update();
 }
 
-void Viewport::initializeGL() { renderer_.initialize(); }
+void Viewport::initializeGL() {
+  renderer_.initialize();
+  targets_.initialize();
+}
 
 void Viewport::resizeGL(int w, int h) {
   camera_.setViewport(w, h);
@@ -202,8 +209,12 @@ void Viewport::paintGL() {
   const qreal dpr = devicePixelRatio();
   deviceCamera.setViewport(int(width() * dpr), int(height() * dpr));
   renderer_.sync(session_.scene().geometry());
+  // While the worker owns the document its state may not be read: the buffers already
+  // uploaded still draw. Otherwise O(targets) unless a target changed.
+  if (!session_.busy()) targets_.sync(session_.document().state());
   const auto& hover = session_.hover();
-  renderer_.render(deviceCamera, style_, hover && !session_.busy() && !tool_ ? int(hover->slot) : -1, overlays());
+  renderer_.render(deviceCamera, style_, hover && !session_.busy() && !tool_ ? int(hover->slot) : -1, overlays(),
+                   [&] { targets_.render(deviceCamera, [this](std::uint32_t id) { return targetDisplay_.look(id); }); });
   const bool pivot = tool_ || (!session_.busy() && !session_.selection().vertices.empty());
   if (style_.colorBySj || rubberBand_ || clipAxis_ >= 0 || pivot) {
     QPainter painter(this);

@@ -1,7 +1,7 @@
 # spatial/ (no display needed) and the GUI: the window tests need an X server for
 # OpenGL, so ctest wraps them in `xvfb-run -a` (24-bit screen: xvfb-run's default 8-bit
 # one has no usable GL visual); `hexforge render` is tested with no display at all.
-add_executable(spatial_tests spatial_test.cpp camera_test.cpp scene_rebuild_test.cpp)
+add_executable(spatial_tests spatial_test.cpp camera_test.cpp scene_rebuild_test.cpp target_geometry_test.cpp)
 target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_gui_core hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
 gtest_discover_tests(spatial_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
 
@@ -20,13 +20,13 @@ hexforge_add_plugin(gui-test-wait wait_for_cancel_plugin.cpp OUTPUT_DIRECTORY "$
 
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
 add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp start_view_test.cpp
-                         hover_repick_test.cpp worker_test.cpp statistics_panel_test.cpp groups_panel_test.cpp checkpoint_test.cpp
+                         hover_repick_test.cpp worker_test.cpp statistics_panel_test.cpp groups_panel_test.cpp targets_panel_test.cpp checkpoint_test.cpp
                          render_edges_test.cpp transform_tool_test.cpp)
 target_include_directories(gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
 target_compile_definitions(gui_tests PRIVATE HEXFORGE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(gui_tests hexforge_plugin_gui-test-acme hexforge_plugin_gui-test-wait hexforge_plugin_refine
-                 hexforge_plugin_topology)
+                 hexforge_plugin_topology hexforge_plugin_targets hexforge_plugin_project hexforge_plugin_untangle)
 
 # Every test of gui_tests is registered by discovery (no hand-kept list), each run in its
 # own Xvfb: xvfb-run wraps discovery and the tests through the target's emulator property.

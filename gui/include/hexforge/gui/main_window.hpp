@@ -1,7 +1,7 @@
 #pragma once
 // The main window: viewport in the centre; docks for Tools (operators and the
-// generated operator panel), Selection/Inspector, Statistics and History (the
-// event tree); menus File / Edit / Select / Mesh / View / Help; a toolbar with the clipping
+// generated operator panel), Selection/Inspector, Statistics (tabbed with Groups and
+// Targets) and History (the event tree); menus File / Edit / Select / Mesh / View / Help; a toolbar with the clipping
 // plane; a status bar with counts and the current hint.
 
 #include <cstdint>
@@ -30,6 +30,7 @@ class HistoryPanel;
 class OperatorPanel;
 class Session;
 class StatisticsPanel;
+class TargetsPanel;
 class Viewport;
 
 // Operator id -> the key the window binds to it: each operator's declared shortcut
@@ -53,6 +54,7 @@ class MainWindow : public QMainWindow {
   HistoryPanel* historyPanel() const { return history_; }
   StatisticsPanel* statisticsPanel() const { return statistics_; }
   GroupsPanel* groupsPanel() const { return groups_; }
+  TargetsPanel* targetsPanel() const { return targets_; }
   // The action of an operator (Mesh menu), or nullptr.
   QAction* operatorAction(const std::string& id) const;
   QAction* action(const QString& objectName) const;
@@ -61,6 +63,9 @@ class MainWindow : public QMainWindow {
   void runOperator(const std::string& id);
   // G / R / S: the modal transform tool on the selection or what is hovered.
   void startTransform(int kind);  // TransformKind
+  // Chooses the operator in Tools (it becomes the active one) and brings its panel to
+  // front; false, with a status message, when no plugin provides it.
+  bool showOperatorPanel(const std::string& id);
   void setDarkTheme(bool dark);
   void openFile(const QString& path);  // .hexf opens, a mesh file imports
   QString statusText() const;          // the counts in the status bar
@@ -108,6 +113,7 @@ class MainWindow : public QMainWindow {
   QLabel* inspector_ = nullptr;
   StatisticsPanel* statistics_ = nullptr;
   GroupsPanel* groups_ = nullptr;
+  TargetsPanel* targets_ = nullptr;
   QLabel* counts_ = nullptr;
   ElidedLabel* hint_ = nullptr;
   ElidedLabel* message_ = nullptr;

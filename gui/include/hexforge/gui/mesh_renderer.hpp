@@ -5,6 +5,7 @@
 // vertices). Used by the viewport widget and by the offscreen `hexforge render`; needs
 // a current QOpenGLContext for every call.
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -44,7 +45,10 @@ class MeshRenderer : protected QOpenGLExtraFunctions {
   void release();     // before the context goes away
   // Uploads what changed in `geometry` since the last sync (only those slot runs).
   void sync(SurfaceGeometry& geometry);
-  void render(const Camera& camera, const RenderStyle& style, int hoverSlot, const std::vector<Overlay>& overlays);
+  // `transparentPass` (the targets) runs after the opaque surface, before the overlays:
+  // it is depth-tested against the mesh, and the markers stay crisp on top of it.
+  void render(const Camera& camera, const RenderStyle& style, int hoverSlot, const std::vector<Overlay>& overlays,
+              const std::function<void()>& transparentPass = {});
 
  private:
   void ensureIndices(std::size_t count);

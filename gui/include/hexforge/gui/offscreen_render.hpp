@@ -9,6 +9,10 @@
 
 class QImage;
 
+namespace hexforge::kernel {
+class DocumentState;
+}
+
 namespace hexforge::gui {
 
 class Camera;
@@ -27,8 +31,10 @@ struct RenderRequest {
 // Throws std::exception with a one-line message on any failure.
 int renderFile(const RenderRequest& request);
 
-// The scene as an image (needs a QGuiApplication; creates its own GL context).
-QImage renderScene(Scene& scene, const Camera& camera, const RenderStyle& style);
+// The scene as an image (needs a QGuiApplication; creates its own GL context), with the
+// targets of `state` over it when given (each as the viewport shows a target by default).
+QImage renderScene(Scene& scene, const Camera& camera, const RenderStyle& style,
+                   const kernel::DocumentState* state = nullptr);
 
 // "WxH" → width, height; throws on anything else.
 void parseSize(const std::string& text, int& width, int& height);

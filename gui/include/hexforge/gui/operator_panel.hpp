@@ -42,6 +42,10 @@ class OperatorPanel : public QWidget {
   kernel::Parameters parameters() const;
   // What `op` runs with: the values last shown in its panel this session, else its defaults.
   kernel::Parameters parametersFor(const kernel::Operator& op) const;
+  // Sets one field of the shown operator (the Target dock fills in core.project's target);
+  // false when it has no such parameter or the value does not fit its widget. No preview
+  // runs for it: the user looks at the panel and presses Apply.
+  bool setParameter(const std::string& name, const kernel::ParamValue& value);
   // The widget of one parameter (its objectName is "param:<name>"), for tests.
   QWidget* parameterWidget(const std::string& name) const;
   QPushButton* applyButton() const { return apply_; }

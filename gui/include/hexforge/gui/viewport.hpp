@@ -25,6 +25,8 @@
 #include "hexforge/gui/camera.hpp"
 #include "hexforge/gui/mesh_renderer.hpp"
 #include "hexforge/gui/session.hpp"
+#include "hexforge/gui/target_display.hpp"
+#include "hexforge/gui/target_renderer.hpp"
 #include "hexforge/gui/tool_mode.hpp"
 
 class QPainter;
@@ -42,6 +44,9 @@ class Viewport : public QOpenGLWidget {
 
   Camera& camera() { return camera_; }
   RenderStyle& style() { return style_; }
+  // How each target is shown (the Target dock sets it; a change repaints).
+  TargetDisplay& targetDisplay() { return targetDisplay_; }
+  const TargetRenderer& targetRenderer() const { return targets_; }
   void setStandardView(const char* name);  // and fit
   void fitAll();
   void setOrthographic(bool on);
@@ -129,6 +134,9 @@ class Viewport : public QOpenGLWidget {
   Session& session_;
   Camera camera_;
   MeshRenderer renderer_;
+  TargetRenderer targets_;
+  TargetDisplay targetDisplay_;
+  TargetBounds targetBounds_;  // fit all frames the targets too
   RenderStyle style_;
   std::vector<kernel::VertexId> hanging_;
   bool through_ = false;

@@ -1,0 +1,133 @@
+#include "hexforge/gui/target_renderer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <QMatrix4x4>
+#include <QOpenGLShaderProgram>
+
+#include "hexforge/kernel/document_state.hpp"
+
+namespace hexforge::gui {
+namespace {
+
+const char* kTargetVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 view;
+uniform mat4 projection;
+out vec3 viewPosition;
+void main() {
+  vec4 p = view * vec4(position, 1.0);
+  viewPosition = p.xyz;
+  gl_Position = projection * p;
+}
+)";
+
+// Flat shading from the screen-space derivatives of the position: no normals to store
+// (a target's file may have none, or inconsistent winding), lit the same from both sides.
+const char* kTargetFragment = R"(#version 330 core
+in vec3 viewPosition;
+uniform vec4 colour;
+out vec4 fragColor;
+void main() {
+  vec3 n = normalize(cross(dFdx(viewPosition), dFdy(viewPosition)));
+  float light = 0.35 + 0.65 * abs(dot(n, normalize(vec3(0.35, 0.45, 1.0))));
+  fragColor = vec4(colour.rgb * light, colour.a);
+}
+)";
+
+QMatrix4x4 toQt(const Mat4& m) {
+  QMatrix4x4 q;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) q(r, c) = float(m(r, c));
+  return q;
+}
+
+}  // namespace
+
+TargetRenderer::TargetRenderer() = default;
+TargetRenderer::~TargetRenderer() = default;
+
+void TargetRenderer::initialize() {
+  initializeOpenGLFunctions();
+  program_ = std::make_unique<QOpenGLShaderProgram>();
+  if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, kTargetVertex) ||
+      !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, kTargetFragment) || !program_->link())
+    throw std::runtime_error("OpenGL shader: " + program_->log().toStdString());
+  initialized_ = true;
+}
+
+void TargetRenderer::drop(Buffers& b) {
+  glDeleteBuffers(1, &b.vbo);
+  glDeleteBuffers(1, &b.ibo);
+  glDeleteVertexArrays(1, &b.vao);
+  b = {};
+}
+
+void TargetRenderer::release() {
+  if (!initialized_) return;
+  for (auto& [id, b] : buffers_) drop(b);
+  buffers_.clear();
+  book_.clear();
+  program_.reset();
+  initialized_ = false;
+}
+
+void TargetRenderer::sync(const kernel::DocumentState& state) {
+  if (!initialized_) return;
+  const TargetBufferBook::Changes changes = book_.sync(state.targets());
+  for (std::uint32_t id : changes.drop)
+    if (auto it = buffers_.find(id); it != buffers_.end()) {
+      drop(it->second);
+      buffers_.erase(it);
+    }
+  for (const kernel::Target* t : changes.rebuild) {
+    const TargetVertexData data = targetVertexData(*t);
+    Buffers& b = buffers_[t->id];
+    if (b.vao == 0) {
+      glGenVertexArrays(1, &b.vao);
+      glGenBuffers(1, &b.vbo);
+      glGenBuffers(1, &b.ibo);
+    }
+    glBindVertexArray(b.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.positions.size() * sizeof(float)), data.positions.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
+                 GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    b.indices = data.indices.size();
+    ++builds_;
+  }
+}
+
+void TargetRenderer::render(const Camera& camera, const Looks& looks) {
+  if (!initialized_ || buffers_.empty()) return;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  program_->bind();
+  program_->setUniformValue("view", toQt(camera.view()));
+  program_->setUniformValue("projection", toQt(camera.projection()));
+  for (const auto& [id, b] : buffers_) {
+    const TargetLook look = looks ? looks(id) : TargetLook{};
+    if (!look.shown || look.opacity <= 0 || b.indices == 0) continue;
+    program_->setUniformValue("colour", QVector4D(look.colour.redF(), look.colour.greenF(), look.colour.blueF(),
+                                                  float(std::min(look.opacity, 1.0))));
+    glBindVertexArray(b.vao);
+    glDrawElements(GL_TRIANGLES, GLsizei(b.indices), GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  program_->release();
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+}
+
+}  // namespace hexforge::gui

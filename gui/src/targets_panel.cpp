@@ -1,0 +1,328 @@
+#include "hexforge/gui/targets_panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QIcon>
+#include <QLabel>
+#include <QPixmap>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include "hexforge/gui/session.hpp"
+#include "hexforge/gui/target_display.hpp"
+#include "hexforge/kernel/document_state.hpp"
+
+namespace hexforge::gui {
+
+using kernel::Vec3;
+
+namespace {
+QPixmap swatch(const QColor& colour, int size) {
+  QPixmap p(size, size);
+  p.fill(colour);
+  return p;
+}
+// Three fields in a row, no arrows (three fit the dock's width), as the operator panel's.
+QWidget* vectorRow(QWidget* parent, QDoubleSpinBox* (&fields)[3], double lo, double hi, const QString& name) {
+  auto* row = new QWidget(parent);
+  row->setObjectName("move:" + name);
+  auto* layout = new QHBoxLayout(row);
+  layout->setContentsMargins(0, 0, 0, 0);
+  for (int k = 0; k < 3; ++k) {
+    auto* s = new QDoubleSpinBox(row);
+    s->setObjectName(QString("xyz").mid(k, 1));
+    s->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    s->setDecimals(4);
+    s->setRange(lo, hi);
+    s->setMinimumWidth(s->fontMetrics().horizontalAdvance("-0.0000") + 8);
+    s->setToolTip(QString("%1 (%2)").arg(name, QString("xyz").mid(k, 1)));
+    layout->addWidget(s);
+    fields[k] = s;
+  }
+  return row;
+}
+}  // namespace
+
+QString TargetsPanel::fileFilter() { return tr("Triangle surfaces (*.obj *.off *.stl *.ply);;All files (*)"); }
+
+TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, QWidget* parent)
+    : QWidget(parent), session_(session), display_(display) {
+  list_ = new QTreeWidget(this);
+  list_->setObjectName("targets:list");
+  list_->setColumnCount(2);
+  list_->setHeaderLabels({tr("Target (shown)"), tr("Triangles")});
+  list_->setRootIsDecorated(false);
+  list_->header()->setStretchLastSection(false);
+  list_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  // The dock shares the right column: it must not widen it (the viewport gets the room).
+  list_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+
+  add_ = new QPushButton(tr("Add…"), this);
+  add_->setObjectName("targets:add");
+  add_->setToolTip(tr("Read a triangle surface (OBJ, OFF, STL, PLY) as a target; its triangles are stored in the project"));
+  remove_ = new QPushButton(tr("Remove"), this);
+  remove_->setObjectName("targets:remove");
+  remove_->setToolTip(tr("Take the selected target out (Ctrl+Z brings it back)"));
+  project_ = new QPushButton(tr("Project…"), this);
+  project_->setObjectName("targets:project");
+  project_->setToolTip(tr("Open Project onto target (core.project) in the Tools panel for the selected target"));
+
+  auto* moveBox = new QWidget(this);
+  auto* form = new QFormLayout(moveBox);
+  form->setContentsMargins(0, 0, 0, 0);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+  form->addRow(tr("translate"), vectorRow(moveBox, translate_, -1e9, 1e9, "translate"));
+  form->addRow(tr("rotate °"), vectorRow(moveBox, rotate_, -360, 360, "rotate"));
+  scale_ = new QDoubleSpinBox(moveBox);
+  scale_->setObjectName("move:scale");
+  scale_->setDecimals(4);
+  scale_->setRange(1e-4, 1e4);
+  scale_->setToolTip(tr("scaled about the origin by this factor, first"));
+  form->addRow(tr("scale"), scale_);
+  move_ = new QPushButton(tr("Move"), this);
+  move_->setObjectName("targets:move");
+  move_->setToolTip(tr("Move the selected target by these (scale, then rotate about x, y, z, then translate): one event"));
+  form->addRow(move_);
+  resetMoveFields();
+
+  placement_ = new QLabel(this);
+  placement_->setObjectName("targets:placement");
+  placement_->setWordWrap(true);
+  colour_ = new QToolButton(this);
+  colour_->setObjectName("targets:colour");
+  colour_->setToolTip(tr("The selected target's colour (a view setting: no event)"));
+  opacity_ = new QSlider(Qt::Horizontal, this);
+  opacity_->setObjectName("targets:opacity");
+  opacity_->setRange(0, 100);
+  opacity_->setToolTip(tr("The selected target's opacity (a view setting: no event)"));
+  auto* look = new QHBoxLayout;
+  look->addWidget(new QLabel(tr("Colour"), this));
+  look->addWidget(colour_);
+  look->addWidget(new QLabel(tr("Opacity"), this));
+  look->addWidget(opacity_, 1);
+
+  auto* buttons = new QGridLayout;
+  int column = 0;
+  for (QPushButton* b : {add_, remove_, project_}) {
+    b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    buttons->addWidget(b, 0, column++);
+  }
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(list_, 1);
+  layout->addLayout(buttons);
+  layout->addWidget(placement_);
+  layout->addLayout(look);
+  layout->addWidget(moveBox);
+
+  connect(add_, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Add target surface"), {}, fileFilter());
+    if (!p.isEmpty()) addFile(p);
+  });
+  connect(remove_, &QPushButton::clicked, this, [this] { removeTarget(currentName()); });
+  connect(project_, &QPushButton::clicked, this, [this] {
+    if (!currentName().empty()) emit projectRequested(QString::fromStdString(currentName()));
+  });
+  connect(move_, &QPushButton::clicked, this, &TargetsPanel::moveByFields);
+  connect(list_, &QTreeWidget::currentItemChanged, this, &TargetsPanel::refreshControls);
+  connect(list_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+    if (column == 0) setShown(item->text(0).toStdString(), item->checkState(0) == Qt::Checked);
+  });
+  connect(colour_, &QToolButton::clicked, this, [this] {
+    const std::string name = currentName();
+    if (name.empty()) return;
+    const QColor c = QColorDialog::getColor(display_.look(idOf(name)).colour, this, tr("Colour of %1").arg(QString::fromStdString(name)));
+    if (c.isValid()) setColour(name, c);
+  });
+  connect(opacity_, &QSlider::valueChanged, this, [this](int v) {
+    if (!currentName().empty()) setOpacity(currentName(), v / 100.0);
+  });
+  // A look changed (here, or reset with a new document): swatches and boxes follow, in
+  // place — the change may come from a row's own check box, inside its itemChanged.
+  connect(&display_, &TargetDisplay::changed, this, &TargetsPanel::refreshLooks);
+  connect(&session_, &Session::meshChanged, this, &TargetsPanel::refresh);
+  connect(&session_, &Session::documentReplaced, this, &TargetsPanel::refresh);
+  connect(&session_, &Session::busyChanged, this, &TargetsPanel::refreshControls);
+  refresh();
+}
+
+void TargetsPanel::resetMoveFields() {
+  for (int k = 0; k < 3; ++k) translate_[k]->setValue(0), rotate_[k]->setValue(0);
+  scale_->setValue(1);
+}
+
+std::string TargetsPanel::currentName() const {
+  const QTreeWidgetItem* item = list_->currentItem();
+  return item ? item->text(0).toStdString() : std::string();
+}
+
+std::uint32_t TargetsPanel::idOf(const std::string& name) const {
+  if (session_.busy()) return 0;
+  const kernel::Target* t = session_.document().state().findTarget(name);
+  return t ? t->id : 0;
+}
+
+void TargetsPanel::selectTarget(const std::string& name) {
+  if (stale_) refresh();
+  for (int i = 0; i < list_->topLevelItemCount(); ++i)
+    if (list_->topLevelItem(i)->text(0).toStdString() == name) list_->setCurrentItem(list_->topLevelItem(i));
+}
+
+void TargetsPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (stale_) refresh();
+}
+
+void TargetsPanel::refresh() {
+  // Cheap (one row per target), but like the Groups dock it waits until it is shown: it
+  // is a hidden tab by default, and the worker may own the document.
+  if (!isVisible() || session_.busy()) {
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
+  const std::string current = currentName();
+  const QSignalBlocker quiet(list_);  // check states set here are not the user's clicks
+  list_->clear();
+  const int iconSize = list_->fontMetrics().height() - 2;
+  for (const kernel::Target& t : session_.document().state().targets()) {
+    const TargetLook look = display_.look(t.id);
+    auto* item = new QTreeWidgetItem(list_);
+    item->setText(0, QString::fromStdString(t.name));
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(0, look.shown ? Qt::Checked : Qt::Unchecked);
+    item->setData(0, Qt::DecorationRole, swatch(look.colour, iconSize));
+    item->setText(1, QString::number(qulonglong(t.surface ? t.surface->triangles.size() : 0)));
+    item->setTextAlignment(1, Qt::AlignRight | Qt::AlignVCenter);
+    item->setToolTip(0, tr("Check to show it in the viewport (a view setting, no event)"));
+    if (t.name == current) list_->setCurrentItem(item);
+  }
+  // The only target is the one every button means.
+  if (!list_->currentItem() && list_->topLevelItemCount() == 1) list_->setCurrentItem(list_->topLevelItem(0));
+  list_->resizeColumnToContents(1);
+  refreshControls();
+}
+
+void TargetsPanel::refreshLooks() {
+  if (stale_ || session_.busy()) return;  // the next refresh reads them anyway
+  const QSignalBlocker quiet(list_);
+  const int iconSize = list_->fontMetrics().height() - 2;
+  for (int i = 0; i < list_->topLevelItemCount(); ++i) {
+    QTreeWidgetItem* item = list_->topLevelItem(i);
+    const TargetLook look = display_.look(idOf(item->text(0).toStdString()));
+    item->setCheckState(0, look.shown ? Qt::Checked : Qt::Unchecked);
+    item->setData(0, Qt::DecorationRole, swatch(look.colour, iconSize));
+  }
+  refreshControls();
+}
+
+void TargetsPanel::refreshControls() {
+  const bool idle = !session_.busy();
+  const std::string name = currentName();
+  const kernel::Target* t = idle && !name.empty() ? session_.document().state().findTarget(name) : nullptr;
+  add_->setEnabled(idle);
+  for (QWidget* w : {static_cast<QWidget*>(remove_), static_cast<QWidget*>(project_), static_cast<QWidget*>(move_),
+                     static_cast<QWidget*>(colour_), static_cast<QWidget*>(opacity_)})
+    w->setEnabled(t != nullptr);
+  if (!t) {
+    placement_->setText(list_->topLevelItemCount() == 0 ? tr("No targets: Add… reads a surface file") : tr("Select a target"));
+    return;
+  }
+  // x' = A x + t: the translation column, and the uniform scale the determinant implies.
+  const auto& r = t->placement.rows;
+  placement_->setText(tr("%1: at (%2, %3, %4), scale %5")
+                          .arg(QString::fromStdString(t->name))
+                          .arg(r[3], 0, 'g', 5)
+                          .arg(r[7], 0, 'g', 5)
+                          .arg(r[11], 0, 'g', 5)
+                          .arg(std::cbrt(t->placement.determinant()), 0, 'g', 5));
+  const TargetLook look = display_.look(t->id);
+  colour_->setIcon(QIcon(swatch(look.colour, 16)));
+  const QSignalBlocker quiet(opacity_);
+  opacity_->setValue(int(std::lround(look.opacity * 100)));
+}
+
+bool TargetsPanel::run(const char* operatorId, const kernel::Parameters& parameters) {
+  const kernel::Operator* op = session_.registry().find(operatorId);
+  if (!op) {
+    emit error(tr("the core-targets plugin is not loaded: %1 is missing").arg(operatorId));
+    return false;
+  }
+  std::string problem;
+  const bool ok = session_.apply(*op, parameters, &problem);
+  if (!ok) emit error(QString::fromStdString(problem));
+  return ok;
+}
+
+bool TargetsPanel::addFile(const QString& path, const QString& name) {
+  kernel::Parameters p{{"file", QFileInfo(path).absoluteFilePath().toStdString()}};
+  if (!name.trimmed().isEmpty()) p["name"] = name.trimmed().toStdString();
+  return run("core.target-add", p);
+}
+
+bool TargetsPanel::removeTarget(const std::string& name) {
+  if (name.empty()) {
+    emit error(tr("Select the target to remove first"));
+    return false;
+  }
+  return run("core.target-remove", {{"target", name}});
+}
+
+bool TargetsPanel::moveTarget(const std::string& name, const Vec3& translate, const Vec3& rotate, double scale) {
+  if (name.empty()) {
+    emit error(tr("Select the target to move first"));
+    return false;
+  }
+  return run("core.target-transform", {{"target", name}, {"translate", translate}, {"rotate", rotate}, {"scale", scale}});
+}
+
+bool TargetsPanel::moveByFields() {
+  const Vec3 t(translate_[0]->value(), translate_[1]->value(), translate_[2]->value());
+  const Vec3 r(rotate_[0]->value(), rotate_[1]->value(), rotate_[2]->value());
+  if (t.isZero() && r.isZero() && scale_->value() == 1) {
+    emit error(tr("Type a move first: translate, rotate or scale"));
+    return false;
+  }
+  if (!moveTarget(currentName(), t, r, scale_->value())) return false;
+  resetMoveFields();
+  return true;
+}
+
+void TargetsPanel::setShown(const std::string& name, bool shown) {
+  if (const std::uint32_t id = idOf(name)) {
+    TargetLook look = display_.look(id);
+    look.shown = shown;
+    display_.setLook(id, look);
+  }
+}
+
+void TargetsPanel::setColour(const std::string& name, const QColor& colour) {
+  if (const std::uint32_t id = idOf(name)) {
+    TargetLook look = display_.look(id);
+    look.colour = colour;
+    display_.setLook(id, look);
+  }
+}
+
+void TargetsPanel::setOpacity(const std::string& name, double opacity) {
+  if (const std::uint32_t id = idOf(name)) {
+    TargetLook look = display_.look(id);
+    look.opacity = std::clamp(opacity, 0.0, 1.0);
+    display_.setLook(id, look);
+  }
+}
+
+}  // namespace hexforge::gui
