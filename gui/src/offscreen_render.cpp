@@ -138,11 +138,13 @@ int renderFile(const RenderRequest& request) {
     GlTarget gl(request.width, request.height);
     gl.fbo->bind();
     gl.renderer.sync(scene.geometry());
+    const kernel::DocumentState* state = opened.document ? &opened.document->state() : nullptr;
+    if (state) gl.targets.sync(*state);  // a frame draws the targets too, as the viewport's does
     std::vector<double> ms;
     for (int i = 0; i < request.benchmarkFrames + 1; ++i) {
       const auto t0 = std::chrono::steady_clock::now();
       camera.orbit(2, 0);  // a new view each frame, as while orbiting
-      gl.renderer.render(camera, style, -1, {});
+      gl.renderer.render(camera, style, -1, {}, [&] { gl.targets.render(camera, {}); });
       gl.context.functions()->glFinish();
       const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (i > 0) ms.push_back(t);  // the first frame compiles shaders and uploads

@@ -112,7 +112,9 @@ void TargetRenderer::render(const Camera& camera, const Looks& looks) {
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // The colour blends; the framebuffer's alpha stays opaque (1): a widget or an image
+  // read back with alpha below 1 would show the window or the PNG's background through.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   program_->bind();
   program_->setUniformValue("view", toQt(camera.view()));
   program_->setUniformValue("projection", toQt(camera.projection()));

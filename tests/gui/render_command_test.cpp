@@ -66,6 +66,31 @@ TEST(RenderCommand, ColoursByScaledJacobianAndRendersProjects) {
   EXPECT_GT(s.green, 0.2);  // the unit cube has SJ 1: green
 }
 
+// A project's targets are drawn over the mesh, semi-transparent, and the PNG stays opaque
+// (blending must not lower the framebuffer's alpha).
+TEST(RenderCommand, DrawsAProjectsTargetsOpaquely) {
+  const std::string project = "render_target.hexf", out = "render_target.png";
+  for (const auto& f : {project, project + "-wal", project + "-shm", out}) std::filesystem::remove(f);
+  ASSERT_EQ(run("new " + project), 0);
+  ASSERT_EQ(run("render " + project + " -o plain_" + out + " --size 300x300 --view front"), 0);
+  ASSERT_EQ(run("apply " + project + " target-add file=" + std::string(HEXFORGE_SOURCE_DIR) +
+                "/examples/targets/sphere.obj translate=0.5,0.5,0.5 scale=1.5"),
+            0);
+  ASSERT_EQ(run("render " + project + " -o " + out + " --size 300x300 --view front"), 0);
+  QImage plain(QString::fromStdString("plain_" + out)), image(QString::fromStdString(out));
+  ASSERT_FALSE(image.isNull());
+  // The sphere (radius 1.5) is fitted into view: the background remains at the corner,
+  // the sphere veils the ring around the much smaller cube.
+  const QColor bg = image.pixelColor(0, 0);
+  EXPECT_EQ(bg, plain.pixelColor(0, 0));
+  const QColor ring = image.pixelColor(150, 40);
+  EXPECT_EQ(ring.alpha(), 255);
+  EXPECT_GT(ring.blue() - ring.red(), 30) << "blue veil expected, got " << ring.name().toStdString();
+  EXPECT_GT(pixelStats(image).mesh, pixelStats(plain).mesh * 0.3);  // the cube still shows
+  for (int y = 0; y < image.height(); y += 10)
+    for (int x = 0; x < image.width(); x += 10) ASSERT_EQ(image.pixelColor(x, y).alpha(), 255) << x << "," << y;
+}
+
 TEST(RenderCommand, RefusesBadArgumentsWithOneLine) {
   EXPECT_NE(run(std::string("render ") + HEXFORGE_SOURCE_DIR + "/examples/models/Cogwheel1.mesh -o x.png --size 12by3"), 0);
   EXPECT_NE(run(std::string("render ") + HEXFORGE_SOURCE_DIR + "/examples/models/Cogwheel1.mesh -o x.png --view sideways"), 0);
