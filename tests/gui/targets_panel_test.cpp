@@ -15,6 +15,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -215,6 +216,10 @@ TEST_F(TargetsPanelTest, ProjectingTheWholeMeshGoesToTheWorkerByItsSize) {
   const std::size_t before = events();
   ASSERT_TRUE(session->runner().applyWith(*session->registry().find("core.project"), {{"iterations", std::int64_t(2)}},
                                           {}, nullptr));
+  auto* dialog = window->findChild<QProgressDialog*>("progress");
+  ASSERT_NE(dialog, nullptr) << "a worker job shows its progress";
+  EXPECT_TRUE(dialog->labelText().startsWith("Running Project onto target")) << dialog->labelText().toStdString();
+  EXPECT_NE(dialog->findChild<QPushButton*>(), nullptr) << "and can be cancelled";
   ASSERT_TRUE(QTest::qWaitFor([&] { return busy.count() == 2; }, 60000));
   EXPECT_TRUE(busy.at(0).at(0).toBool());
   EXPECT_EQ(events(), before + 1);
