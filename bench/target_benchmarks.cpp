@@ -138,9 +138,15 @@ Register projectionStep("project.step", [](const Context& ctx) {
   std::unique_ptr<kernel::Document> doc;
   const std::size_t hexes = document()->mesh().liveHexCount();
   static const operators::Project project;
+  // One iteration alone (the inverse step, the interior's share, a smoothing pass), and
+  // one run as a user starts it (an iteration, then the forward rounds that finish it).
   Result step{"project.step", hexes, "ms", {}};
-  step.samples = timeRuns(ctx.quick ? 2 : 5, [&] { doc = document(); },
-                          [&] { doc->apply(project, {{"iterations", std::int64_t(1)}}, {}, {.plugin = "bench@0"}); });
+  step.samples = timeRuns(ctx.quick ? 2 : 5, [&] { doc = document(); }, [&] {
+    doc->apply(project, {{"iterations", std::int64_t(1)}, {"finish-forward", false}}, {}, {.plugin = "bench@0"});
+  });
+  Result run{"project.step.with_finish", hexes, "ms", {}};
+  run.samples = timeRuns(ctx.quick ? 2 : 5, [&] { doc = document(); },
+                         [&] { doc->apply(project, {{"iterations", std::int64_t(1)}}, {}, {.plugin = "bench@0"}); });
   Result bvh{"project.step.target_bvh_build", hexes, "ms", {}};
   bvh.samples = timeRuns(ctx.quick ? 2 : 5, nullptr, [&] { spatial::TriangleBvh t(target.points, target.triangles); });
   doc = document();
@@ -151,7 +157,7 @@ Register projectionStep("project.step", [](const Context& ctx) {
     hexBvh.reset();
     (void)hexBvh.closestPoints(target.points);
   });
-  return std::vector<Result>{step, bvh, inverse};
+  return std::vector<Result>{step, run, bvh, inverse};
 });
 
 }  // namespace

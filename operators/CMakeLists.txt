@@ -96,6 +96,7 @@ hexforge_operator_library(hexforge_ops_project
   project/guarded_moves.cpp
   project/hex_surface.cpp
   project/project.cpp
+  project/target_cache.cpp
 )
 # Queries over the hex surface and the target: the SDK's spatial component (Embree).
 target_link_libraries(hexforge_ops_project PUBLIC hexforge_ops_geometry hexforge_ops_targets Hexforge::spatial)

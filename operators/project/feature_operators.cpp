@@ -6,6 +6,7 @@
 #include "hexforge/spatial/sharp_features.hpp"
 #include "project/hex_surface.hpp"
 #include "project/project_operators.hpp"
+#include "project/target_cache.hpp"
 #include "targets/target_operators.hpp"
 
 namespace hexforge::operators {
@@ -65,7 +66,8 @@ OperatorResult PairFeature::run(const OperatorInput& input, Transaction& tx) con
     if (v >= surface.slotOf.size() || surface.slotOf[v] == kNone)
       throw KernelError(id + ": vertex " + std::to_string(v) +
                         " is not on the surface; pair surface vertices (or edges) with a target's curve");
-  const spatial::SharpFeatures features = spatial::sharpFeatures(*target.surface, angle);
+  const auto held = targetFeatures(target, angle);  // kept while we read it
+  const spatial::SharpFeatures& features = *held;
   if (features.curves.empty())
     throw KernelError(id + ": target " + target.name + " has no sharp edges at " + std::to_string(int(angle)) +
                       " degrees; lower angle to find some");

@@ -6,37 +6,38 @@ namespace hexforge::operators {
 
 using namespace kernel;
 
-bool GuardedMoves::acceptable(VertexId v, const Vec3& p) const {
-  const Mesh& mesh = tx_.mesh();
-  bool ok = true;
-  mesh.forEachCorner(v, [&](HexId h, int corner) {
-    if (!ok) return;
-    std::array<Vec3, 8> corners = mesh.cornerPositions(h);
-    // A hex already under the floor may not get worse; one above it may not fall below.
-    const double before = scaledJacobian(corners);
-    corners[corner] = p;
-    const double bound = before > 0 ? std::min(floor_, before) : before;
-    if (bound > 0 && before >= floor_) ok = scaledJacobianAtLeast(corners, bound);
-    else {
-      const double after = scaledJacobian(corners);
-      ok = after >= bound && (before <= 0 || after > 0);
-    }
-  });
-  return ok;
-}
-
 double GuardedMoves::move(VertexId v, const Vec3& to) {
-  const Vec3 from = tx_.mesh().position(v);
+  const Mesh& mesh = tx_.mesh();
+  const Vec3 from = mesh.position(v);
   if (to == from) return 1;
   if (free_) {
     tx_.moveVertex(v, to);
     ++moved_;
     return 1;
   }
+  // The hexes around v, v's corner in each and what each had, measured once for all the
+  // halvings: a hex at or above the floor keeps it when the samples the move changes do
+  // (samplesAtCornerAtLeast); one already under it may not get worse, nor invert.
+  around_.clear();
+  mesh.forEachCorner(v, [&](HexId h, int corner) {
+    const auto corners = mesh.cornerPositions(h);
+    around_.push_back({.hex = h, .corner = corner, .before = scaledJacobian(corners), .corners = corners});
+  });
   double step = 1;
   for (int i = 0; i <= halvings_; ++i, step *= 0.5) {
     const Vec3 p = from + step * (to - from);
-    if (acceptable(v, p)) {
+    bool ok = true;
+    for (Around& a : around_) {
+      a.corners[a.corner] = p;
+      if (a.before >= floor_ && a.before > 0) {
+        ok = samplesAtCornerAtLeast(a.corners, a.corner, floor_);
+      } else {
+        const double after = scaledJacobian(a.corners);
+        ok = after >= a.before && (a.before <= 0 || after > 0);
+      }
+      if (!ok) break;
+    }
+    if (ok) {
       tx_.moveVertex(v, p);
       ++moved_;
       return step;

@@ -5,6 +5,9 @@
 // was not. With `free` the whole step is taken, whatever it does to the hexes (the run
 // then records that it may invert elements).
 
+#include <array>
+#include <vector>
+
 #include "hexforge/kernel/transaction.hpp"
 
 namespace hexforge::operators {
@@ -19,7 +22,13 @@ class GuardedMoves {
   std::size_t held() const { return held_; }  // moves that could take no step at all
 
  private:
-  bool acceptable(kernel::VertexId v, const kernel::Vec3& p) const;
+  struct Around {
+    kernel::HexId hex;
+    int corner;
+    double before;
+    std::array<kernel::Vec3, 8> corners;
+  };
+  std::vector<Around> around_;  // scratch, kept between moves
   kernel::Transaction& tx_;
   double floor_;
   bool free_;

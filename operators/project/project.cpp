@@ -17,6 +17,7 @@
 #include "project/guarded_moves.hpp"
 #include "project/hex_surface.hpp"
 #include "project/project_operators.hpp"
+#include "project/target_cache.hpp"
 #include "targets/target_operators.hpp"
 
 namespace hexforge::operators {
@@ -242,11 +243,11 @@ class FeatureHolds {
     angles.push_back(30);  // the report of unpaired curves
     std::sort(angles.begin(), angles.end());
     angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
-    for (double a : angles) features_.emplace(a, spatial::sharpFeatures(*target.surface, a));
+    for (double a : angles) features_.emplace(a, targetFeatures(target, a));
     const HexSurface surface = hexSurface(mesh);
     for (const kernel::FeaturePair& f : state.featurePairs()) {
       if (f.target != target.name) continue;
-      const auto& curves = features_.at(f.angle).curves;
+      const auto& curves = features_.at(f.angle)->curves;
       if (f.curve >= curves.size()) continue;  // the target was replaced since; nothing to hold
       const spatial::FeatureCurve* curve = &curves[f.curve];
       const std::vector<std::uint32_t> members = state.members(f.vertexSet());
@@ -275,11 +276,11 @@ class FeatureHolds {
     return spatial::closestPointOnCurve(points_, c, at).point;
   }
   // The target's sharp curves (at 30 degrees) no pairing names.
-  std::size_t unpairedCurves() const { return features_.at(30).curves.size() - paired_.size(); }
+  std::size_t unpairedCurves() const { return features_.at(30)->curves.size() - paired_.size(); }
 
  private:
   const std::vector<Vec3>& points_;
-  std::map<double, spatial::SharpFeatures> features_;
+  std::map<double, std::shared_ptr<const spatial::SharpFeatures>> features_;
   std::map<VertexId, HeldVertex> held_;
   std::vector<std::uint32_t> paired_;
 };
@@ -396,10 +397,10 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
       completeParameters(smooth.declaration(), {{"iterations", std::int64_t(std::max(1, s.smoothPasses))},
                                                 {"part", std::string("all")},
                                                 {"min-quality", s.floor}});
-  std::unique_ptr<spatial::TriangleBvh> targetBvh;
+  std::shared_ptr<const spatial::TriangleBvh> targetTreeHeld;
   auto targetTree = [&]() -> const spatial::TriangleBvh& {
-    if (!targetBvh) targetBvh = std::make_unique<spatial::TriangleBvh>(points, target.surface->triangles);
-    return *targetBvh;
+    if (!targetTreeHeld) targetTreeHeld = targetBvh(target, points);
+    return *targetTreeHeld;
   };
   auto forwardDisplacements = [&](const HexSurface& surface) {
     std::vector<Vec3> at(surface.vertices.size());
