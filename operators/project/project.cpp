@@ -300,10 +300,11 @@ const OperatorDeclaration& Project::declaration() const {
       .description =
           "Fits the mesh's surface to a target surface. Inverse projection (HexBox §3.2): every target vertex is "
           "sent to its closest point on the hex surface and the vector back is shared by the corners of the quad "
-          "it lands on; surface vertices no vector reaches follow their neighbours, interior vertices follow by "
-          "smoothing; a last forward step puts every surface vertex on its closest target point. Every move is "
-          "shortened (halved up to 5 times, else skipped) while a hex around it would fall below min-quality or "
-          "below what it had, unless free=true.",
+          "it lands on; each surface vertex moves along its normal by its share, those no vector reaches follow "
+          "their neighbours, the interior layers below follow the surface, and a smoothing pass evens the quads. "
+          "Finishing forward rounds put every surface vertex on its closest target point, and vertices paired "
+          "with a sharp curve (feature-pair) on that curve. Every move is shortened (halved up to 5 times, else "
+          "skipped) while a hex around it would fall below min-quality or below what it had, unless free=true.",
       .parameters =
           {
               {.name = "target",
@@ -315,7 +316,7 @@ const OperatorDeclaration& Project::declaration() const {
                .defaultValue = std::int64_t(10),
                .min = 1,
                .max = 1000,
-               .help = "projection steps, each followed by interior smoothing"},
+               .help = "projection steps, each followed by smoothing"},
               {.name = "method",
                .type = ParamType::String,
                .defaultValue = std::string("inverse"),
@@ -352,11 +353,13 @@ const OperatorDeclaration& Project::declaration() const {
                .defaultValue = std::int64_t(1),
                .min = 0,
                .max = 100,
-               .help = "passes of core.smooth over the interior vertices after each step"},
+               .help = "passes of core.smooth after each step (interior vertices freely, surface ones in their "
+                       "tangent planes, sharp edges kept)"},
               {.name = "finish-forward",
                .type = ParamType::Bool,
                .defaultValue = true,
-               .help = "end with a forward step: each surface vertex to its closest point on the target"},
+               .help = "end with forward rounds (up to 8, while they gain): each surface vertex to its closest point "
+                       "on the target, paired ones to their curve"},
               {.name = "min-quality",
                .type = ParamType::Real,
                .defaultValue = 0.05,
