@@ -353,8 +353,8 @@ const OperatorDeclaration& Project::declaration() const {
                .defaultValue = std::int64_t(1),
                .min = 0,
                .max = 100,
-               .help = "passes of core.smooth after each step (interior vertices freely, surface ones in their "
-                       "tangent planes, sharp edges kept)"},
+               .help = "passes of core.smooth after each step over the vertices it moved (interior ones freely, "
+                       "surface ones in their tangent planes, sharp edges kept)"},
               {.name = "finish-forward",
                .type = ParamType::Bool,
                .defaultValue = true,
@@ -418,14 +418,21 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
   // The interior first, making room, then the surface; each move line-searched. Returns
   // the farthest any surface vertex stays from where it was sent. Vertices a feature
   // pairing holds are sent to their curve whatever the step proposed.
+  // The vertices the last step moved (the surface and the interior layers under it): the
+  // smoothing pass after it smooths them, not the whole solid far below.
+  Selection region;
   auto step = [&](const HexSurface& surface, std::vector<Vec3> d) {
+    region.vertices = surface.vertices;
     if (!holds.empty())
       for (std::size_t i = 0; i < d.size(); ++i) {
         const Vec3& at = mesh.position(surface.vertices[i]);
         if (const auto p = holds.place(surface.vertices[i], at)) d[i] = *p - at;
       }
-    for (const auto& [v, dv] : interiorDisplacements(mesh, surface, d, s.interiorLayers))
+    for (const auto& [v, dv] : interiorDisplacements(mesh, surface, d, s.interiorLayers)) {
       moves.move(v, mesh.position(v) + dv);
+      region.vertices.push_back(v);
+    }
+    std::sort(region.vertices.begin(), region.vertices.end());
     double left = 0;
     for (std::size_t i = 0; i < d.size(); ++i) {
       const double taken = moves.move(surface.vertices[i], mesh.position(surface.vertices[i]) + d[i]);
@@ -443,7 +450,7 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
     if (s.smoothPasses > 0) {
       input.progress.checkpoint();
       try {
-        smooth.run(OperatorInput{smoothing, {}, input.dag, input.progress, input.state}, tx);
+        smooth.run(OperatorInput{smoothing, region, input.dag, input.progress, input.state}, tx);
       } catch (const Cancelled&) {
         throw;
       } catch (const KernelError&) {
