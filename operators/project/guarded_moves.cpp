@@ -9,7 +9,8 @@ using namespace kernel;
 double GuardedMoves::move(VertexId v, const Vec3& to) {
   const Mesh& mesh = tx_.mesh();
   const Vec3 from = mesh.position(v);
-  if (to == from) return 1;
+  // A move of the order of rounding (a vertex that has arrived, asked again) is no move.
+  if ((to - from).squaredNorm() <= 1e-30 * (1 + from.squaredNorm())) return 1;
   if (free_) {
     tx_.moveVertex(v, to);
     ++moved_;

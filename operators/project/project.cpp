@@ -183,7 +183,13 @@ std::vector<std::pair<VertexId, Vec3>> interiorDisplacements(const Mesh& mesh, c
   constexpr std::uint32_t kFar = 0xFFFFFFFFu;
   std::vector<std::uint32_t> ring(mesh.vertexCount(), kFar);
   for (VertexId v : surface.vertices) ring[v] = 0;
-  std::vector<VertexId> front = surface.vertices, inner, next, around;
+  // Seeded by the surface vertices that move at all (beyond rounding): in the finishing
+  // rounds most have arrived, and the layers under them have nothing to follow.
+  double scale = 0;
+  for (const Vec3& d : surfaceDisplacement) scale = std::max(scale, d.norm());
+  std::vector<VertexId> front, inner, next, around;
+  for (std::size_t i = 0; i < surface.vertices.size(); ++i)
+    if (surfaceDisplacement[i].norm() > 1e-9 * scale) front.push_back(surface.vertices[i]);
   for (int layer = 1; layer <= layers && !front.empty(); ++layer) {
     next.clear();
     for (VertexId v : front) {
