@@ -6,10 +6,13 @@
 
 #include <algorithm>
 
+#include <set>
+
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/invariants.hpp"
 #include "hexforge/kernel/journal.hpp"
 #include "hexforge/kernel/text.hpp"
+#include "hexforge/storage/blobs.hpp"
 #include "hexforge/storage/project.hpp"
 #include "project_load.hpp"
 #include "project_open.hpp"
@@ -204,6 +207,28 @@ void checkBookmarks(sql::Database& db, int version, std::size_t events, Problems
   }
 }
 
+// Every stored blob, not only those the events name: its bytes must have its digest, and
+// some event's delta must bring it (a row nothing refers to is left by no Hexforge).
+void checkBlobs(sql::Database& db, int version, const load::LoadedFile& file, Problems& problems) {
+  if (version < 4) return;
+  std::set<kernel::BlobDigest> referenced;
+  for (const kernel::Event& e : file.events)
+    for (const kernel::BlobRef& ref : e.delta.blobs) referenced.insert(ref.digest());
+  sql::Statement s(db.get(), "SELECT digest, kind, data FROM blobs ORDER BY digest");
+  while (s.step()) {
+    const std::string_view raw = s.blob(0);
+    kernel::BlobDigest digest{};
+    if (raw.size() != digest.size()) {
+      problems.add("a blob's digest has " + std::to_string(raw.size()) + " bytes, not 32");
+      continue;
+    }
+    std::copy(raw.begin(), raw.end(), digest.begin());
+    if (blobDigest(s.text(1), s.blob(2)) != digest)
+      problems.add("blob " + kernel::toHex(digest) + " is damaged: its bytes do not have its digest");
+    if (!referenced.contains(digest)) problems.add("blob " + kernel::toHex(digest) + " is referred to by no event");
+  }
+}
+
 }  // namespace
 
 Project::VerifyReport Project::verify(const std::filesystem::path& path, const kernel::Registry* operators) {
@@ -220,6 +245,7 @@ Project::VerifyReport Project::verify(const std::filesystem::path& path, const k
       report.checkpoints = file.checkpoints.size();
       report.headMoves = file.headMoves.size();
       checkBookmarks(db, validated.version, file.events.size(), problems);
+      checkBlobs(db, validated.version, file, problems);
       if (operators)
         for (const kernel::Event& e : file.events) checkArguments(e, *operators, problems);
       std::unique_ptr<kernel::Document> opened;

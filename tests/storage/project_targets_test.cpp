@@ -117,6 +117,18 @@ TEST(ProjectTargets, ADamagedOrMissingBlobIsRefusedByName) {
       },
       ProjectError);
   EXPECT_FALSE(Project::verify(missing).problems.empty());
+  // A stray row (no event brings it) and a damaged one: verify names both.
+  const auto stray = dir / "stray.hexf";
+  std::filesystem::copy_file(path, stray);
+  {
+    RawDb db(stray);
+    db.exec("INSERT INTO blobs(digest, kind, data) VALUES(zeroblob(32), 'triangle-surface', x'00')");
+  }
+  const auto problems = joined(Project::verify(stray).problems);
+  EXPECT_NE(problems.find("blob 0000000000000000000000000000000000000000000000000000000000000000 is damaged"),
+            std::string::npos)
+      << problems;
+  EXPECT_NE(problems.find("is referred to by no event"), std::string::npos) << problems;
 }
 
 // Schema 3 is schema 4 without table `blobs`: such a file opens for reading unchanged,
