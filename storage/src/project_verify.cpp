@@ -8,6 +8,7 @@
 
 #include <set>
 
+
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/invariants.hpp"
 #include "hexforge/kernel/journal.hpp"
