@@ -5,9 +5,7 @@
 // compared with the replayed head.
 
 #include <algorithm>
-
 #include <set>
-
 
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/kernel/invariants.hpp"
