@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "geometry/selected_vertices.hpp"
 #include "hexforge/kernel/document_state.hpp"
 #include "hexforge/kernel/errors.hpp"
 #include "hexforge/spatial/sharp_features.hpp"
@@ -13,18 +14,6 @@ namespace hexforge::operators {
 
 using namespace kernel;
 
-namespace {
-
-// The hex vertices a selection names: vertices, or the ends of edges; ascending, once.
-std::vector<VertexId> selectedVertices(const Selection& selection) {
-  std::vector<VertexId> out = selection.vertices;
-  for (const auto& [a, b] : selection.edges) out.push_back(a), out.push_back(b);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
-}  // namespace
 
 const OperatorDeclaration& PairFeature::declaration() const {
   static const OperatorDeclaration d{
@@ -60,7 +49,7 @@ OperatorResult PairFeature::run(const OperatorInput& input, Transaction& tx) con
   const std::string& id = declaration().id;
   const Target target = namedTarget(tx.state(), std::get<std::string>(input.parameters.at("target")), id);
   const double angle = std::get<double>(input.parameters.at("angle"));
-  const std::vector<VertexId> vertices = selectedVertices(input.selection);
+  const std::vector<VertexId> vertices = selectedVertices(tx.mesh(), input.selection);
   const HexSurface surface = hexSurface(tx.mesh());
   for (VertexId v : vertices)
     if (v >= surface.slotOf.size() || surface.slotOf[v] == kNone)
