@@ -35,6 +35,7 @@ struct Settings {
   int iterations = 10;
   bool bilinear = true, length = false, inverseDistance = false;
   int fillSweeps = 20;
+  int samplesPerVertex = 8;
   int interiorLayers = 3;
   int smoothPasses = 1;
   bool inverse = true;  // false: forward (closest point on the target) in every iteration
@@ -52,6 +53,7 @@ Settings settingsOf(const Parameters& p) {
   s.length = w.find("length") != std::string::npos;
   s.inverseDistance = w.find("inverse-distance") != std::string::npos;
   s.fillSweeps = int(std::get<std::int64_t>(p.at("fill-sweeps")));
+  s.samplesPerVertex = int(std::get<std::int64_t>(p.at("samples")));
   s.interiorLayers = int(std::get<std::int64_t>(p.at("interior-layers")));
   s.smoothPasses = int(std::get<std::int64_t>(p.at("smooth")));
   s.inverse = std::get<std::string>(p.at("method")) == "inverse";
@@ -99,8 +101,19 @@ std::vector<Vec3> inverseDisplacements(const Mesh& mesh, const HexSurface& surfa
   bvh.reset();
   // Queried in Morton order (neighbours in space one after the other: the BVH nodes a query
   // visits are still in cache for the next), answered by index as before.
-  const std::vector<std::uint32_t> order = mortonOrder(targetPoints);
-  std::vector<Vec3> sorted(targetPoints.size());
+  std::vector<std::uint32_t> order = mortonOrder(targetPoints);
+  // A target much denser than the hex surface sends every k-th point along the curve (an
+  // even spread in space): `samples` per surface vertex on average carry the shape, the
+  // rest only cost queries.
+  if (s.samplesPerVertex > 0) {
+    const std::size_t wanted = std::size_t(s.samplesPerVertex) * surface.vertices.size();
+    if (const std::size_t stride = order.size() / std::max<std::size_t>(wanted, 1); stride > 1) {
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < order.size(); i += stride) order[kept++] = order[i];
+      order.resize(kept);
+    }
+  }
+  std::vector<Vec3> sorted(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = targetPoints[order[i]];
   const auto sortedHits = bvh.closestPoints(sorted);
   std::vector<std::optional<spatial::SurfaceClosestPoint>> hits(targetPoints.size());
@@ -341,6 +354,13 @@ const OperatorDeclaration& Project::declaration() const {
                .defaultValue = false,
                .help = "move surface vertices along the landing vectors as they are, not only along the vertex "
                        "normal"},
+              {.name = "samples",
+               .type = ParamType::Int,
+               .defaultValue = std::int64_t(8),
+               .min = 0,
+               .max = 1000000,
+               .help = "target points sent per hex surface vertex, at most (an even subset of a denser target); "
+                       "0: every point"},
               {.name = "fill-sweeps",
                .type = ParamType::Int,
                .defaultValue = std::int64_t(20),
