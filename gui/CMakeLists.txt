@@ -9,7 +9,9 @@ endif()
 
 add_library(hexforge_gui_core STATIC
   src/camera.cpp
+  src/edge_chain.cpp
   src/face_loop.cpp
+  src/feature_geometry.cpp
   src/history_layout.cpp
   src/scene.cpp
   src/selection_geometry.cpp
@@ -33,6 +35,7 @@ add_library(hexforge_gui STATIC
   include/hexforge/gui/start_dialog.hpp
   include/hexforge/gui/statistics_panel.hpp
   include/hexforge/gui/groups_panel.hpp
+  include/hexforge/gui/feature_renderer.hpp
   include/hexforge/gui/target_display.hpp
   include/hexforge/gui/target_renderer.hpp
   include/hexforge/gui/targets_panel.hpp
@@ -57,6 +60,7 @@ add_library(hexforge_gui STATIC
   src/session.cpp
   src/statistics_panel.cpp
   src/groups_panel.cpp
+  src/feature_renderer.cpp
   src/target_renderer.cpp
   src/targets_panel.cpp
   src/tool_mode.cpp

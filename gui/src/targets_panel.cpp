@@ -21,6 +21,7 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include "hexforge/gui/feature_geometry.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/target_display.hpp"
 #include "hexforge/kernel/document_state.hpp"
@@ -58,8 +59,8 @@ QWidget* vectorRow(QWidget* parent, QDoubleSpinBox* (&fields)[3], double lo, dou
 
 QString TargetsPanel::fileFilter() { return tr("Triangle surfaces (*.obj *.off *.stl *.ply);;All files (*)"); }
 
-TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, QWidget* parent)
-    : QWidget(parent), session_(session), display_(display) {
+TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, FeatureCurveCache& curves, QWidget* parent)
+    : QWidget(parent), session_(session), display_(display), curveCache_(curves) {
   list_ = new QTreeWidget(this);
   list_->setObjectName("targets:list");
   list_->setColumnCount(2);
@@ -114,6 +115,31 @@ TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, QWidget* pa
   look->addWidget(new QLabel(tr("Opacity"), this));
   look->addWidget(opacity_, 1);
 
+  auto compactList = [this](const char* name, const QStringList& headers) {
+    auto* l = new QTreeWidget(this);
+    l->setObjectName(name);
+    l->setColumnCount(int(headers.size()));
+    l->setHeaderLabels(headers);
+    l->setRootIsDecorated(false);
+    l->header()->setStretchLastSection(false);
+    l->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+    return l;
+  };
+  curves_ = compactList("targets:curves", {tr("Sharp curve (30°)"), tr("Shape"), tr("Points")});
+  curves_->setToolTip(tr("The selected target's sharp curves, in the colours the viewport draws them; "
+                         "\"nearest\" pairs with the curve nearest to the selection"));
+  pair_ = new QPushButton(tr("Pair with selection"), this);
+  pair_->setObjectName("targets:pair");
+  pair_->setToolTip(tr("Pair the selected hex surface vertices or edges (double-click or K: a sharp edge chain) with "
+                       "the chosen curve (core.feature-pair): core.project keeps them on it"));
+  pairings_ = compactList("targets:pairings", {tr("Pairing"), tr("Curve"), tr("Vertices")});
+  pairings_->setToolTip(tr("Feature pairings: the hex vertices drawn in the colour of their curve"));
+  unpair_ = new QPushButton(tr("Unpair"), this);
+  unpair_->setObjectName("targets:unpair");
+  unpair_->setToolTip(tr("End the chosen pairing (core.feature-unpair)"));
+  for (QPushButton* b : {pair_, unpair_}) b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+
   auto* buttons = new QGridLayout;
   int column = 0;
   for (QPushButton* b : {add_, remove_, project_}) {
@@ -127,6 +153,10 @@ TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, QWidget* pa
   layout->addWidget(placement_);
   layout->addLayout(look);
   layout->addWidget(moveBox);
+  layout->addWidget(curves_, 1);
+  layout->addWidget(pair_);
+  layout->addWidget(pairings_, 1);
+  layout->addWidget(unpair_);
 
   connect(add_, &QPushButton::clicked, this, [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Add target surface"), {}, fileFilter());
@@ -137,6 +167,9 @@ TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, QWidget* pa
     if (!currentName().empty()) emit projectRequested(QString::fromStdString(currentName()));
   });
   connect(move_, &QPushButton::clicked, this, &TargetsPanel::moveByFields);
+  connect(pair_, &QPushButton::clicked, this, &TargetsPanel::pairByList);
+  connect(unpair_, &QPushButton::clicked, this, &TargetsPanel::unpairSelected);
+  connect(pairings_, &QTreeWidget::currentItemChanged, this, &TargetsPanel::refreshControls);
   connect(list_, &QTreeWidget::currentItemChanged, this, &TargetsPanel::refreshControls);
   connect(list_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
     if (column == 0) setShown(item->text(0).toStdString(), item->checkState(0) == Qt::Checked);
@@ -213,7 +246,75 @@ void TargetsPanel::refresh() {
   // The only target is the one every button means.
   if (!list_->currentItem() && list_->topLevelItemCount() == 1) list_->setCurrentItem(list_->topLevelItem(0));
   list_->resizeColumnToContents(1);
+  curvesOf_.clear();  // the target's blob may have changed (an undo of a re-add)
+  refreshPairings();
   refreshControls();
+}
+
+void TargetsPanel::refreshCurves() {
+  const std::string name = session_.busy() ? std::string() : currentName();
+  if (name == curvesOf_ && curves_->topLevelItemCount() > 0) return;
+  QTreeWidgetItem* chosen = curves_->currentItem();
+  const int row = chosen ? curves_->indexOfTopLevelItem(chosen) : 0;
+  curves_->clear();
+  curvesOf_ = name;
+  const kernel::Target* t = name.empty() ? nullptr : session_.document().state().findTarget(name);
+  if (!t) return;
+  auto* nearest = new QTreeWidgetItem(curves_);
+  nearest->setText(0, tr("nearest to the selection"));
+  nearest->setData(0, Qt::UserRole, qlonglong(-1));
+  const FeatureColours colours(session_.document().state().targets(), curveCache_);
+  const int iconSize = curves_->fontMetrics().height() - 2;
+  const auto features = curveCache_.features(*t);
+  for (std::size_t c = 0; c < features->curves.size(); ++c) {
+    const spatial::FeatureCurve& curve = features->curves[c];
+    const auto rgb = featurePaletteColour(colours.curve(t->id, c));
+    auto* item = new QTreeWidgetItem(curves_);
+    item->setText(0, QString::number(qulonglong(c)));
+    item->setData(0, Qt::UserRole, qlonglong(c));
+    item->setData(0, Qt::DecorationRole, swatch(QColor(rgb[0], rgb[1], rgb[2]), iconSize));
+    item->setText(1, curve.closed ? tr("closed") : tr("open"));
+    item->setText(2, QString::number(qulonglong(curve.points.size())));
+    item->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
+  }
+  curves_->setCurrentItem(curves_->topLevelItem(std::min(row, curves_->topLevelItemCount() - 1)));
+  curves_->resizeColumnToContents(1);
+  curves_->resizeColumnToContents(2);
+}
+
+void TargetsPanel::refreshPairings() {
+  const QTreeWidgetItem* chosen = pairings_->currentItem();
+  const qulonglong current = chosen ? chosen->data(0, Qt::UserRole).toULongLong() : 0;
+  pairings_->clear();
+  const kernel::DocumentState& state = session_.document().state();
+  const auto& pairs = state.featurePairs();
+  const FeatureColours colours(state.targets(), curveCache_);
+  const int iconSize = pairings_->fontMetrics().height() - 2;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const kernel::FeaturePair& p = pairs[i];
+    const auto rgb = featurePaletteColour(colours.pairing(state.targets(), pairs, i));
+    auto* item = new QTreeWidgetItem(pairings_);
+    item->setText(0, tr("feature %1").arg(p.id));
+    item->setData(0, Qt::UserRole, qulonglong(p.id));
+    item->setData(0, Qt::DecorationRole, swatch(QColor(rgb[0], rgb[1], rgb[2]), iconSize));
+    item->setText(1, p.angle == kDrawnFeatureAngle ? tr("curve %1 of %2").arg(p.curve).arg(QString::fromStdString(p.target))
+                                                   : tr("curve %1 of %2 at %3°")
+                                                         .arg(p.curve)
+                                                         .arg(QString::fromStdString(p.target))
+                                                         .arg(p.angle));
+    item->setText(2, QString::number(qulonglong(state.members(p.vertexSet()).size())));
+    item->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
+    if (p.id == current) pairings_->setCurrentItem(item);
+  }
+  if (!pairings_->currentItem() && pairings_->topLevelItemCount() > 0) pairings_->setCurrentItem(pairings_->topLevelItem(0));
+  pairings_->resizeColumnToContents(2);
+}
+
+void TargetsPanel::selectCurve(std::int64_t curve) {
+  if (stale_) refresh();
+  refreshCurves();
+  for (int i = 0; i < curves_->topLevelItemCount(); ++i)
+    if (curves_->topLevelItem(i)->data(0, Qt::UserRole).toLongLong() == curve) curves_->setCurrentItem(curves_->topLevelItem(i));
 }
 
 void TargetsPanel::refreshLooks() {
@@ -235,8 +336,10 @@ void TargetsPanel::refreshControls() {
   const kernel::Target* t = idle && !name.empty() ? session_.document().state().findTarget(name) : nullptr;
   add_->setEnabled(idle);
   for (QWidget* w : {static_cast<QWidget*>(remove_), static_cast<QWidget*>(project_), static_cast<QWidget*>(move_),
-                     static_cast<QWidget*>(colour_), static_cast<QWidget*>(opacity_)})
+                     static_cast<QWidget*>(colour_), static_cast<QWidget*>(opacity_), static_cast<QWidget*>(pair_)})
     w->setEnabled(t != nullptr);
+  unpair_->setEnabled(idle && pairings_->currentItem() != nullptr);
+  if (!stale_) refreshCurves();
   if (!t) {
     placement_->setText(list_->topLevelItemCount() == 0 ? tr("No targets: Add… reads a surface file") : tr("Select a target"));
     return;
@@ -258,13 +361,46 @@ void TargetsPanel::refreshControls() {
 bool TargetsPanel::run(const char* operatorId, const kernel::Parameters& parameters) {
   const kernel::Operator* op = session_.registry().find(operatorId);
   if (!op) {
-    emit error(tr("the core-targets plugin is not loaded: %1 is missing").arg(operatorId));
+    emit error(tr("the plugin of %1 is not loaded").arg(operatorId));
     return false;
   }
   std::string problem;
   const bool ok = session_.apply(*op, parameters, &problem);
   if (!ok) emit error(QString::fromStdString(problem));
   return ok;
+}
+
+bool TargetsPanel::pairSelection(const std::string& name, std::int64_t curve) {
+  if (name.empty()) {
+    emit error(tr("Select the target whose curve to pair first"));
+    return false;
+  }
+  // core.feature-pair takes vertices and edges; without them the runner would fall back
+  // to the hovered element, which is not what the button means.
+  const kernel::Selection& s = session_.selection();
+  if (s.vertices.empty() && s.edges.empty()) {
+    emit error(tr("Select hex surface vertices or edges to pair first (double-click an edge, or K: its sharp chain)"));
+    return false;
+  }
+  return run("core.feature-pair", {{"target", name}, {"curve", curve}, {"angle", kDrawnFeatureAngle}});
+}
+
+bool TargetsPanel::pairByList() {
+  const QTreeWidgetItem* item = curves_->currentItem();
+  return pairSelection(currentName(), item ? item->data(0, Qt::UserRole).toLongLong() : -1);
+}
+
+bool TargetsPanel::unpair(std::uint32_t feature) {
+  if (feature == 0) {
+    emit error(tr("Choose the pairing to end first"));
+    return false;
+  }
+  return run("core.feature-unpair", {{"feature", std::int64_t(feature)}});
+}
+
+bool TargetsPanel::unpairSelected() {
+  const QTreeWidgetItem* item = pairings_->currentItem();
+  return unpair(item ? std::uint32_t(item->data(0, Qt::UserRole).toULongLong()) : 0);
 }
 
 bool TargetsPanel::addFile(const QString& path, const QString& name) {

@@ -13,7 +13,9 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include "hexforge/gui/edge_chain.hpp"
 #include "hexforge/gui/selection_geometry.hpp"
+#include "hexforge/kernel/document_state.hpp"
 
 namespace hexforge::gui {
 
@@ -27,6 +29,7 @@ Viewport::Viewport(Session& session, QWidget* parent) : QOpenGLWidget(parent), s
   connect(&session_, &Session::documentReplaced, this, &Viewport::onDocumentReplaced);
   connect(&targetDisplay_, &TargetDisplay::changed, this, qOverload<>(&QWidget::update));
   connect(&session_, &Session::meshChanged, this, [this] {
+    pairingOverlays_.reset();  // a moved vertex, a pairing made or ended, an undo
     repick();  // the faces under the cursor changed
     update();
   });
@@ -50,12 +53,14 @@ Viewport::~Viewport() {
   makeCurrent();
   renderer_.release();
   targets_.release();
+  features_.release();
   doneCurrent();
 }
 
 void Viewport::onDocumentReplaced() {
   cancelTool();  // its selection named the old document's elements
   targetDisplay_.reset();  // its target ids name the old document's targets
+  pairingOverlays_.reset();
   hanging_.clear();
   if (clipAxis_ >= 0) setClip(clipAxis_, clipFraction_);
   fitAll();
@@ -120,6 +125,8 @@ const std::vector<std::pair<QString, QString>>& Viewport::gestures() {
       {tr("Click / Ctrl+click / Shift+click"),
        tr("select / add or remove what the active operator works on (or what Select → Pick chose)")},
       {tr("Alt+click (Ctrl+Alt: add)"), tr("select the face loop across the hovered edge, and its vertices")},
+      {tr("Double-click (Ctrl: add)"),
+       tr("select the hovered edge and the chain of sharp edges (> 30°) it continues into, to its corners")},
       {tr("Shift+drag"), tr("select vertices in a rectangle (Ctrl: add, Alt: subtract)")},
       {tr("Drag the clip handle"), tr("move the clipping plane (the disc at the plane's top corner)")},
       {tr("Alt+drag up/down"), tr("move the clipping plane (where the window manager leaves Alt+drag alone)")},
@@ -148,6 +155,7 @@ void Viewport::setClip(int axis, double fraction) {
     clip.offset = clipOffset();
   }
   session_.scene().setClip(clip);
+  pairingOverlays_.reset();  // the edges drawn are those of the shown faces
   repick();
   update();
 }
@@ -155,6 +163,7 @@ void Viewport::setClip(int axis, double fraction) {
 void Viewport::initializeGL() {
   renderer_.initialize();
   targets_.initialize();
+  features_.initialize();
 }
 
 void Viewport::resizeGL(int w, int h) {
@@ -186,6 +195,7 @@ std::vector<Overlay> Viewport::overlays() const {
   for (VertexId v : hanging_)
     if (mesh.isVertexLive(v)) push(hanging.points, mesh.position(v));
   out.push_back(std::move(hanging));
+  for (const Overlay& o : pairingOverlays()) out.push_back(o);
   if (const auto& h = session_.hover(); h && !session_.busy()) {
     // Face (tinted in the shader), closest edge and closest vertex, always all three
     // (paper §4); the one the active operator would take is drawn larger.
@@ -211,10 +221,23 @@ void Viewport::paintGL() {
   renderer_.sync(session_.scene().geometry());
   // While the worker owns the document its state may not be read: the buffers already
   // uploaded still draw. Otherwise O(targets) unless a target changed.
-  if (!session_.busy()) targets_.sync(session_.document().state());
+  std::function<QColor(std::uint32_t, std::size_t)> curveColour;
+  if (!session_.busy()) {
+    targets_.sync(session_.document().state());
+    features_.sync(session_.document().state(), featureCurves_);
+    // O(targets): the curves are cached, the colours only number them.
+    curveColour = [this, colours = featureColours()](std::uint32_t target, std::size_t curve) {
+      if (!targetDisplay_.look(target).shown) return QColor();
+      const auto rgb = featurePaletteColour(colours.curve(target, curve));
+      return QColor(rgb[0], rgb[1], rgb[2]);
+    };
+  }
   const auto& hover = session_.hover();
-  renderer_.render(deviceCamera, style_, hover && !session_.busy() && !tool_ ? int(hover->slot) : -1, overlays(),
-                   [&] { targets_.render(deviceCamera, [this](std::uint32_t id) { return targetDisplay_.look(id); }); });
+  renderer_.render(deviceCamera, style_, hover && !session_.busy() && !tool_ ? int(hover->slot) : -1, overlays(), [&] {
+    targets_.render(deviceCamera, [this](std::uint32_t id) { return targetDisplay_.look(id); });
+    // After the veils, so a curve reads in its own colour where a target lies in front.
+    if (curveColour) features_.render(deviceCamera, curveColour);
+  });
   const bool pivot = tool_ || (!session_.busy() && !session_.selection().vertices.empty());
   if (style_.colorBySj || rubberBand_ || clipAxis_ >= 0 || pivot) {
     QPainter painter(this);
@@ -366,6 +389,56 @@ void Viewport::faceLoopAt(QPointF pixel, bool add) {
 
 void Viewport::faceLoopUnderCursor(bool add) {
   if (cursor_) faceLoopAt(*cursor_, add);
+}
+
+void Viewport::edgeChainAt(QPointF pixel, bool add) {
+  const auto hit = pickAt(pixel);
+  if (!hit) return;
+  const EdgeChain chain =
+      sharpEdgeChain(session_.document().mesh(), hit->face, hit->edge.first, hit->edge.second, kDrawnFeatureAngle,
+                     [this](FaceRef f) { return session_.scene().surface().slotOf(f) != kNone; });
+  if (chain.edges.empty()) return;
+  Selection s = add ? session_.selection() : Selection{};
+  for (const auto& e : chain.edges)
+    if (std::find(s.edges.begin(), s.edges.end(), e) == s.edges.end()) s.edges.push_back(e);
+  session_.setSelection(std::move(s));
+}
+
+void Viewport::edgeChainUnderCursor(bool add) {
+  if (cursor_) edgeChainAt(*cursor_, add);
+}
+
+FeatureColours Viewport::featureColours() {
+  if (session_.busy()) return {};
+  return FeatureColours(session_.document().state().targets(), featureCurves_);
+}
+
+const std::vector<Overlay>& Viewport::pairingOverlays() const {
+  if (pairingOverlays_) return *pairingOverlays_;
+  pairingOverlays_.emplace();
+  const DocumentState& state = session_.document().state();
+  const auto& pairs = state.featurePairs();
+  if (pairs.empty()) return *pairingOverlays_;
+  const Mesh& mesh = session_.document().mesh();
+  const FeatureColours colours(state.targets(), const_cast<FeatureCurveCache&>(featureCurves_));
+  auto push = [](std::vector<float>& v, const Vec3& p) {
+    v.push_back(float(p.x()));
+    v.push_back(float(p.y()));
+    v.push_back(float(p.z()));
+  };
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto rgb = featurePaletteColour(colours.pairing(state.targets(), pairs, i));
+    Overlay o{.color = QColor(rgb[0], rgb[1], rgb[2]), .pointSize = 8};
+    const std::vector<VertexId> vertices = state.members(pairs[i].vertexSet());
+    for (VertexId v : vertices)
+      if (mesh.isVertexLive(v)) push(o.points, mesh.position(v));
+    for (const auto& [a, b] : edgesAmong(mesh, vertices, [this](FaceRef f) {
+           return session_.scene().surface().slotOf(f) != kNone;
+         }))
+      push(o.segments, mesh.position(a)), push(o.segments, mesh.position(b));
+    pairingOverlays_->push_back(std::move(o));
+  }
+  return *pairingOverlays_;
 }
 
 bool Viewport::startTool(std::unique_ptr<ToolMode> tool, QString* why) {
@@ -548,6 +621,8 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
                                                                      : RectangleMode::Replace;
     rectangleSelect(*rubberBand_, mode);
     rubberBand_.reset();
+  } else if (chainClick_) {
+    // The second release of a double-click: the chain is selected already.
   } else if (!dragged_ && pressButton_ == Qt::LeftButton && !clipDrag_ && (pressModifiers_ & Qt::AltModifier)) {
     faceLoopAt(e->position(), pressModifiers_ & (Qt::ControlModifier | Qt::ShiftModifier));
   } else if (!dragged_ && pressButton_ == Qt::LeftButton && !clipDrag_) {
@@ -555,9 +630,19 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
   }
   pressButton_ = Qt::NoButton;
   clipDrag_ = false;
+  chainClick_ = false;
   cursor_ = e->position();
   if (dragged_) repick();  // the camera or the plane moved under a still cursor
   update();
+}
+
+void Viewport::mouseDoubleClickEvent(QMouseEvent* e) {
+  // A double-click's first click selected the edge; the second extends it along the
+  // crease. No window manager takes a double-click, unlike Alt+click.
+  mousePressEvent(e);
+  if (tool_ || e->button() != Qt::LeftButton || clipDrag_) return;
+  edgeChainAt(e->position(), e->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier));
+  chainClick_ = true;
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {

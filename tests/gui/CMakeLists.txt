@@ -1,7 +1,9 @@
 # spatial/ (no display needed) and the GUI: the window tests need an X server for
 # OpenGL, so ctest wraps them in `xvfb-run -a` (24-bit screen: xvfb-run's default 8-bit
 # one has no usable GL visual); `hexforge render` is tested with no display at all.
-add_executable(spatial_tests spatial_test.cpp camera_test.cpp scene_rebuild_test.cpp target_geometry_test.cpp)
+add_executable(spatial_tests spatial_test.cpp camera_test.cpp scene_rebuild_test.cpp target_geometry_test.cpp
+                             edge_chain_test.cpp feature_geometry_test.cpp)
+target_include_directories(spatial_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(spatial_tests PRIVATE hexforge_spatial hexforge_gui_core hexforge_ops_refine hexforge_ops_topology GTest::gtest_main)
 gtest_discover_tests(spatial_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "gui.")
 

@@ -7,6 +7,12 @@
 // confirmed move). How a target is shown — the Show box, its colour and opacity — is a
 // view setting of the window (TargetDisplay), never an event. "Project…" hands the
 // selected target to the operator panel's core.project.
+//
+// Feature curves: the selected target's sharp curves (at 30°, the ones the viewport draws,
+// each with its colour swatch) and "Pair with selection", which runs core.feature-pair on
+// the selected hex surface vertices / edges (one event; the chosen curve, or the nearest
+// one); the state's pairings with their colour (their curve's), and "Unpair"
+// (core.feature-unpair) for the chosen one.
 
 #include <QColor>
 #include <QString>
@@ -27,6 +33,7 @@ class QTreeWidgetItem;
 
 namespace hexforge::gui {
 
+class FeatureCurveCache;
 class Session;
 class TargetDisplay;
 
@@ -34,7 +41,7 @@ class TargetsPanel : public QWidget {
   Q_OBJECT
 
  public:
-  TargetsPanel(Session& session, TargetDisplay& display, QWidget* parent = nullptr);
+  TargetsPanel(Session& session, TargetDisplay& display, FeatureCurveCache& curves, QWidget* parent = nullptr);
 
   // What the buttons do (tests call these; the buttons call them after their dialogs).
   // Adds the surface file at `path` (made absolute: the host reads it relative to the
@@ -56,6 +63,21 @@ class TargetsPanel : public QWidget {
   QDoubleSpinBox* rotateField(int axis) const { return rotate_[axis]; }
   QDoubleSpinBox* scaleField() const { return scale_; }
 
+  // ---- feature curves ----
+  // Runs core.feature-pair target=`name` curve=`curve` (-1: the nearest to the selection)
+  // on the selected vertices and edges; refuses (no event) when none are selected.
+  bool pairSelection(const std::string& name, std::int64_t curve);
+  // The button: the selected target and the curve chosen in the list ("nearest" row: -1).
+  bool pairByList();
+  bool unpair(std::uint32_t feature);  // core.feature-unpair feature=N
+  bool unpairSelected();               // the button: the pairing chosen in its list
+  // The curve list's rows: "nearest", then one per curve ("0 closed 256"): index, closed
+  // or open, points. Row r > 0 is curve r - 1.
+  QTreeWidget* curveList() const { return curves_; }
+  // One row per pairing of the state: "feature N", "curve C of T", vertices.
+  QTreeWidget* pairingList() const { return pairings_; }
+  void selectCurve(std::int64_t curve);  // -1: the "nearest" row
+
   static QString fileFilter();  // for the Add… dialog: OBJ, OFF, STL, PLY
 
  signals:
@@ -69,12 +91,20 @@ class TargetsPanel : public QWidget {
   void refresh();
   void refreshLooks();     // check boxes and swatches, rows kept
   void refreshControls();  // buttons, placement line and look of the selected target
+  void refreshCurves();    // the selected target's curve list
+  void refreshPairings();  // the state's pairings
   bool run(const char* operatorId, const kernel::Parameters& parameters);
   std::uint32_t idOf(const std::string& name) const;  // 0: none
   void resetMoveFields();
 
   Session& session_;
   TargetDisplay& display_;
+  FeatureCurveCache& curveCache_;
+  QTreeWidget* curves_ = nullptr;
+  QTreeWidget* pairings_ = nullptr;
+  QPushButton* pair_ = nullptr;
+  QPushButton* unpair_ = nullptr;
+  std::string curvesOf_;  // the target whose curves the list shows
   QTreeWidget* list_ = nullptr;
   QPushButton* add_ = nullptr;
   QPushButton* remove_ = nullptr;

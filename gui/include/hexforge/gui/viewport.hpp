@@ -6,7 +6,8 @@
 //
 // Mouse: left drag orbit, right or middle drag pan, wheel zoom to cursor, click select
 // (Ctrl+click or Shift+click add/remove), Alt+click the face loop across the hovered edge
-// (Ctrl+Alt / Shift+Alt add it), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract);
+// (Ctrl+Alt / Shift+Alt add it), double-click the chain of sharp edges through the hovered
+// edge (Ctrl / Shift+double-click add it), Shift+drag rectangle (Shift+Ctrl add, Shift+Alt subtract);
 // the clipping plane moves by dragging its handle (drawn beyond the plane's top corner: no
 // modifier, so no window manager can take the gesture) or by Alt+drag up/down.
 // gestures() is the list the Shortcuts dialog shows. A modal tool (ToolMode: grab,
@@ -23,6 +24,8 @@
 #include <QRect>
 
 #include "hexforge/gui/camera.hpp"
+#include "hexforge/gui/feature_geometry.hpp"
+#include "hexforge/gui/feature_renderer.hpp"
 #include "hexforge/gui/mesh_renderer.hpp"
 #include "hexforge/gui/session.hpp"
 #include "hexforge/gui/target_display.hpp"
@@ -47,6 +50,11 @@ class Viewport : public QOpenGLWidget {
   // How each target is shown (the Target dock sets it; a change repaints).
   TargetDisplay& targetDisplay() { return targetDisplay_; }
   const TargetRenderer& targetRenderer() const { return targets_; }
+  // The targets' sharp curves (computed once per target blob; the Target dock lists them)
+  // and their colours, the same in the dock and the picture.
+  FeatureCurveCache& featureCurves() { return featureCurves_; }
+  const FeatureRenderer& featureRenderer() const { return features_; }
+  FeatureColours featureColours();
   void setStandardView(const char* name);  // and fit
   void fitAll();
   void setOrthographic(bool on);
@@ -66,6 +74,10 @@ class Viewport : public QOpenGLWidget {
   // Alt+click: the face loop across the hit's edge (on the shown surface) and its vertices.
   void faceLoopAt(QPointF pixel, bool add);
   void faceLoopUnderCursor(bool add);  // at the last cursor position (the L key); none outside
+  // Double-click: the hit's edge and the sharp surface edges it continues into
+  // (sharpEdgeChain(), edge_chain.hpp) become the selected edges (or are added to them).
+  void edgeChainAt(QPointF pixel, bool add);
+  void edgeChainUnderCursor(bool add);  // the K key
 
 
   // ---- modal tools ----
@@ -112,6 +124,7 @@ class Viewport : public QOpenGLWidget {
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
   void leaveEvent(QEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
@@ -120,6 +133,9 @@ class Viewport : public QOpenGLWidget {
 
  private:
   std::vector<Overlay> overlays() const;
+  // The pairings' hex vertices and the surface edges between them, each pairing in its
+  // curve's colour; kept until the mesh, the pairings, the clip or the document change.
+  const std::vector<Overlay>& pairingOverlays() const;
   void drawLegend(QPainter& painter);
   void drawSelectionPivot(QPainter& painter);
   void endTool();
@@ -137,6 +153,10 @@ class Viewport : public QOpenGLWidget {
   TargetRenderer targets_;
   TargetDisplay targetDisplay_;
   TargetBounds targetBounds_;  // fit all frames the targets too
+  FeatureCurveCache featureCurves_;
+  FeatureRenderer features_;
+  mutable std::optional<std::vector<Overlay>> pairingOverlays_;
+  bool chainClick_ = false;  // the release ending a double-click selects nothing more
   RenderStyle style_;
   std::vector<kernel::VertexId> hanging_;
   bool through_ = false;
