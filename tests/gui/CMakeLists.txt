@@ -23,6 +23,7 @@ hexforge_add_plugin(gui-test-wait wait_for_cancel_plugin.cpp OUTPUT_DIRECTORY "$
 find_package(Qt6 REQUIRED COMPONENTS Gui Widgets Test)
 add_executable(gui_tests gui_test_main.cpp gui_window_test.cpp history_panel_test.cpp start_view_test.cpp
                          hover_repick_test.cpp worker_test.cpp statistics_panel_test.cpp groups_panel_test.cpp targets_panel_test.cpp checkpoint_test.cpp
+                         feature_pairing_test.cpp
                          render_edges_test.cpp transform_tool_test.cpp)
 target_include_directories(gui_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_link_libraries(gui_tests PRIVATE hexforge_gui Qt6::Test GTest::gtest)
