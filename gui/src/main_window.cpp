@@ -61,7 +61,7 @@ const std::map<QString, QString>& reservedKeys() {
       {"0", "pick as the operator wants"}, {"1", "pick vertices"}, {"2", "pick edges"},
       {"3", "pick faces"},            {"4", "pick hexes"},             {"L", "the face loop under the cursor"},
       {"Shift+L", "adding the face loop under the cursor"},
-      {"K", "the sharp edge chain under the cursor"}, {"Shift+K", "adding the sharp edge chain under the cursor"},
+      {"C", "the sharp edge chain under the cursor"}, {"Shift+C", "adding the sharp edge chain under the cursor"},
   };
   return keys;
 }
@@ -416,10 +416,10 @@ void MainWindow::buildMenus() {
       [this] { viewport_->faceLoopUnderCursor(true); });
   // Double-click's twin: the hovered edge and the crease it continues (to pair with a
   // target's feature curve from the Target dock).
-  add(select, "select:edge-chain", tr("Sharp edge &chain under the cursor"), QKeySequence(Qt::Key_K),
+  add(select, "select:edge-chain", tr("Sharp edge &chain under the cursor"), QKeySequence(Qt::Key_C),
       [this] { viewport_->edgeChainUnderCursor(false); });
   add(select, "select:edge-chain-add", tr("Add the sharp edge chain under the cursor"),
-      QKeySequence(Qt::SHIFT | Qt::Key_K), [this] { viewport_->edgeChainUnderCursor(true); });
+      QKeySequence(Qt::SHIFT | Qt::Key_C), [this] { viewport_->edgeChainUnderCursor(true); });
 
   // What clicks pick: Blender's 1/2/3 select modes, and hexes; 0 follows the operator.
   auto* pick = select->addMenu(tr("&Pick"));

@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QPixmap>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QToolButton>
@@ -131,7 +132,7 @@ TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, FeatureCurv
                          "\"nearest\" pairs with the curve nearest to the selection"));
   pair_ = new QPushButton(tr("Pair with selection"), this);
   pair_->setObjectName("targets:pair");
-  pair_->setToolTip(tr("Pair the selected hex surface vertices or edges (double-click or K: a sharp edge chain) with "
+  pair_->setToolTip(tr("Pair the selected hex surface vertices or edges (double-click or C: a sharp edge chain) with "
                        "the chosen curve (core.feature-pair): core.project keeps them on it"));
   pairings_ = compactList("targets:pairings", {tr("Pairing"), tr("Curve"), tr("Vertices")});
   pairings_->setToolTip(tr("Feature pairings: the hex vertices drawn in the colour of their curve"));
@@ -146,7 +147,11 @@ TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, FeatureCurv
     b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     buttons->addWidget(b, 0, column++);
   }
-  auto* layout = new QVBoxLayout(this);
+  // The dock shares the right column with Statistics, Groups and the History: in a scroll
+  // area its content never sets the column's minimum height (a small window still gives
+  // the other docks their share).
+  auto* content = new QWidget;
+  auto* layout = new QVBoxLayout(content);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(list_, 1);
   layout->addLayout(buttons);
@@ -157,6 +162,15 @@ TargetsPanel::TargetsPanel(Session& session, TargetDisplay& display, FeatureCurv
   layout->addWidget(pair_);
   layout->addWidget(pairings_, 1);
   layout->addWidget(unpair_);
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("targets:scroll");
+  scroll->setWidget(content);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll);
 
   connect(add_, &QPushButton::clicked, this, [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Add target surface"), {}, fileFilter());
@@ -379,7 +393,7 @@ bool TargetsPanel::pairSelection(const std::string& name, std::int64_t curve) {
   // to the hovered element, which is not what the button means.
   const kernel::Selection& s = session_.selection();
   if (s.vertices.empty() && s.edges.empty()) {
-    emit error(tr("Select hex surface vertices or edges to pair first (double-click an edge, or K: its sharp chain)"));
+    emit error(tr("Select hex surface vertices or edges to pair first (double-click an edge, or C: its sharp chain)"));
     return false;
   }
   return run("core.feature-pair", {{"target", name}, {"curve", curve}, {"angle", kDrawnFeatureAngle}});

@@ -1,5 +1,5 @@
 // Feature curves in the window: a cylinder target's sharp rims are listed in the Target
-// dock and drawn in their colours; K (or a double-click) on the padded cube's top face at
+// dock and drawn in their colours; C (or a double-click) on the padded cube's top face at
 // its rim selects the rim square; "Pair with selection" makes one core.feature-pair event
 // with the rim's vertices, listed with its colour, undone and redone with the dock
 // following; Unpair ends it. The curves' line buffers are built once per target change,
@@ -86,11 +86,11 @@ class FeaturePairingTest : public WindowFixture {
     const Vec3 s = c.project(p);
     return QPoint(int(std::lround(s.x())), int(std::lround(s.y())));
   }
-  // K over the top face just inside its front rim: the rim square.
+  // C over the top face just inside its front rim: the rim square.
   void selectTopRim() {
     viewport()->setStandardView("iso");
     hoverAt(pixelOf(Vec3(0.5, 0.04, 1)));
-    key(Qt::Key_K);
+    key(Qt::Key_C);
   }
 
   std::filesystem::path dir_, cylinder_;

@@ -77,7 +77,7 @@ class Viewport : public QOpenGLWidget {
   // Double-click: the hit's edge and the sharp surface edges it continues into
   // (sharpEdgeChain(), edge_chain.hpp) become the selected edges (or are added to them).
   void edgeChainAt(QPointF pixel, bool add);
-  void edgeChainUnderCursor(bool add);  // the K key
+  void edgeChainUnderCursor(bool add);  // the C key
 
 
   // ---- modal tools ----
