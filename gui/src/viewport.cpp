@@ -221,22 +221,21 @@ void Viewport::paintGL() {
   renderer_.sync(session_.scene().geometry());
   // While the worker owns the document its state may not be read: the buffers already
   // uploaded still draw. Otherwise O(targets) unless a target changed.
-  std::function<QColor(std::uint32_t, std::size_t)> curveColour;
   if (!session_.busy()) {
     targets_.sync(session_.document().state());
     features_.sync(session_.document().state(), featureCurves_);
-    // O(targets): the curves are cached, the colours only number them.
-    curveColour = [this, colours = featureColours()](std::uint32_t target, std::size_t curve) {
-      if (!targetDisplay_.look(target).shown) return QColor();
-      const auto rgb = featurePaletteColour(colours.curve(target, curve));
-      return QColor(rgb[0], rgb[1], rgb[2]);
-    };
+    curveColours_ = featureColours();  // O(targets): the curves are cached, this only numbers them
   }
+  auto curveColour = [this](std::uint32_t target, std::size_t curve) {
+    if (!targetDisplay_.look(target).shown) return QColor();
+    const auto rgb = featurePaletteColour(curveColours_.curve(target, curve));
+    return QColor(rgb[0], rgb[1], rgb[2]);
+  };
   const auto& hover = session_.hover();
   renderer_.render(deviceCamera, style_, hover && !session_.busy() && !tool_ ? int(hover->slot) : -1, overlays(), [&] {
     targets_.render(deviceCamera, [this](std::uint32_t id) { return targetDisplay_.look(id); });
     // After the veils, so a curve reads in its own colour where a target lies in front.
-    if (curveColour) features_.render(deviceCamera, curveColour);
+    features_.render(deviceCamera, curveColour);
   });
   const bool pivot = tool_ || (!session_.busy() && !session_.selection().vertices.empty());
   if (style_.colorBySj || rubberBand_ || clipAxis_ >= 0 || pivot) {
@@ -420,7 +419,7 @@ const std::vector<Overlay>& Viewport::pairingOverlays() const {
   const auto& pairs = state.featurePairs();
   if (pairs.empty()) return *pairingOverlays_;
   const Mesh& mesh = session_.document().mesh();
-  const FeatureColours colours(state.targets(), const_cast<FeatureCurveCache&>(featureCurves_));
+  const FeatureColours colours(state.targets(), featureCurves_);
   auto push = [](std::vector<float>& v, const Vec3& p) {
     v.push_back(float(p.x()));
     v.push_back(float(p.y()));

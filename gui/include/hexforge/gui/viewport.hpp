@@ -153,8 +153,9 @@ class Viewport : public QOpenGLWidget {
   TargetRenderer targets_;
   TargetDisplay targetDisplay_;
   TargetBounds targetBounds_;  // fit all frames the targets too
-  FeatureCurveCache featureCurves_;
+  mutable FeatureCurveCache featureCurves_;  // filled on first use, also from const drawing code
   FeatureRenderer features_;
+  FeatureColours curveColours_;  // of the last state read: the lines keep them while the worker runs
   mutable std::optional<std::vector<Overlay>> pairingOverlays_;
   bool chainClick_ = false;  // the release ending a double-click selects nothing more
   RenderStyle style_;
