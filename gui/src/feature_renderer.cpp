@@ -7,6 +7,7 @@
 #include <QVector2D>
 
 #include "hexforge/kernel/document_state.hpp"
+#include "gl_programs.hpp"
 
 namespace hexforge::gui {
 namespace {
@@ -52,13 +53,6 @@ out vec4 fragColor;
 void main() { fragColor = color; }
 )";
 
-QMatrix4x4 toQt(const Mat4& m) {
-  QMatrix4x4 q;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) q(r, c) = float(m(r, c));
-  return q;
-}
-
 }  // namespace
 
 FeatureRenderer::FeatureRenderer() = default;
@@ -66,11 +60,7 @@ FeatureRenderer::~FeatureRenderer() = default;
 
 void FeatureRenderer::initialize() {
   initializeOpenGLFunctions();
-  program_ = std::make_unique<QOpenGLShaderProgram>();
-  if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, kLineVertex) ||
-      !program_->addShaderFromSourceCode(QOpenGLShader::Geometry, kLineGeometry) ||
-      !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, kLineFragment) || !program_->link())
-    throw std::runtime_error("OpenGL shader: " + program_->log().toStdString());
+  program_ = linkProgram(kLineVertex, kLineFragment, kLineGeometry);
   initialized_ = true;
 }
 

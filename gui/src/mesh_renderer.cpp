@@ -4,6 +4,8 @@
 
 #include <QOpenGLShaderProgram>
 
+#include "gl_programs.hpp"
+
 namespace hexforge::gui {
 namespace {
 
@@ -100,21 +102,6 @@ out vec4 fragColor;
 void main() { fragColor = color; }
 )";
 
-std::unique_ptr<QOpenGLShaderProgram> makeProgram(const char* vertex, const char* fragment) {
-  auto p = std::make_unique<QOpenGLShaderProgram>();
-  if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) ||
-      !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) || !p->link())
-    throw std::runtime_error("OpenGL shader: " + p->log().toStdString());
-  return p;
-}
-
-QMatrix4x4 toQt(const Mat4& m) {
-  QMatrix4x4 q;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) q(r, c) = float(m(r, c));
-  return q;
-}
-
 }  // namespace
 
 MeshRenderer::MeshRenderer() = default;
@@ -122,8 +109,8 @@ MeshRenderer::~MeshRenderer() = default;
 
 void MeshRenderer::initialize() {
   initializeOpenGLFunctions();
-  surfaceProgram_ = makeProgram(kSurfaceVertex, kSurfaceFragment);
-  flatProgram_ = makeProgram(kFlatVertex, kFlatFragment);
+  surfaceProgram_ = linkProgram(kSurfaceVertex, kSurfaceFragment);
+  flatProgram_ = linkProgram(kFlatVertex, kFlatFragment);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glGenBuffers(1, &triangles_);

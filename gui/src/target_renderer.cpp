@@ -7,6 +7,7 @@
 #include <QOpenGLShaderProgram>
 
 #include "hexforge/kernel/document_state.hpp"
+#include "gl_programs.hpp"
 
 namespace hexforge::gui {
 namespace {
@@ -36,13 +37,6 @@ void main() {
 }
 )";
 
-QMatrix4x4 toQt(const Mat4& m) {
-  QMatrix4x4 q;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) q(r, c) = float(m(r, c));
-  return q;
-}
-
 }  // namespace
 
 TargetRenderer::TargetRenderer() = default;
@@ -50,10 +44,7 @@ TargetRenderer::~TargetRenderer() = default;
 
 void TargetRenderer::initialize() {
   initializeOpenGLFunctions();
-  program_ = std::make_unique<QOpenGLShaderProgram>();
-  if (!program_->addShaderFromSourceCode(QOpenGLShader::Vertex, kTargetVertex) ||
-      !program_->addShaderFromSourceCode(QOpenGLShader::Fragment, kTargetFragment) || !program_->link())
-    throw std::runtime_error("OpenGL shader: " + program_->log().toStdString());
+  program_ = linkProgram(kTargetVertex, kTargetFragment);
   initialized_ = true;
 }
 
