@@ -26,14 +26,27 @@ Vec3 normalOf(const kernel::TriangleSurface& s, std::uint32_t t) {
 }  // namespace
 
 SharpFeatures sharpFeatures(const kernel::TriangleSurface& s, double angleDegrees) {
-  std::vector<Edge> edges;
-  edges.reserve(3 * s.triangles.size());
-  for (std::uint32_t t = 0; t < s.triangles.size(); ++t)
+  // The triangles' edges grouped by their smaller point (a counting sort: a 1M-triangle
+  // target has 3M of them, and a comparison sort of those cost ~0.6 s), then each group
+  // sorted by its other point — small groups.
+  std::vector<std::uint32_t> start(s.points.size() + 1, 0);
+  for (const auto& t : s.triangles)
     for (int i = 0; i < 3; ++i) {
-      const std::uint32_t u = s.triangles[t][i], v = s.triangles[t][(i + 1) % 3];
-      if (u != v) edges.push_back({std::min(u, v), std::max(u, v), t});
+      const std::uint32_t u = t[i], v = t[(i + 1) % 3];
+      if (u != v) ++start[std::min(u, v) + 1];
     }
-  std::sort(edges.begin(), edges.end());
+  for (std::size_t p = 0; p < s.points.size(); ++p) start[p + 1] += start[p];
+  std::vector<Edge> edges(start.back());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t t = 0; t < s.triangles.size(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t u = s.triangles[t][i], v = s.triangles[t][(i + 1) % 3];
+        if (u != v) edges[fill[std::min(u, v)]++] = {std::min(u, v), std::max(u, v), t};
+      }
+  }
+  for (std::size_t p = 0; p < s.points.size(); ++p)
+    if (start[p + 1] - start[p] > 1) std::sort(edges.begin() + start[p], edges.begin() + start[p + 1]);
   const double cosLimit = std::cos(angleDegrees * 3.14159265358979323846 / 180.0);
   // The sharp edges as an adjacency: (point, other end), both directions.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> sharp;

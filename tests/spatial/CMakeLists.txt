@@ -1,7 +1,7 @@
 # spatial/'s queries without the GUI (TriangleBvh; SurfaceBvh's closest points): no display,
 # built and run with or without HEXFORGE_BUILD_GUI. The picking tests that need gui/'s
 # Scene stay in tests/gui/spatial_test.cpp.
-add_executable(spatial_query_tests triangle_bvh_test.cpp surface_closest_point_test.cpp)
+add_executable(spatial_query_tests triangle_bvh_test.cpp surface_closest_point_test.cpp sharp_features_test.cpp)
 # spatial/src too: the tests' brute force uses the BVHs' own closest-point arithmetic;
 # tests/support for the tiny operators that edit a document.
 target_include_directories(spatial_query_tests PRIVATE ${CMAKE_SOURCE_DIR}/spatial/src ${CMAKE_SOURCE_DIR}/tests/support)
