@@ -29,8 +29,6 @@ namespace {
 constexpr const char* kId = "core.project";
 constexpr int kFinishRounds = 8;
 
-enum class Weighting { Bilinear, Length, InverseDistance };
-
 struct Settings {
   int iterations = 10;
   bool bilinear = true, length = false, inverseDistance = false;
@@ -115,18 +113,16 @@ std::vector<Vec3> inverseDisplacements(const Mesh& mesh, const HexSurface& surfa
   }
   std::vector<Vec3> sorted(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = targetPoints[order[i]];
-  const auto sortedHits = bvh.closestPoints(sorted);
-  std::vector<std::optional<spatial::SurfaceClosestPoint>> hits(targetPoints.size());
-  for (std::size_t i = 0; i < order.size(); ++i) hits[order[i]] = sortedHits[i];
+  const auto hits = bvh.closestPoints(sorted);
   std::vector<Vec3> sum(surface.vertices.size(), Vec3::Zero());
   std::vector<double> weight(surface.vertices.size(), 0.0);
-  // Summed in target point order: the same bits for any number of threads.
-  for (std::size_t i = 0; i < targetPoints.size(); ++i) {
+  // Summed in query order, one thread: the same bits for any number of threads.
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
     if (!hits[i]) continue;
     const auto q = mesh.faceVertices(hits[i]->face);
     const std::array<Vec3, 4> corners{mesh.position(q[0]), mesh.position(q[1]), mesh.position(q[2]),
                                       mesh.position(q[3])};
-    const Vec3 d = targetPoints[i] - hits[i]->point;
+    const Vec3 d = sorted[i] - hits[i]->point;
     double u = 0.5, v = 0.5;
     if (const auto uv = closestBilinearParameters(corners, hits[i]->point)) {
       u = std::clamp((*uv)[0], 0.0, 1.0);
@@ -254,7 +250,8 @@ struct HeldVertex {
 
 class FeatureHolds {
  public:
-  FeatureHolds(const DocumentState& state, const Target& target, const std::vector<Vec3>& points, const Mesh& mesh)
+  FeatureHolds(const DocumentState& state, const Target& target, const std::vector<Vec3>& points,
+               const HexSurface& surface)
       : points_(points) {
     std::vector<double> angles;
     for (const kernel::FeaturePair& f : state.featurePairs())
@@ -263,7 +260,6 @@ class FeatureHolds {
     std::sort(angles.begin(), angles.end());
     angles.erase(std::unique(angles.begin(), angles.end()), angles.end());
     for (double a : angles) features_.emplace(a, targetFeatures(target, a));
-    const HexSurface surface = hexSurface(mesh);
     for (const kernel::FeaturePair& f : state.featurePairs()) {
       if (f.target != target.name) continue;
       const auto& curves = features_.at(f.angle)->curves;
@@ -409,6 +405,10 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
   const Target target = namedTarget(tx.state(), std::get<std::string>(input.parameters.at("target")), kId);
   if (s.free) tx.allowInvertedElements();
   const Mesh& mesh = tx.mesh();
+  // Which faces, vertices and neighbours make the surface does not change in a run (only
+  // positions do): found once for every step and round.
+  const HexSurface surface = hexSurface(mesh);
+  if (surface.vertices.empty()) throw KernelError(std::string(kId) + ": the mesh has no surface to project");
   const std::vector<Vec3> points = target.placedPoints();
   // The points the inverse step sends: those of some triangle (a file's unused points,
   // which targets keep, would pull the surface towards nothing).
@@ -431,7 +431,7 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
     if (!targetTreeHeld) targetTreeHeld = targetBvh(target, points);
     return *targetTreeHeld;
   };
-  auto forwardDisplacements = [&](const HexSurface& surface) {
+  auto forwardDisplacements = [&] {
     std::vector<Vec3> at(surface.vertices.size());
     for (std::size_t i = 0; i < at.size(); ++i) at[i] = mesh.position(surface.vertices[i]);
     const auto closest = targetTree().closestPoints(at);
@@ -440,14 +440,14 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
       if (closest[i].triangle != spatial::kNoTriangle) d[i] = closest[i].point - at[i];
     return d;
   };
-  const FeatureHolds holds(tx.state(), target, points, mesh);
-  // The interior first, making room, then the surface; each move line-searched. Returns
-  // the farthest any surface vertex stays from where it was sent. Vertices a feature
-  // pairing holds are sent to their curve whatever the step proposed.
+  const FeatureHolds holds(tx.state(), target, points, surface);
   // The vertices the last step moved (the surface and the interior layers under it): the
   // smoothing pass after it smooths them, not the whole solid far below.
   Selection region;
-  auto step = [&](const HexSurface& surface, std::vector<Vec3> d) {
+  // The interior first, making room, then the surface; each move line-searched. Returns
+  // the farthest any surface vertex stays from where it was sent. Vertices a feature
+  // pairing holds are sent to their curve whatever the step proposed.
+  auto step = [&](std::vector<Vec3> d) {
     region.vertices = surface.vertices;
     if (!holds.empty())
       for (std::size_t i = 0; i < d.size(); ++i) {
@@ -470,9 +470,7 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
   for (int it = 0; it < s.iterations; ++it) {
     input.progress.checkpoint();
     input.progress.report(double(it) / s.iterations, "projection step " + std::to_string(it + 1));
-    const HexSurface surface = hexSurface(mesh);
-    if (surface.vertices.empty()) throw KernelError(std::string(kId) + ": the mesh has no surface to project");
-    step(surface, s.inverse ? inverseDisplacements(mesh, surface, surfacePoints, s) : forwardDisplacements(surface));
+    step(s.inverse ? inverseDisplacements(mesh, surface, surfacePoints, s) : forwardDisplacements());
     if (s.smoothPasses > 0) {
       input.progress.checkpoint();
       try {
@@ -494,8 +492,7 @@ OperatorResult Project::run(const OperatorInput& input, Transaction& tx) const {
     double left = std::numeric_limits<double>::infinity();
     for (int round = 0; round < kFinishRounds; ++round) {
       input.progress.checkpoint();
-      const HexSurface surface = hexSurface(mesh);
-      const double now = step(surface, forwardDisplacements(surface));
+      const double now = step(forwardDisplacements());
       const bool stalled = now > 0.99 * left;
       left = now;
       if (left == 0 || stalled) break;
