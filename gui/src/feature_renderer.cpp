@@ -90,15 +90,7 @@ void FeatureRenderer::sync(const kernel::DocumentState& state, FeatureCurveCache
   for (const kernel::Target* t : changes.rebuild) {
     const FeatureLineData data = featureLineData(*t, *cache.features(*t));
     Buffers& b = buffers_[t->id];
-    if (b.vao == 0) {
-      glGenVertexArrays(1, &b.vao);
-      glGenBuffers(1, &b.vbo);
-    }
-    glBindVertexArray(b.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.positions.size() * sizeof(float)), data.positions.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    uploadPositions(*this, b.vao, b.vbo, data.positions);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     b.ranges = data.ranges;

@@ -75,16 +75,8 @@ void TargetRenderer::sync(const kernel::DocumentState& state) {
   for (const kernel::Target* t : changes.rebuild) {
     const TargetVertexData data = targetVertexData(*t);
     Buffers& b = buffers_[t->id];
-    if (b.vao == 0) {
-      glGenVertexArrays(1, &b.vao);
-      glGenBuffers(1, &b.vbo);
-      glGenBuffers(1, &b.ibo);
-    }
-    glBindVertexArray(b.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.positions.size() * sizeof(float)), data.positions.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    uploadPositions(*this, b.vao, b.vbo, data.positions);
+    if (b.ibo == 0) glGenBuffers(1, &b.ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
                  GL_STATIC_DRAW);
