@@ -37,10 +37,10 @@ double Placement::determinant() const {
 }
 
 std::vector<Vec3> Target::placedPoints() const {
-  std::vector<Vec3> out;
-  if (!surface) return out;
-  out.reserve(surface->points.size());
+  if (!surface) return {};
   if (placement.isIdentity()) return surface->points;
+  std::vector<Vec3> out;
+  out.reserve(surface->points.size());
   for (const Vec3& p : surface->points) out.push_back(placement.apply(p));
   return out;
 }
