@@ -20,22 +20,12 @@ EventId resolveTarget(const JournalCommand& c, const JournalRun& run) {
   throw KernelError("no bookmark '" + c.name + "' (bookmark NAME names the head state first)");
 }
 
-bool namesFiles(const Operator& op, const Parameters& parameters) {
-  for (const ParamDeclaration& p : op.declaration().parameters) {
-    if (p.fileKind.empty()) continue;
-    const auto it = parameters.find(p.name);
-    if (it != parameters.end())
-      if (const auto* name = std::get_if<std::string>(&it->second); name && !name->empty()) return true;
-  }
-  return false;
-}
-
 void runOne(const JournalCommand& c, const Registry& registry, const JournalHooks& hooks, JournalRun& run) {
   Document& doc = *run.document;
   switch (c.kind) {
     case JournalCommandKind::Operator: {
       ApplyOptions options{.plugin = registry.pluginOf(*c.op)};
-      if (namesFiles(*c.op, c.parameters)) {
+      if (!namedFiles(c.op->declaration(), c.parameters).empty()) {
         if (!hooks.readFiles) throw KernelError("this line reads a file, which is not available here");
         options.files = hooks.readFiles(c);
       }

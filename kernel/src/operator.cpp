@@ -62,6 +62,18 @@ BlobPtr OperatorInput::file(std::string_view parameter) const {
   return nullptr;
 }
 
+std::vector<NamedFile> namedFiles(const OperatorDeclaration& declaration, const Parameters& parameters) {
+  std::vector<NamedFile> out;
+  for (const ParamDeclaration& p : declaration.parameters) {
+    if (p.fileKind.empty()) continue;
+    const auto it = parameters.find(p.name);
+    if (it == parameters.end()) continue;
+    if (const auto* name = std::get_if<std::string>(&it->second); name && !name->empty())
+      out.push_back({.parameter = p.name, .kind = p.fileKind, .name = *name});
+  }
+  return out;
+}
+
 std::string describeSelectionKinds(unsigned kinds) {
   std::string out;
   auto add = [&](unsigned flag, const char* name) {

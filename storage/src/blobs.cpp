@@ -41,14 +41,9 @@ kernel::OperatorFiles readOperatorFiles(const kernel::OperatorDeclaration& decla
                                         const kernel::Parameters& parameters, const std::filesystem::path& base,
                                         std::vector<std::string>* notes) {
   kernel::OperatorFiles files;
-  for (const kernel::ParamDeclaration& p : declaration.parameters) {
-    if (p.fileKind.empty()) continue;
-    const auto it = parameters.find(p.name);
-    if (it == parameters.end()) continue;
-    const std::string* name = std::get_if<std::string>(&it->second);
-    if (!name || name->empty()) continue;
-    const std::filesystem::path path(*name);
-    files.emplace_back(p.name, readFileForParameter(p.fileKind, path.is_absolute() ? path : base / path, notes));
+  for (const kernel::NamedFile& f : kernel::namedFiles(declaration, parameters)) {
+    const std::filesystem::path path(f.name);
+    files.emplace_back(f.parameter, readFileForParameter(f.kind, path.is_absolute() ? path : base / path, notes));
   }
   return files;
 }

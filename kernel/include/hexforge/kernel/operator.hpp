@@ -108,6 +108,13 @@ class Operator {
   virtual std::optional<WorkEstimate> estimate(const OperatorInput& input, const Mesh& mesh) const;
 };
 
+// The file parameters (those with a fileKind) that `parameters` set to a file name, in
+// declaration order: what a host must read before the run (OperatorInput::files).
+struct NamedFile {
+  std::string parameter, kind, name;
+};
+std::vector<NamedFile> namedFiles(const OperatorDeclaration& declaration, const Parameters& parameters);
+
 // Checks `given` against the declaration: unknown names, wrong types, out-of-range
 // values are errors (KernelError naming the parameter); missing ones get their
 // defaults. Integers are accepted for Real parameters.
